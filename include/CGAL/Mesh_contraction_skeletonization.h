@@ -1,0 +1,648 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Curve-skeleton extraction by mesh contraction: Au, Tai, Chu, Cohen-Or and Lee, "Skeleton Extraction
+// by Mesh Contraction", ACM SIGGRAPH 2008. The three steps of the paper live in one header each:
+//   internal/geometry_contraction.h   Section 4, equations (1)-(3)
+//   internal/connectivity_surgery.h   Section 5, equations (4)-(8)
+//   internal/embedding_refinement.h   Section 6, equation (9), and the thickness of Section 8.1
+// This file holds the public class that runs them on a user's halfedge graph, and the free function.
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_H
+
+#include <CGAL/Mesh_contraction_skeletonization/Eigen_normal_equation_solver_traits.h>
+#include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/connectivity_surgery.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/geometry_contraction.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/input_validation.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/functional/hash.hpp>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Property of a skeleton node. Same members as the node of CGAL's
+/// `Mean_curvature_flow_skeletonization::Skeleton` (`point`, `vertices`), plus `radius`, so that code
+/// written for CGAL's skeleton compiles against ours.
+/// \tparam Point_ the point type
+/// \tparam VertexDescriptor the vertex descriptor of the input mesh
+template <class Point_, class VertexDescriptor>
+struct Mesh_contraction_skeleton_vertex
+{
+  /// Position of the node.
+  Point_ point;
+  /// The input vertices collapsed into this node (the region \f$ \Pi_k \f$ of the paper). Every
+  /// input vertex that a face references is in exactly one node.
+  std::vector<VertexDescriptor> vertices;
+  /// Local thickness: mean distance from `point` to the input positions of `vertices`
+  /// (paper, Section 8.1). Same unit as the input coordinates.
+  double radius = 0.;
+};
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Extracts the curve skeleton of a closed triangle mesh by the mesh contraction of Au et al. 2008,
+/// one step at a time: `contract_geometry()` / `contract_until_convergence()` (Section 4),
+/// `connectivity_surgery()` (Section 5), `refine_embedding()` (Section 6); `operator()` runs all.
+///
+/// The input mesh is never modified: its vertex positions are copied once, and the skeleton refers
+/// to the input vertices by their descriptors.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` (`Surface_mesh`,
+///         `Polyhedron_3`, OpenMesh, ...), closed, 2-manifold, with triangle faces only.
+/// \tparam Traits a model of `MeshContractionSkeletonizationTraits`;
+///         default: the kernel of the point type of `VertexPointMap` (`Kernel_traits`).
+/// \tparam VertexPointMap a model of `ReadablePropertyMap` from
+///         `boost::graph_traits<TriangleMesh>::vertex_descriptor` to `Traits::Point_3`;
+///         default: `boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type`.
+/// \tparam SolverTraits a model of `NormalEquationSolverTraits`;
+///         default: `Eigen_normal_equation_solver_traits<>`.
+template <class TriangleMesh,
+          class Traits_ = Default,
+          class VertexPointMap_ = Default,
+          class SolverTraits_ = Default>
+class Mesh_contraction_skeletonization
+{
+public:
+  /// \name Types
+  /// @{
+
+  /// The vertex point map type.
+  typedef typename Default::Get<VertexPointMap_,
+                                typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type
+    Vertex_point_map;
+  /// The geometric traits type.
+  typedef typename Default::Get<Traits_,
+                                typename Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type
+    Traits;
+  /// The sparse solver type.
+  typedef typename Default::Get<SolverTraits_, Eigen_normal_equation_solver_traits<> >::type Solver_traits;
+  /// Point type.
+  typedef typename Traits::Point_3 Point;
+  /// Vector type.
+  typedef typename Traits::Vector_3 Vector;
+  /// Vertex descriptor of the input mesh.
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+
+  /// Property of a skeleton node: `point`, `vertices` (as in CGAL's
+  /// `Mean_curvature_flow_skeletonization::Skeleton`) and `radius`.
+  typedef Mesh_contraction_skeleton_vertex<Point, vertex_descriptor> Skeleton_vertex;
+
+  /// The curve skeleton: an undirected graph without self-loops or parallel edges.
+  typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, Skeleton_vertex> Skeleton;
+
+  /// One half-edge collapse of the connectivity surgery: `source` was merged into `target`.
+  /// Both are vertices of the input mesh (the contracted mesh has the same vertices).
+  struct Edge_collapse
+  {
+    vertex_descriptor source; ///< the vertex that disappears
+    vertex_descriptor target; ///< the vertex that stays, at its contracted position
+  };
+
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /// Prepares the skeletonization of `tmesh`. `tmesh` must outlive this object and must not be
+  /// modified while it is used.
+  ///
+  /// \pre `tmesh` is a closed 2-manifold triangle mesh with finite coordinates and at least one face;
+  ///      checked: a `Mesh_contraction_skeletonization_error` names the first violation.
+  Mesh_contraction_skeletonization(const TriangleMesh& tmesh, Vertex_point_map vpm, const Traits& traits = Traits())
+    : tmesh_(tmesh), vpm_(vpm), traits_(traits)
+  {
+    initialize();
+  }
+
+  /// Same as above with `get(CGAL::vertex_point, tmesh)` as vertex point map.
+  explicit Mesh_contraction_skeletonization(const TriangleMesh& tmesh)
+    : tmesh_(tmesh), vpm_(get(CGAL::vertex_point, tmesh)), traits_()
+  {
+    initialize();
+  }
+
+  /// @}
+
+  /// \name Parameters
+  /// Defaults are the paper's where it gives one. Changing one of the *initial* weights resets the
+  /// contraction (the next contraction step starts from the input positions again).
+  /// @{
+
+  /// \f$ W_H^0 \f$, the initial attraction weight of every vertex (dimensionless, > 0). Default: 1.
+  double attraction_weight() const { return parameters_.attraction_weight; }
+  /// Sets \f$ W_H^0 \f$; resets the contraction.
+  void set_attraction_weight(double w) { check_positive(w, "attraction_weight"); parameters_.attraction_weight = w; reset_contraction(); }
+
+  /// \f$ \kappa \f$ in the initial contraction weight \f$ W_L^0 = \kappa\, S / \bar{A} \f$
+  /// (\f$ S \f$: surface area, \f$ \bar{A} \f$: mean face area), dimensionless, > 0.
+  /// Default: 2e-3. Larger values remove more detail in the first iteration; see the user manual for
+  /// why this replaces the paper's \f$ 10^{-3}\sqrt{\bar{A}} \f$ (which is not scale invariant).
+  double contraction_strength() const { return parameters_.contraction_strength; }
+  /// Sets \f$ \kappa \f$; resets the contraction.
+  void set_contraction_strength(double k) { check_positive(k, "contraction_strength"); parameters_.contraction_strength = k; reset_contraction(); }
+
+  /// The initial contraction weight \f$ W_L^0 \f$ in effect: the one set by
+  /// `set_initial_contraction_weight()`, else \f$ \kappa\, S / \bar{A} \f$.
+  double initial_contraction_weight() const
+  {
+    if(parameters_.initial_contraction_weight > 0.)
+      return parameters_.initial_contraction_weight;
+    return Mesh_contraction_internal::default_initial_contraction_weight(mesh_.faces, mesh_.points,
+                                                                         parameters_.contraction_strength);
+  }
+  /// Sets \f$ W_L^0 \f$ directly (dimensionless, > 0), overriding the value derived from
+  /// `contraction_strength()`; 0 restores the derived value. Resets the contraction.
+  void set_initial_contraction_weight(double w)
+  {
+    if(!(w >= 0.))
+      throw_invalid("initial_contraction_weight must be >= 0");
+    parameters_.initial_contraction_weight = w;
+    reset_contraction();
+  }
+
+  /// \f$ s_L \f$, the factor applied to \f$ W_L \f$ after each iteration (> 1). Default: 2.
+  double contraction_weight_growth() const { return parameters_.contraction_weight_growth; }
+  /// Sets \f$ s_L \f$; resets the contraction.
+  void set_contraction_weight_growth(double s)
+  {
+    if(!(s > 1.))
+      throw_invalid("contraction_weight_growth must be > 1");
+    parameters_.contraction_weight_growth = s;
+    reset_contraction();
+  }
+
+  /// \f$ \epsilon_{vol} \f$: the contraction has converged when the enclosed volume divided by the
+  /// original volume is below it (in (0, 1)). Default: 1e-6.
+  double volume_ratio_threshold() const { return parameters_.volume_ratio_threshold; }
+  /// Sets \f$ \epsilon_{vol} \f$.
+  void set_volume_ratio_threshold(double e)
+  {
+    if(!(e > 0. && e < 1.))
+      throw_invalid("volume_ratio_threshold must be in (0, 1)");
+    parameters_.volume_ratio_threshold = e;
+    if(contraction_)
+      contraction_->parameters().volume_ratio_threshold = e;
+  }
+
+  /// Maximum number of contraction iterations of `contract_until_convergence()` (>= 1). Default: 30.
+  std::size_t max_iterations() const { return parameters_.max_iterations; }
+  /// Sets the maximum number of contraction iterations.
+  void set_max_iterations(std::size_t n)
+  {
+    if(n == 0)
+      throw_invalid("max_iterations must be >= 1");
+    parameters_.max_iterations = n;
+    if(contraction_)
+      contraction_->parameters().max_iterations = n;
+  }
+
+  /// \f$ w_a \f$, the weight of the shape cost in the surgery's cost (8) (>= 0). Default: 1.
+  double shape_weight() const { return surgery_parameters_.shape_weight; }
+  /// Sets \f$ w_a \f$.
+  void set_shape_weight(double w) { check_non_negative(w, "shape_weight"); surgery_parameters_.shape_weight = w; }
+
+  /// \f$ w_b \f$, the weight of the sampling cost in the surgery's cost (8) (>= 0). Default: 0.1.
+  double sampling_weight() const { return surgery_parameters_.sampling_weight; }
+  /// Sets \f$ w_b \f$.
+  void set_sampling_weight(double w) { check_non_negative(w, "sampling_weight"); surgery_parameters_.sampling_weight = w; }
+
+  /// The junction-merging ratio of Section 6: a junction is merged with a neighbour when the
+  /// merged node's centredness \f$ \sigma' \f$ is below this ratio times its own (in [0, 1]).
+  /// Default: 0.9. 0 disables merging.
+  double junction_merge_ratio() const { return merge_ratio_; }
+  /// Sets the junction-merging ratio.
+  void set_junction_merge_ratio(double r)
+  {
+    if(!(r >= 0. && r <= 1.))
+      throw_invalid("junction_merge_ratio must be in [0, 1]");
+    merge_ratio_ = r;
+  }
+
+  /// @}
+
+  /// \name Step 1: geometry contraction (Section 4)
+  /// @{
+
+  /// Runs one contraction iteration: solves system (2) for new positions, then updates the weights.
+  /// \throws Mesh_contraction_skeletonization_error if the solver fails.
+  void contract_geometry()
+  {
+    ensure_contraction();
+    const Mesh_contraction_internal::Contraction_status status = contraction_->step(solver_);
+    if(status != Mesh_contraction_internal::Contraction_status::ok)
+      throw Mesh_contraction_skeletonization_error(
+        Mesh_contraction_skeletonization_error::SOLVER_FAILURE,
+        "the sparse solver failed in contraction iteration " + std::to_string(contraction_->iterations() + 1)
+          + (status == Mesh_contraction_internal::Contraction_status::non_finite ? " (non-finite solution)" : ""));
+  }
+
+  /// Iterates `contract_geometry()` until the volume ratio is below `volume_ratio_threshold()` or
+  /// `max_iterations()` iterations have run, and returns the number of iterations done by this call.
+  /// Check `is_converged()` afterwards: the iteration limit is not an error.
+  std::size_t contract_until_convergence()
+  {
+    return contract_until_convergence([](std::size_t, double) { return true; });
+  }
+
+  /// Same as above, calling `visitor(iteration, volume_ratio)` after every iteration; the contraction
+  /// stops early when `visitor` returns `false`.
+  /// \tparam Visitor callable as `bool(std::size_t, double)`.
+  template <class Visitor>
+  std::size_t contract_until_convergence(Visitor visitor)
+  {
+    ensure_contraction();
+    std::size_t done = 0;
+    while(!contraction_->is_converged() && !contraction_->reached_iteration_limit())
+    {
+      contract_geometry();
+      ++done;
+      if(!visitor(contraction_->iterations(), contraction_->volume_ratio()))
+        break;
+    }
+    return done;
+  }
+
+  /// Number of contraction iterations done so far.
+  std::size_t iterations() const { return contraction_ ? contraction_->iterations() : 0; }
+  /// Current volume divided by the original volume (1 before the first iteration).
+  double volume_ratio() const { return contraction_ ? contraction_->volume_ratio() : 1.; }
+  /// Whether the volume ratio is below `volume_ratio_threshold()`.
+  bool is_converged() const { return contraction_ && contraction_->is_converged(); }
+
+  /// Contracted position of input vertex `v` (its input position before the first iteration).
+  /// \pre `v` is a vertex of the input mesh referenced by at least one face.
+  Point contracted_point(vertex_descriptor v) const
+  {
+    const Eigen::Index i = canonical_index(v);
+    return make_point(contracted_positions().row(i));
+  }
+
+  /// Contraction displacement of `v`: contracted position minus input position.
+  /// \pre same as `contracted_point()`.
+  Vector contraction_displacement(vertex_descriptor v) const
+  {
+    const Eigen::Index i = canonical_index(v);
+    const Eigen::RowVector3d d = contracted_positions().row(i) - mesh_.points.row(i);
+    return traits_.construct_vector_3_object()(d(0), d(1), d(2));
+  }
+
+  /// @}
+
+  /// \name Step 2: connectivity surgery (Section 5)
+  /// @{
+
+  /// Collapses the contracted mesh into a 1D graph and writes it to `skeleton` (cleared first): one
+  /// node per surviving vertex at its contracted position, with the input vertices collapsed into it
+  /// and a radius computed from that position. Runs the contraction to convergence first if no
+  /// contraction iteration has been done.
+  void connectivity_surgery(Skeleton& skeleton)
+  {
+    if(iterations() == 0)
+      contract_until_convergence();
+    Mesh_contraction_internal::Connectivity_surgery surgery(mesh_.faces, contracted_positions(), surgery_parameters_);
+    surgery_ = surgery.run();
+    unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, contracted_positions());
+    Mesh_contraction_internal::compute_radii(unrefined_, mesh_.points);
+    has_surgery_ = true;
+    to_skeleton(unrefined_, skeleton);
+  }
+
+  /// The half-edge collapses of the last `connectivity_surgery()`, in the order they were done.
+  std::vector<Edge_collapse> edge_collapses() const
+  {
+    std::vector<Edge_collapse> result;
+    result.reserve(surgery_.collapses.size());
+    for(const auto& c : surgery_.collapses)
+      result.push_back(Edge_collapse{input_vertex(c.first), input_vertex(c.second)});
+    return result;
+  }
+
+  /// Number of collapses of the last surgery that had to break the tunnel rule because no allowed
+  /// collapse was left (0 on every mesh we know of; then the skeleton's cycles equal the genus).
+  std::size_t number_of_forced_collapses() const { return surgery_.forced_collapses; }
+
+  /// @}
+
+  /// \name Step 3: embedding refinement (Section 6)
+  /// @{
+
+  /// Recentres the skeleton of the last `connectivity_surgery()` (equation 9), merges junctions,
+  /// moves nodes that lie outside the input mesh back inside, computes the radii, and writes the
+  /// result to `skeleton` (cleared first).
+  /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
+  void refine_embedding(Skeleton& skeleton)
+  {
+    if(!has_surgery_)
+      throw Mesh_contraction_skeletonization_error(Mesh_contraction_skeletonization_error::WRONG_STEP_ORDER,
+                                                   "refine_embedding() needs connectivity_surgery() first");
+    Mesh_contraction_internal::Index_skeleton refined = unrefined_;
+    Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions());
+    number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
+    if(!oracle_)
+      oracle_ = std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
+    number_moved_inside_ = Mesh_contraction_internal::move_nodes_inside(refined, *oracle_, mesh_.points);
+    Mesh_contraction_internal::compute_radii(refined, mesh_.points);
+    to_skeleton(refined, skeleton);
+  }
+
+  /// Junction merges done by the last `refine_embedding()`.
+  std::size_t number_of_junction_merges() const { return number_of_merges_; }
+  /// Nodes that the last `refine_embedding()` found outside the mesh and moved inside.
+  std::size_t number_of_nodes_moved_inside() const { return number_moved_inside_; }
+
+  /// The skeleton as the last `connectivity_surgery()` left it (before refinement).
+  void unrefined_skeleton(Skeleton& skeleton) const { to_skeleton(unrefined_, skeleton); }
+
+  /// @}
+
+  /// \name All steps
+  /// @{
+
+  /// Contracts until convergence (or the iteration limit), then surgery and refinement.
+  void operator()(Skeleton& skeleton)
+  {
+    contract_until_convergence();
+    connectivity_surgery(skeleton);
+    refine_embedding(skeleton);
+  }
+
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// The input mesh.
+  const TriangleMesh& triangle_mesh() const { return tmesh_; }
+  /// The solver (e.g. to read statistics of an iterative one).
+  Solver_traits& solver() { return solver_; }
+  /// The traits.
+  const Traits& traits() const { return traits_; }
+
+  /// @}
+
+private:
+  void initialize()
+  {
+    std::vector<std::array<double, 3> > xyz;
+    std::vector<Mesh_contraction_internal::Triangle> faces;
+    Mesh_contraction_internal::extract_and_validate(tmesh_, vpm_, traits_, input_vertices_, xyz, faces);
+    mesh_ = Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces);
+    canonical_of_vertex_.reserve(mesh_.number_of_vertices());
+    for(std::size_t c = 0; c < mesh_.input_index.size(); ++c)
+      canonical_of_vertex_.emplace(input_vertices_[mesh_.input_index[c]], static_cast<Eigen::Index>(c));
+  }
+
+  void check_positive(double w, const char* name) const
+  {
+    if(!(w > 0.) || !std::isfinite(w))
+      throw_invalid(std::string(name) + " must be a finite number > 0");
+  }
+  void check_non_negative(double w, const char* name) const
+  {
+    if(!(w >= 0.) || !std::isfinite(w))
+      throw_invalid(std::string(name) + " must be a finite number >= 0");
+  }
+  [[noreturn]] static void throw_invalid(const std::string& message)
+  {
+    throw Mesh_contraction_skeletonization_error(Mesh_contraction_skeletonization_error::INVALID_PARAMETER, message);
+  }
+
+  void reset_contraction()
+  {
+    contraction_.reset();
+    has_surgery_ = false;
+  }
+
+  void ensure_contraction()
+  {
+    if(!contraction_)
+      contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(mesh_, parameters_);
+  }
+
+  const Mesh_contraction_internal::Positions& contracted_positions() const
+  {
+    return contraction_ ? contraction_->positions() : mesh_.points;
+  }
+
+  Eigen::Index canonical_index(vertex_descriptor v) const
+  {
+    const auto it = canonical_of_vertex_.find(v);
+    CGAL_precondition(it != canonical_of_vertex_.end());
+    return it->second;
+  }
+
+  vertex_descriptor input_vertex(int canonical) const
+  {
+    return input_vertices_[mesh_.input_index[static_cast<std::size_t>(canonical)]];
+  }
+
+  Point make_point(const Eigen::RowVector3d& p) const
+  {
+    return traits_.construct_point_3_object()(p(0), p(1), p(2));
+  }
+
+  void to_skeleton(const Mesh_contraction_internal::Index_skeleton& in, Skeleton& skeleton) const
+  {
+    skeleton.clear();
+    for(std::size_t k = 0; k < in.number_of_nodes(); ++k)
+    {
+      const auto node = boost::add_vertex(skeleton);
+      skeleton[node].point = make_point(in.positions.row(static_cast<Eigen::Index>(k)));
+      skeleton[node].vertices.reserve(in.regions[k].size());
+      for(int v : in.regions[k])
+        skeleton[node].vertices.push_back(input_vertex(v));
+      skeleton[node].radius = in.radii.empty() ? 0. : in.radii[k];
+    }
+    for(const auto& e : in.edges)
+      boost::add_edge(static_cast<std::size_t>(e.first), static_cast<std::size_t>(e.second), skeleton);
+  }
+
+  const TriangleMesh& tmesh_;
+  Vertex_point_map vpm_;
+  Traits traits_;
+  std::vector<vertex_descriptor> input_vertices_;
+  Mesh_contraction_internal::Indexed_mesh mesh_;
+  Mesh_contraction_internal::Contraction_parameters parameters_;
+  Mesh_contraction_internal::Surgery_parameters surgery_parameters_;
+  double merge_ratio_ = 0.9;
+  Solver_traits solver_;
+  std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
+  Mesh_contraction_internal::Surgery_result surgery_;
+  Mesh_contraction_internal::Index_skeleton unrefined_;
+  bool has_surgery_ = false;
+  std::unique_ptr<Mesh_contraction_internal::Inside_oracle> oracle_;
+  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0;
+  std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
+};
+
+// === Named parameters of extract_mesh_contraction_skeleton()
+//
+// CGAL's Named_function_parameters gets its member functions from a fixed list, so the parameters
+// that only this package knows are free functions in CGAL::parameters that take the rest of the chain
+// as an optional second argument:
+//   CGAL::parameters::contraction_strength(3e-3, CGAL::parameters::attraction_weight(2.))
+//   CGAL::parameters::sampling_weight(0.2).vertex_point_map(vpm)
+namespace internal_np {
+enum mcs_attraction_weight_t { mcs_attraction_weight };
+enum mcs_contraction_strength_t { mcs_contraction_strength };
+enum mcs_initial_contraction_weight_t { mcs_initial_contraction_weight };
+enum mcs_contraction_weight_growth_t { mcs_contraction_weight_growth };
+enum mcs_volume_ratio_threshold_t { mcs_volume_ratio_threshold };
+enum mcs_shape_weight_t { mcs_shape_weight };
+enum mcs_sampling_weight_t { mcs_sampling_weight };
+enum mcs_junction_merge_ratio_t { mcs_junction_merge_ratio };
+} // namespace internal_np
+
+namespace parameters {
+
+#define CGAL_MCS_NAMED_PARAMETER(NAME)                                                                     \
+  template <class T = bool, class Tag = internal_np::all_default_t, class Base = internal_np::No_property> \
+  Named_function_parameters<double, internal_np::mcs_##NAME##_t, Named_function_parameters<T, Tag, Base> > \
+  NAME(double value, const Named_function_parameters<T, Tag, Base>& rest = Named_function_parameters<T, Tag, Base>()) \
+  {                                                                                                        \
+    return Named_function_parameters<double, internal_np::mcs_##NAME##_t,                                  \
+                                     Named_function_parameters<T, Tag, Base> >(value, rest);               \
+  }
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+/// \name Named parameters of this package
+/// @{
+CGAL_MCS_NAMED_PARAMETER(attraction_weight)
+CGAL_MCS_NAMED_PARAMETER(contraction_strength)
+CGAL_MCS_NAMED_PARAMETER(initial_contraction_weight)
+CGAL_MCS_NAMED_PARAMETER(contraction_weight_growth)
+CGAL_MCS_NAMED_PARAMETER(volume_ratio_threshold)
+CGAL_MCS_NAMED_PARAMETER(shape_weight)
+CGAL_MCS_NAMED_PARAMETER(sampling_weight)
+CGAL_MCS_NAMED_PARAMETER(junction_merge_ratio)
+/// @}
+#undef CGAL_MCS_NAMED_PARAMETER
+
+} // namespace parameters
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Extracts the curve skeleton of `tmesh` with all three steps of `Mesh_contraction_skeletonization`
+/// (contraction until convergence or the iteration limit, surgery, refinement).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam Skeleton `Mesh_contraction_skeletonization<TriangleMesh, GT, VPM>::Skeleton` where `GT` and
+///         `VPM` are the types of the named parameters `geom_traits` and `vertex_point_map`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tmesh a closed 2-manifold triangle mesh (checked; see the class's constructor)
+/// \param skeleton receives the skeleton (cleared first)
+/// \param np optional named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{a model of `MeshContractionSkeletonizationTraits`}
+///     \cgalParamDefault{the kernel of the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{maximum number of contraction iterations}
+///     \cgalParamDefault{30}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{callable `bool(std::size_t iteration, double volume_ratio)` run after each
+///       contraction iteration; returning `false` stops the contraction}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{attraction_weight}
+///     \cgalParamDescription{\f$ W_H^0 \f$, see `Mesh_contraction_skeletonization::set_attraction_weight()`}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{contraction_strength}
+///     \cgalParamDescription{\f$ \kappa \f$, see `Mesh_contraction_skeletonization::set_contraction_strength()`}
+///     \cgalParamDefault{2e-3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{initial_contraction_weight}
+///     \cgalParamDescription{\f$ W_L^0 \f$ given directly; 0 derives it from `contraction_strength`}
+///     \cgalParamDefault{0}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{contraction_weight_growth}
+///     \cgalParamDescription{\f$ s_L \f$}
+///     \cgalParamDefault{2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{volume_ratio_threshold}
+///     \cgalParamDescription{\f$ \epsilon_{vol} \f$}
+///     \cgalParamDefault{1e-6}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{shape_weight}
+///     \cgalParamDescription{\f$ w_a \f$ of the surgery cost (8)}
+///     \cgalParamDefault{1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{sampling_weight}
+///     \cgalParamDescription{\f$ w_b \f$ of the surgery cost (8)}
+///     \cgalParamDefault{0.1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{junction_merge_ratio}
+///     \cgalParamDescription{ratio of the junction merging of Section 6; 0 disables it}
+///     \cgalParamDefault{0.9}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws Mesh_contraction_skeletonization_error for invalid input or parameters, or a solver failure.
+template <class TriangleMesh, class Skeleton, class NamedParameters = parameters::Default_named_parameters>
+void extract_mesh_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skeleton,
+                                       const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type Vpm;
+  typedef typename GetGeomTraits<TriangleMesh, NamedParameters>::type Gt;
+  typedef Mesh_contraction_skeletonization<TriangleMesh, Gt, Vpm> Skeletonization;
+  static_assert(std::is_same<Skeleton, typename Skeletonization::Skeleton>::value,
+                "the skeleton must be Mesh_contraction_skeletonization<TriangleMesh, GT, VPM>::Skeleton");
+
+  Skeletonization skeletonization(tmesh,
+                                  choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tmesh)),
+                                  choose_parameter<Gt>(get_parameter(np, internal_np::geom_traits)));
+  skeletonization.set_attraction_weight(choose_parameter(get_parameter(np, internal_np::mcs_attraction_weight), 1.));
+  skeletonization.set_contraction_strength(choose_parameter(get_parameter(np, internal_np::mcs_contraction_strength), 2e-3));
+  skeletonization.set_initial_contraction_weight(choose_parameter(get_parameter(np, internal_np::mcs_initial_contraction_weight), 0.));
+  skeletonization.set_contraction_weight_growth(choose_parameter(get_parameter(np, internal_np::mcs_contraction_weight_growth), 2.));
+  skeletonization.set_volume_ratio_threshold(choose_parameter(get_parameter(np, internal_np::mcs_volume_ratio_threshold), 1e-6));
+  skeletonization.set_max_iterations(choose_parameter(get_parameter(np, internal_np::number_of_iterations), std::size_t(30)));
+  skeletonization.set_shape_weight(choose_parameter(get_parameter(np, internal_np::mcs_shape_weight), 1.));
+  skeletonization.set_sampling_weight(choose_parameter(get_parameter(np, internal_np::mcs_sampling_weight), 0.1));
+  skeletonization.set_junction_merge_ratio(choose_parameter(get_parameter(np, internal_np::mcs_junction_merge_ratio), 0.9));
+
+  const auto visitor = choose_parameter(get_parameter(np, internal_np::visitor),
+                                        [](std::size_t, double) { return true; });
+  skeletonization.contract_until_convergence(visitor);
+  skeletonization.connectivity_surgery(skeleton);
+  skeletonization.refine_embedding(skeleton);
+}
+
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_H

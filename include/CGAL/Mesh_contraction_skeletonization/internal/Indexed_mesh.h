@@ -1,0 +1,142 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Indexed mesh: the input, copied once into arrays in a canonical order
+//
+// Every algorithm step works on contiguous arrays of doubles and indices instead of the user's
+// halfedge graph: the contraction assembles sparse matrices from them, the surgery rewrites its own
+// connectivity, and the refinement walks the original edges. The copy is made in a *canonical* order
+// (vertices sorted by input position, faces sorted by their canonical vertex triples) so that the whole
+// pipeline gives bit-identical results however the user's file orders its vertices and faces.
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INDEXED_MESH_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INDEXED_MESH_H
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_contraction_internal {
+
+/// n x 3 matrix of vertex positions, one row per vertex (row-major rows are not needed: Eigen's
+/// column-major storage makes each coordinate a contiguous vector, which is what the solver wants).
+typedef Eigen::Matrix<double, Eigen::Dynamic, 3> Positions;
+typedef std::array<int, 3> Triangle;
+
+/// A closed triangle mesh as arrays, in canonical order.
+struct Indexed_mesh
+{
+  Positions points;                 // original positions, canonical vertex order
+  std::vector<Triangle> faces;      // canonical face order, orientation of the input kept
+  std::vector<std::size_t> input_index; // canonical vertex -> index in the caller's vertex range
+
+  std::size_t number_of_vertices() const { return static_cast<std::size_t>(points.rows()); }
+  std::size_t number_of_faces() const { return faces.size(); }
+};
+
+/// Builds an `Indexed_mesh` from raw arrays: `xyz[i]` is the position of input vertex `i`,
+/// `input_faces` index into `xyz`. Vertices that no face references are left out (they have no
+/// Laplacian row); `input_index` tells which input vertex each kept vertex is.
+///
+/// Canonical order: vertices sorted lexicographically by (x, y, z), ties by input index (only
+/// coincident duplicate vertices tie, and those are rejected by validation before we get here);
+/// each face rotated so that its smallest canonical index comes first (orientation unchanged),
+/// then faces sorted lexicographically.
+inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<double, 3> >& xyz,
+                                                const std::vector<Triangle>& input_faces)
+{
+  const std::size_t n_in = xyz.size();
+  std::vector<char> referenced(n_in, 0);
+  for(const Triangle& f : input_faces)
+    for(int v : f)
+      referenced[static_cast<std::size_t>(v)] = 1;
+
+  std::vector<std::size_t> order;
+  order.reserve(n_in);
+  for(std::size_t i = 0; i < n_in; ++i)
+    if(referenced[i])
+      order.push_back(i);
+  std::sort(order.begin(), order.end(), [&xyz](std::size_t a, std::size_t b) {
+    if(xyz[a] != xyz[b])
+      return xyz[a] < xyz[b];
+    return a < b;
+  });
+
+  std::vector<int> canonical_of_input(n_in, -1);
+  Indexed_mesh mesh;
+  mesh.points.resize(static_cast<Eigen::Index>(order.size()), 3);
+  mesh.input_index = order;
+  for(std::size_t c = 0; c < order.size(); ++c)
+  {
+    canonical_of_input[order[c]] = static_cast<int>(c);
+    for(int k = 0; k < 3; ++k)
+      mesh.points(static_cast<Eigen::Index>(c), k) = xyz[order[c]][static_cast<std::size_t>(k)];
+  }
+
+  mesh.faces.reserve(input_faces.size());
+  for(const Triangle& f : input_faces)
+  {
+    Triangle t = {canonical_of_input[static_cast<std::size_t>(f[0])],
+                  canonical_of_input[static_cast<std::size_t>(f[1])],
+                  canonical_of_input[static_cast<std::size_t>(f[2])]};
+    // rotate (keeps the orientation) so that the smallest index is first
+    const int smallest = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
+    std::rotate(t.begin(), t.begin() + smallest, t.end());
+    mesh.faces.push_back(t);
+  }
+  std::sort(mesh.faces.begin(), mesh.faces.end());
+  return mesh;
+}
+
+/// Signed volume enclosed by the mesh at positions `p` (divergence theorem, one tetrahedron per face
+/// against the centroid, which keeps the sum accurate far from the origin). Units: length^3.
+inline double signed_volume(const std::vector<Triangle>& faces, const Positions& p)
+{
+  if(p.rows() == 0)
+    return 0.;
+  const Eigen::RowVector3d c = p.colwise().mean();
+  double six_volume = 0.;
+  for(const Triangle& f : faces)
+  {
+    const Eigen::RowVector3d a = p.row(f[0]) - c, b = p.row(f[1]) - c, d = p.row(f[2]) - c;
+    six_volume += a.dot(b.cross(d));
+  }
+  return six_volume / 6.;
+}
+
+/// Undirected edges (i < j) of the faces, sorted and unique.
+inline std::vector<std::pair<int, int> > unique_edges(const std::vector<Triangle>& faces)
+{
+  std::vector<std::pair<int, int> > edges;
+  edges.reserve(faces.size() * 3);
+  for(const Triangle& f : faces)
+    for(int k = 0; k < 3; ++k)
+    {
+      const int a = f[static_cast<std::size_t>(k)], b = f[static_cast<std::size_t>((k + 1) % 3)];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+/// Length of the bounding-box diagonal of `p`: the length unit of every tolerance in the package.
+inline double bounding_box_diagonal(const Positions& p)
+{
+  if(p.rows() == 0)
+    return 0.;
+  return (p.colwise().maxCoeff() - p.colwise().minCoeff()).norm();
+}
+
+} // namespace Mesh_contraction_internal
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INDEXED_MESH_H

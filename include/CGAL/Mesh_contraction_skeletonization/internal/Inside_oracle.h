@@ -1,0 +1,101 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Inside test and "move back inside" for skeleton nodes (our addition to Section 6)
+//
+// The paper's refinement moves a node to the centre of mass of its region, which lies outside the
+// shape for C-shaped cross-sections. We detect such nodes with CGAL::Side_of_triangle_mesh (exact
+// predicates) and move each one to the middle of the chord through the surface at its closest point:
+// from the closest surface point c, shoot a ray along the inward normal of c's face; the first hit h
+// bounds the local cross-section, and (c + h) / 2 is the centre of the largest inscribed segment in
+// that direction, inside the shape whenever the surface is closed and consistently oriented.
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INSIDE_ORACLE_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INSIDE_ORACLE_H
+
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_contraction_internal {
+
+class Inside_oracle
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef K::Point_3 Point;
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+  typedef CGAL::AABB_traits<K, Primitive> Traits;
+  typedef CGAL::AABB_tree<Traits> Tree;
+  typedef CGAL::Side_of_triangle_mesh<Mesh, K, Default, Tree> Side;
+
+public:
+  explicit Inside_oracle(const Indexed_mesh& mesh)
+  {
+    std::vector<Mesh::Vertex_index> vertices;
+    vertices.reserve(mesh.number_of_vertices());
+    for(Eigen::Index i = 0; i < mesh.points.rows(); ++i)
+      vertices.push_back(mesh_.add_vertex(Point(mesh.points(i, 0), mesh.points(i, 1), mesh.points(i, 2))));
+    for(const Triangle& t : mesh.faces)
+      mesh_.add_face(vertices[static_cast<std::size_t>(t[0])], vertices[static_cast<std::size_t>(t[1])],
+                     vertices[static_cast<std::size_t>(t[2])]);
+    // a face that Surface_mesh refuses (non-manifold input) only weakens the inside test; the
+    // validation in front of the pipeline rejects such meshes before we get here
+    tree_ = std::make_unique<Tree>(faces(mesh_).first, faces(mesh_).second, mesh_);
+    tree_->accelerate_distance_queries();
+    side_ = std::make_unique<Side>(*tree_);
+    inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
+    tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
+  }
+
+  bool is_inside(const Eigen::RowVector3d& p) const
+  {
+    return (*side_)(Point(p(0), p(1), p(2))) != CGAL::ON_UNBOUNDED_SIDE;
+  }
+
+  /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.
+  bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
+  {
+    const auto closest = tree_->closest_point_and_primitive(Point(p(0), p(1), p(2)));
+    const Point c = closest.first;
+    const auto h = halfedge(closest.second, mesh_);
+    const Point a = mesh_.point(source(h, mesh_)), b = mesh_.point(target(h, mesh_)),
+                d = mesh_.point(target(next(h, mesh_), mesh_));
+    K::Vector_3 n = CGAL::cross_product(b - a, d - a);
+    const double length = std::sqrt(CGAL::to_double(n.squared_length()));
+    if(!(length > 0.))
+      return false;
+    n = n * (inward_sign_ / length);
+    const K::Ray_3 ray(c + n * tolerance_, n);
+    const auto skip_self = [&closest](Mesh::Face_index f) { return f == closest.second; };
+    const auto hit = tree_->first_intersection(ray, skip_self);
+    if(!hit)
+      return false;
+    const Point* h_point = boost::get<Point>(&(hit->first));
+    if(!h_point)
+      return false;
+    q = Eigen::RowVector3d(0.5 * (c.x() + h_point->x()), 0.5 * (c.y() + h_point->y()), 0.5 * (c.z() + h_point->z()));
+    return true;
+  }
+
+private:
+  Mesh mesh_;
+  std::unique_ptr<Tree> tree_;
+  std::unique_ptr<Side> side_;
+  double inward_sign_ = -1.;
+  double tolerance_ = 0.;
+};
+
+} // namespace Mesh_contraction_internal
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INSIDE_ORACLE_H

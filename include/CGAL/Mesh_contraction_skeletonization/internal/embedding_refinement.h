@@ -1,0 +1,360 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Embedding refinement (paper, Section 6, equation 9) and local thickness (Section 8.1)
+//
+// Each skeleton node k owns the region Pi_k of input vertices collapsed into it. The region's
+// boundaries are the loops of its vertices that have a mesh edge into a neighbouring region; the
+// weighted mean contraction displacement of a loop (9)
+//     d_j = sum_{i in S_j} l_{j,i} (v~_i - v_i) / sum_{i in S_j} l_{j,i}
+// tells how far the contraction moved that part of the surface off centre, and the node is moved back:
+//     regular node (2 boundaries)   u <- u - (d_1 + d_2) / 2
+//     junction (3 or more)          u <- u - sum_j L_j d_j / sum_j L_j   (L_j: loop length)
+//     terminal or isolated node     u <- u - mean_{i in Pi_k} (v~_i - v_i)
+// l_{j,i} is the length of the loop edges at vertex i: the mesh edges from i to other vertices of
+// the same loop S_j (two for a clean loop).
+//
+// Then junction merging: a junction k is merged with the neighbour m that gives the smallest
+// sigma' (standard deviation of the distances from the merged node to the vertices of
+// Pi_k U Pi_m) if sigma' < 0.9 sigma_k; repeated until no merge applies. The merged node sits at the
+// neighbour's position (that is the candidate whose centredness was measured). We refuse a merge of
+// two nodes with a common neighbour: it would fold two edges into one and lose a cycle of the
+// skeleton, i.e. change its topology.
+//
+// Finally (our addition, the paper leaves such nodes outside, Section 6 last paragraph) a node that is
+// outside the input mesh is moved inside: see `move_nodes_inside()`; and every node gets its local
+// thickness r_k, the mean distance from the node to the vertices of Pi_k.
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
+
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/connectivity_surgery.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_contraction_internal {
+
+/// A skeleton in canonical vertex indices: node k has position row k, region `regions[k]`.
+struct Index_skeleton
+{
+  Positions positions;                      // m x 3
+  std::vector<std::vector<int> > regions;   // Pi_k, increasing vertex indices
+  std::vector<std::pair<int, int> > edges;  // (a < b), sorted, no duplicates
+  std::vector<double> radii;                // r_k; empty until computed
+
+  std::size_t number_of_nodes() const { return regions.size(); }
+};
+
+/// The 1D graph left by the surgery: one node per survivor at its contracted position.
+inline Index_skeleton skeleton_from_surgery(const Surgery_result& surgery, const Positions& contracted)
+{
+  Index_skeleton skeleton;
+  const std::size_t m = surgery.survivors.size();
+  std::vector<int> node_of_survivor(surgery.node_of_vertex.size(), -1);
+  skeleton.positions.resize(static_cast<Eigen::Index>(m), 3);
+  skeleton.regions.resize(m);
+  for(std::size_t k = 0; k < m; ++k)
+  {
+    node_of_survivor[static_cast<std::size_t>(surgery.survivors[k])] = static_cast<int>(k);
+    skeleton.positions.row(static_cast<Eigen::Index>(k)) = contracted.row(surgery.survivors[k]);
+  }
+  for(std::size_t i = 0; i < surgery.node_of_vertex.size(); ++i)
+    skeleton.regions[static_cast<std::size_t>(node_of_survivor[static_cast<std::size_t>(surgery.node_of_vertex[i])])]
+      .push_back(static_cast<int>(i));
+  for(const auto& e : surgery.edges)
+  {
+    const int a = node_of_survivor[static_cast<std::size_t>(e.first)];
+    const int b = node_of_survivor[static_cast<std::size_t>(e.second)];
+    skeleton.edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(skeleton.edges.begin(), skeleton.edges.end());
+  return skeleton;
+}
+
+/// Node of every vertex, from the regions.
+inline std::vector<int> node_of_each_vertex(const Index_skeleton& skeleton, std::size_t n)
+{
+  std::vector<int> node(n, -1);
+  for(std::size_t k = 0; k < skeleton.regions.size(); ++k)
+    for(int v : skeleton.regions[k])
+      node[static_cast<std::size_t>(v)] = static_cast<int>(k);
+  return node;
+}
+
+inline std::vector<std::vector<int> > node_neighbors(const Index_skeleton& skeleton)
+{
+  std::vector<std::vector<int> > adjacency(skeleton.number_of_nodes());
+  for(const auto& e : skeleton.edges)
+  {
+    adjacency[static_cast<std::size_t>(e.first)].push_back(e.second);
+    adjacency[static_cast<std::size_t>(e.second)].push_back(e.first);
+  }
+  return adjacency;
+}
+
+/// Moves every node to the centre of its region (equation 9 and the rules after it).
+inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, const Positions& contracted)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
+  const std::vector<std::pair<int, int> > mesh_edges = unique_edges(mesh.faces);
+  const Positions displacement = contracted - mesh.points; // v~_i - v_i
+
+  // boundary loop S_j of node k towards neighbour node m: key (k, m); value: its vertices
+  std::map<std::pair<int, int>, std::vector<int> > loops;
+  for(const auto& e : mesh_edges)
+  {
+    const int ka = node[static_cast<std::size_t>(e.first)], kb = node[static_cast<std::size_t>(e.second)];
+    if(ka == kb)
+      continue;
+    loops[{ka, kb}].push_back(e.first);
+    loops[{kb, ka}].push_back(e.second);
+  }
+  std::vector<int> in_loop(mesh.number_of_vertices(), -1);
+  std::vector<std::vector<std::pair<int, double> > > loop_edges(mesh.number_of_vertices());
+  for(const auto& e : mesh_edges)
+  {
+    const double length = (mesh.points.row(e.first) - mesh.points.row(e.second)).norm();
+    loop_edges[static_cast<std::size_t>(e.first)].emplace_back(e.second, length);
+    loop_edges[static_cast<std::size_t>(e.second)].emplace_back(e.first, length);
+  }
+
+  // per node: sum of d_j, sum of L_j d_j, sum of L_j, number of loops
+  std::vector<Eigen::RowVector3d> plain_sum(m, Eigen::RowVector3d::Zero()), weighted_sum(m, Eigen::RowVector3d::Zero());
+  std::vector<double> weight(m, 0.);
+  std::vector<int> loop_count(m, 0);
+  int loop_id = 0;
+  for(auto& entry : loops)
+  {
+    std::vector<int>& s = entry.second;
+    std::sort(s.begin(), s.end());
+    s.erase(std::unique(s.begin(), s.end()), s.end());
+    for(int v : s)
+      in_loop[static_cast<std::size_t>(v)] = loop_id;
+    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+    double total = 0.;
+    for(int v : s)
+    {
+      double l = 0.; // l_{j,i}: lengths of the loop edges at v
+      for(const auto& ve : loop_edges[static_cast<std::size_t>(v)])
+        if(in_loop[static_cast<std::size_t>(ve.first)] == loop_id)
+          l += ve.second;
+      sum += l * displacement.row(v);
+      total += l;
+    }
+    Eigen::RowVector3d d = Eigen::RowVector3d::Zero();
+    if(total > 0.)
+      d = sum / total; // equation (9)
+    else
+    {
+      // no two vertices of the loop share an edge (a loop of one vertex): plain mean
+      for(int v : s)
+        d += displacement.row(v);
+      d /= static_cast<double>(s.size());
+    }
+    const double loop_length = total > 0. ? 0.5 * total : 1.; // each loop edge counted at both ends
+    const std::size_t k = static_cast<std::size_t>(entry.first.first);
+    ++loop_count[k];
+    plain_sum[k] += d;
+    weighted_sum[k] += loop_length * d;
+    weight[k] += loop_length;
+    ++loop_id;
+  }
+
+  for(std::size_t k = 0; k < m; ++k)
+  {
+    Eigen::RowVector3d shift = Eigen::RowVector3d::Zero();
+    if(loop_count[k] >= 3)
+      shift = weighted_sum[k] / weight[k]; // junction: loops weighted by their lengths
+    else if(loop_count[k] == 2)
+      shift = plain_sum[k] / 2.;           // regular node: (d_1 + d_2) / 2
+    else
+    {
+      for(int v : skeleton.regions[k])     // terminal or isolated node: mean over the region
+        shift += displacement.row(v);
+      shift /= static_cast<double>(skeleton.regions[k].size());
+    }
+    skeleton.positions.row(static_cast<Eigen::Index>(k)) -= shift;
+  }
+}
+
+/// Standard deviation of the distances from `p` to the points of `regions` (the centredness sigma).
+inline double centredness(const Eigen::RowVector3d& p, const Positions& points,
+                          const std::vector<int>& a, const std::vector<int>* b = nullptr)
+{
+  double sum = 0., sum2 = 0.;
+  std::size_t count = 0;
+  auto add = [&](const std::vector<int>& region) {
+    for(int v : region)
+    {
+      const double d = (points.row(v) - p).norm();
+      sum += d;
+      sum2 += d * d;
+      ++count;
+    }
+  };
+  add(a);
+  if(b)
+    add(*b);
+  if(count == 0)
+    return 0.;
+  const double mean = sum / static_cast<double>(count);
+  return std::sqrt(std::max(0., sum2 / static_cast<double>(count) - mean * mean));
+}
+
+/// Junction merging of Section 6 with ratio `merge_ratio` (paper: 0.9). Returns the number of merges.
+inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& points, double merge_ratio)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
+  for(auto& a : adjacency)
+    std::sort(a.begin(), a.end());
+  std::vector<char> alive(m, 1);
+  std::size_t merges = 0;
+
+  bool merged_any = true;
+  while(merged_any)
+  {
+    merged_any = false;
+    for(std::size_t k = 0; k < m; ++k)
+    {
+      if(!alive[k] || adjacency[k].size() < 3)
+        continue;
+      const double sigma = centredness(skeleton.positions.row(static_cast<Eigen::Index>(k)), points, skeleton.regions[k]);
+      int best = -1;
+      double best_sigma = merge_ratio * sigma;
+      for(int nb : adjacency[k])
+      {
+        // a common neighbour would turn two edges into one: the skeleton would lose a cycle
+        const std::vector<int>& an = adjacency[static_cast<std::size_t>(nb)];
+        bool common = false;
+        for(int x : an)
+          if(x != static_cast<int>(k) && std::binary_search(adjacency[k].begin(), adjacency[k].end(), x))
+          {
+            common = true;
+            break;
+          }
+        if(common)
+          continue;
+        const double merged = centredness(skeleton.positions.row(nb), points, skeleton.regions[k],
+                                          &skeleton.regions[static_cast<std::size_t>(nb)]);
+        if(merged < best_sigma)
+        {
+          best_sigma = merged;
+          best = nb;
+        }
+      }
+      if(best < 0)
+        continue;
+
+      // the merged node keeps index k (so this sweep re-examines it) and takes the neighbour's position
+      const std::size_t b = static_cast<std::size_t>(best);
+      skeleton.positions.row(static_cast<Eigen::Index>(k)) = skeleton.positions.row(best);
+      std::vector<int>& region = skeleton.regions[k];
+      region.insert(region.end(), skeleton.regions[b].begin(), skeleton.regions[b].end());
+      std::sort(region.begin(), region.end());
+      skeleton.regions[b].clear();
+      for(int x : adjacency[b])
+      {
+        if(x == static_cast<int>(k))
+          continue;
+        std::vector<int>& ax = adjacency[static_cast<std::size_t>(x)];
+        ax.erase(std::find(ax.begin(), ax.end(), best));
+        ax.insert(std::lower_bound(ax.begin(), ax.end(), static_cast<int>(k)), static_cast<int>(k));
+        adjacency[k].insert(std::lower_bound(adjacency[k].begin(), adjacency[k].end(), x), x);
+      }
+      adjacency[k].erase(std::find(adjacency[k].begin(), adjacency[k].end(), best));
+      adjacency[b].clear();
+      alive[b] = 0;
+      ++merges;
+      merged_any = true;
+    }
+  }
+
+  if(merges == 0)
+    return 0;
+  // compact: drop the merged-away nodes, keep the order of the others
+  std::vector<int> new_index(m, -1);
+  int next = 0;
+  for(std::size_t k = 0; k < m; ++k)
+    if(alive[k])
+      new_index[k] = next++;
+  Index_skeleton compact;
+  compact.positions.resize(next, 3);
+  compact.regions.resize(static_cast<std::size_t>(next));
+  for(std::size_t k = 0; k < m; ++k)
+    if(alive[k])
+    {
+      compact.positions.row(new_index[k]) = skeleton.positions.row(static_cast<Eigen::Index>(k));
+      compact.regions[static_cast<std::size_t>(new_index[k])] = std::move(skeleton.regions[k]);
+      for(int x : adjacency[k])
+        if(static_cast<int>(k) < x)
+          compact.edges.emplace_back(new_index[k], new_index[static_cast<std::size_t>(x)]);
+    }
+  for(auto& e : compact.edges)
+    if(e.first > e.second)
+      std::swap(e.first, e.second);
+  std::sort(compact.edges.begin(), compact.edges.end());
+  skeleton = std::move(compact);
+  return merges;
+}
+
+/// Moves every node that `oracle` reports outside the input surface to a point inside and returns
+/// how many were moved. `Oracle` provides `bool is_inside(const Eigen::RowVector3d&)` and
+/// `bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q)`, a point q inside
+/// the surface close to p (Inside_oracle.h). A node whose region vertices' mean is inside falls back
+/// to that mean when no such q is found.
+template <class Oracle>
+std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
+{
+  std::size_t moved = 0;
+  for(Eigen::Index k = 0; k < skeleton.positions.rows(); ++k)
+  {
+    const Eigen::RowVector3d p = skeleton.positions.row(k);
+    if(oracle.is_inside(p))
+      continue;
+    Eigen::RowVector3d q;
+    if(oracle.inside_point_near(p, q) && oracle.is_inside(q))
+    {
+      skeleton.positions.row(k) = q;
+      ++moved;
+      continue;
+    }
+    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
+      mean += points.row(v);
+    mean /= static_cast<double>(std::max<std::size_t>(1, skeleton.regions[static_cast<std::size_t>(k)].size()));
+    if(oracle.is_inside(mean))
+    {
+      skeleton.positions.row(k) = mean;
+      ++moved;
+    }
+  }
+  return moved;
+}
+
+/// r_k: mean distance from node k to the input positions of the vertices of Pi_k (Section 8.1).
+inline void compute_radii(Index_skeleton& skeleton, const Positions& points)
+{
+  skeleton.radii.assign(skeleton.number_of_nodes(), 0.);
+  for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
+  {
+    double sum = 0.;
+    for(int v : skeleton.regions[k])
+      sum += (points.row(v) - skeleton.positions.row(static_cast<Eigen::Index>(k))).norm();
+    if(!skeleton.regions[k].empty())
+      skeleton.radii[k] = sum / static_cast<double>(skeleton.regions[k].size());
+  }
+}
+
+} // namespace Mesh_contraction_internal
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H

@@ -1,0 +1,126 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Input validation: the checks behind the class's documented preconditions
+//
+// The contraction needs a well-defined Laplacian at every vertex (paper, Section 7, "Limitations"):
+// a closed, 2-manifold triangle mesh with finite coordinates. Each violation a user's data can
+// cause becomes a Mesh_contraction_skeletonization_error naming the first offending element, so that
+// bad input never reaches the solver (where it would crash, hang or give NaN).
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INPUT_VALIDATION_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INPUT_VALIDATION_H
+
+#include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/functional/hash.hpp>
+#include <boost/graph/graph_traits.hpp>
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_contraction_internal {
+
+/// Number of boundary cycles (holes) of `tm`.
+template <class TriangleMesh>
+std::size_t number_of_boundary_loops(const TriangleMesh& tm)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  std::unordered_set<halfedge_descriptor, boost::hash<halfedge_descriptor> > visited;
+  std::size_t loops = 0;
+  for(halfedge_descriptor h : halfedges(tm))
+  {
+    if(!is_border(h, tm) || visited.count(h))
+      continue;
+    ++loops;
+    halfedge_descriptor g = h;
+    do
+    {
+      visited.insert(g);
+      g = next(g, tm);
+    } while(g != h && !visited.count(g));
+  }
+  return loops;
+}
+
+/// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertices[i]`) and
+/// throws a Mesh_contraction_skeletonization_error for the first violated precondition.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Traits& traits,
+                          std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertices,
+                          std::vector<std::array<double, 3> >& xyz, std::vector<Triangle>& faces_out)
+{
+  typedef Mesh_contraction_skeletonization_error Error;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+
+  vertices.clear();
+  xyz.clear();
+  faces_out.clear();
+  std::unordered_map<vertex_descriptor, int, boost::hash<vertex_descriptor> > index;
+  for(vertex_descriptor v : CGAL::vertices(tm))
+  {
+    const auto& p = get(vpm, v);
+    const std::array<double, 3> c = {CGAL::to_double(traits.compute_x_3_object()(p)),
+                                     CGAL::to_double(traits.compute_y_3_object()(p)),
+                                     CGAL::to_double(traits.compute_z_3_object()(p))};
+    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      throw Error(Error::NON_FINITE_POINT, "vertex " + std::to_string(vertices.size())
+                                             + " has a non-finite coordinate (NaN or infinity)");
+    index.emplace(v, static_cast<int>(vertices.size()));
+    vertices.push_back(v);
+    xyz.push_back(c);
+  }
+
+  std::size_t face_number = 0;
+  for(face_descriptor f : CGAL::faces(tm))
+  {
+    Triangle t;
+    std::size_t count = 0;
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
+    {
+      if(count < 3)
+        t[count] = index.at(target(h, tm));
+      ++count;
+    }
+    if(count != 3)
+      throw Error(Error::NOT_TRIANGLE_MESH, "face " + std::to_string(face_number) + " has " + std::to_string(count)
+                                              + " vertices; only triangle meshes are supported (triangulate first)");
+    if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      throw Error(Error::NON_MANIFOLD, "face " + std::to_string(face_number) + " uses the same vertex twice");
+    faces_out.push_back(t);
+    ++face_number;
+  }
+  if(faces_out.empty())
+    throw Error(Error::EMPTY_MESH, "the mesh has no faces");
+
+  const std::size_t holes = number_of_boundary_loops(tm);
+  if(holes > 0)
+    throw Error(Error::OPEN_MESH, "the mesh is not closed: it has " + std::to_string(holes)
+                                    + " boundary loop" + (holes > 1 ? "s" : "") + " (fill the holes first)");
+
+  std::size_t vertex_number = 0;
+  for(vertex_descriptor v : CGAL::vertices(tm))
+  {
+    if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge()
+       && Polygon_mesh_processing::is_non_manifold_vertex(v, tm))
+      throw Error(Error::NON_MANIFOLD, "vertex " + std::to_string(vertex_number) + " is not manifold");
+    ++vertex_number;
+  }
+}
+
+} // namespace Mesh_contraction_internal
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_INPUT_VALIDATION_H
