@@ -14,7 +14,6 @@
 #include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -110,13 +109,25 @@ void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Trai
     throw Error(Error::OPEN_MESH, "the mesh is not closed: it has " + std::to_string(holes)
                                     + " boundary loop" + (holes > 1 ? "s" : "") + " (fill the holes first)");
 
-  std::size_t vertex_number = 0;
-  for(vertex_descriptor v : CGAL::vertices(tm))
+  // A vertex is manifold when one umbrella (the halfedges around it, walked with next/opposite)
+  // holds every halfedge that points to it. One pass over the halfedges counts them; PMP's
+  // is_non_manifold_vertex() answers the same question but costs O(n) per vertex.
+  std::vector<std::size_t> incoming(vertices.size(), 0);
+  for(halfedge_descriptor h : CGAL::halfedges(tm))
+    ++incoming[static_cast<std::size_t>(index.at(target(h, tm)))];
+  for(std::size_t i = 0; i < vertices.size(); ++i)
   {
-    if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge()
-       && Polygon_mesh_processing::is_non_manifold_vertex(v, tm))
-      throw Error(Error::NON_MANIFOLD, "vertex " + std::to_string(vertex_number) + " is not manifold");
-    ++vertex_number;
+    const halfedge_descriptor h = halfedge(vertices[i], tm);
+    if(h == boost::graph_traits<TriangleMesh>::null_halfedge())
+      continue; // isolated vertex: no face references it, the pipeline ignores it
+    std::size_t umbrella = 0;
+    for(halfedge_descriptor g : halfedges_around_target(h, tm))
+    {
+      (void)g;
+      ++umbrella;
+    }
+    if(umbrella != incoming[i])
+      throw Error(Error::NON_MANIFOLD, "vertex " + std::to_string(i) + " is not manifold");
   }
 }
 
