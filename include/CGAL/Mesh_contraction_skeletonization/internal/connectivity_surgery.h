@@ -18,8 +18,8 @@
 //       from the collapsed position v_j to the adjacent edges of vertices i and j" - and the QEM it
 //       follows evaluate both quadrics at v_j; we follow the text.)
 //     sampling (7): F_b(i, j) = |v_i - v_j| * sum_{(i,k) in current edges} |v_i - v_k|.
-// - Exact priority updates with version stamps: a queue entry is valid only while the quantities its
-//   cost was computed from (Q and the edge set of the source, Q of the target) are unchanged.
+// - Exact priority updates with lazy re-queuing: a cost that can only have grown keeps its old entry as a
+//   lower bound and is recomputed when popped; a cost that may have dropped is re-queued at once.
 // - Determinism: ties in cost are broken by (source, target) index, never by addresses or hashing;
 //   indices are canonical (see Indexed_mesh.h), so the result does not depend on the input's order.
 // Costs are computed on positions translated to their centroid and divided by the bounding-box
@@ -29,6 +29,7 @@
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CONNECTIVITY_SURGERY_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CONNECTIVITY_SURGERY_H
 
+#include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 
 #include <algorithm>
@@ -89,33 +90,19 @@ class Connectivity_surgery
 public:
   Connectivity_surgery(const std::vector<Triangle>& faces, const Positions& contracted,
                        const Surgery_parameters& parameters)
-    : parameters_(parameters)
+    : parameters_(parameters), complex_(faces, static_cast<std::size_t>(contracted.rows()))
   {
     const std::size_t n = static_cast<std::size_t>(contracted.rows());
     const double diagonal = bounding_box_diagonal(contracted);
     const Eigen::RowVector3d centroid = n > 0 ? Eigen::RowVector3d(contracted.colwise().mean()) : Eigen::RowVector3d::Zero();
-    points_ = contracted;
-    for(std::size_t i = 0; i < n; ++i)
-      points_.row(static_cast<Eigen::Index>(i)) = (contracted.row(static_cast<Eigen::Index>(i)) - centroid) / (diagonal > 0. ? diagonal : 1.);
-
-    faces_ = faces;
-    face_alive_.assign(faces.size(), 1);
-    alive_faces_ = faces.size();
-    vertex_faces_.assign(n, {});
-    neighbors_.assign(n, {});
-    for(std::size_t f = 0; f < faces.size(); ++f)
-      for(int v : faces[f])
-        vertex_faces_[static_cast<std::size_t>(v)].push_back(static_cast<int>(f));
-    for(const auto& e : unique_edges(faces))
-    {
-      neighbors_[static_cast<std::size_t>(e.first)].push_back(e.second);
-      neighbors_[static_cast<std::size_t>(e.second)].push_back(e.first);
-    }
+    points_.resize(contracted.rows(), 3);
+    for(Eigen::Index i = 0; i < contracted.rows(); ++i)
+      points_.row(i) = (contracted.row(i) - centroid) / (diagonal > 0. ? diagonal : 1.);
 
     // === Equation (5): initial quadric of each vertex from its incident edges
     quadrics_.assign(n, Quadric{});
     for(std::size_t i = 0; i < n; ++i)
-      for(int j : neighbors_[i])
+      for(int j : complex_.neighbors(static_cast<int>(i)))
       {
         const Eigen::RowVector3d d = points_.row(j) - points_.row(static_cast<Eigen::Index>(i));
         const double length = d.norm();
@@ -123,24 +110,20 @@ public:
           add_line_quadric(quadrics_[i], d / length, points_.row(static_cast<Eigen::Index>(i)));
       }
 
-    alive_.assign(n, 1);
-    parent_.resize(n);
-    for(std::size_t i = 0; i < n; ++i)
-      parent_[i] = static_cast<int>(i);
     edge_length_sum_.assign(n, 0.);
     for(std::size_t i = 0; i < n; ++i)
       update_edge_length_sum(static_cast<int>(i));
-    out_version_.assign(n, 0);
-    quadric_version_.assign(n, 0);
+    version_.assign(n, 0);
+    eager_version_.assign(n, 0);
     mark_.assign(n, 0);
   }
 
   Surgery_result run()
   {
-    for(std::size_t i = 0; i < neighbors_.size(); ++i)
+    for(std::size_t i = 0; i < complex_.number_of_vertices(); ++i)
       push_out_edges(static_cast<int>(i));
 
-    while(alive_faces_ > 0)
+    while(complex_.number_of_faces() > 0)
     {
       if(queue_.empty())
       {
@@ -151,7 +134,18 @@ public:
       }
       const Entry e = queue_.top();
       queue_.pop();
-      if(!is_current(e) || !has_face(e.source, e.target) || closes_tunnel(e.source, e.target))
+      if(!is_current(e) || !complex_.has_face(e.source, e.target))
+        continue;
+      if(version_[static_cast<std::size_t>(e.source)] != e.source_version
+         || version_[static_cast<std::size_t>(e.target)] != e.target_version)
+      {
+        // The cost's inputs changed in a way that can only increase it (see collapse()), so the
+        // stored cost was a lower bound: re-queue the entry with its current cost. The ordering
+        // stays exact without re-queuing every affected entry after each collapse.
+        push(e.source, e.target);
+        continue;
+      }
+      if(closes_tunnel(e.source, e.target))
         continue;
       collapse(e.source, e.target);
     }
@@ -163,7 +157,7 @@ private:
   {
     double cost;
     int source, target;
-    unsigned out_version, quadric_version;
+    unsigned eager_version, source_version, target_version;
   };
   struct Entry_greater // min-heap on (cost, source, target)
   {
@@ -187,46 +181,32 @@ private:
     return parameters_.shape_weight * std::max(0., shape) + parameters_.sampling_weight * sampling;
   }
 
+  // both ends alive and no eager re-queue of the source's edges since the entry was made
   bool is_current(const Entry& e) const
   {
-    return alive_[static_cast<std::size_t>(e.source)] && alive_[static_cast<std::size_t>(e.target)]
-        && out_version_[static_cast<std::size_t>(e.source)] == e.out_version
-        && quadric_version_[static_cast<std::size_t>(e.target)] == e.quadric_version;
+    return complex_.is_alive(e.source) && complex_.is_alive(e.target)
+        && eager_version_[static_cast<std::size_t>(e.source)] == e.eager_version;
   }
 
   void push(int i, int j)
   {
-    queue_.push(Entry{cost(i, j), i, j, out_version_[static_cast<std::size_t>(i)],
-                      quadric_version_[static_cast<std::size_t>(j)]});
+    queue_.push(Entry{cost(i, j), i, j, eager_version_[static_cast<std::size_t>(i)],
+                      version_[static_cast<std::size_t>(i)], version_[static_cast<std::size_t>(j)]});
   }
 
   void push_out_edges(int i)
   {
-    for(int j : neighbors_[static_cast<std::size_t>(i)])
-      if(has_face(i, j))
+    for(int j : complex_.neighbors(i))
+      if(complex_.has_face(i, j))
         push(i, j);
   }
 
   void update_edge_length_sum(int i)
   {
     double sum = 0.;
-    for(int k : neighbors_[static_cast<std::size_t>(i)])
+    for(int k : complex_.neighbors(i))
       sum += (points_.row(i) - points_.row(k)).norm();
     edge_length_sum_[static_cast<std::size_t>(i)] = sum;
-  }
-
-  bool face_contains(int f, int v) const
-  {
-    const Triangle& t = faces_[static_cast<std::size_t>(f)];
-    return t[0] == v || t[1] == v || t[2] == v;
-  }
-
-  bool has_face(int i, int j) const
-  {
-    for(int f : vertex_faces_[static_cast<std::size_t>(i)])
-      if(face_contains(f, j))
-        return true;
-    return false;
   }
 
   // The tunnel rule of Section 5, in the form we use: refuse (i -> j) if a common neighbour k has no
@@ -244,131 +224,61 @@ private:
   // forced collapse.
   bool closes_tunnel(int i, int j)
   {
-    ++stamp_;
-    for(int k : neighbors_[static_cast<std::size_t>(j)])
-      mark_[static_cast<std::size_t>(k)] = stamp_;
-    const unsigned common = stamp_;
-    ++stamp_; // second stamp: third vertices of the faces (i, j, *)
-    for(int f : vertex_faces_[static_cast<std::size_t>(i)])
-      if(face_contains(f, j))
-        for(int k : faces_[static_cast<std::size_t>(f)])
-          if(k != i && k != j)
-            mark_[static_cast<std::size_t>(k)] = stamp_;
-    for(int k : neighbors_[static_cast<std::size_t>(i)])
-      if(k != j && mark_[static_cast<std::size_t>(k)] == common && (!has_face(i, k) || !has_face(j, k)))
+    common_.clear();
+    complex_.common_neighbors(i, j, common_);
+    for(int k : common_)
+      if(!complex_.has_triangle(i, j, k) && (!complex_.has_face(i, k) || !complex_.has_face(j, k)))
         return true;
     return false;
   }
 
-  void remove_face(int f)
-  {
-    face_alive_[static_cast<std::size_t>(f)] = 0;
-    --alive_faces_;
-    for(int v : faces_[static_cast<std::size_t>(f)])
-      erase_value(vertex_faces_[static_cast<std::size_t>(v)], f);
-  }
-
-  static void erase_value(std::vector<int>& list, int value)
-  {
-    const auto it = std::find(list.begin(), list.end(), value);
-    if(it != list.end())
-    {
-      *it = list.back();
-      list.pop_back();
-    }
-  }
-
-  bool has_same_face(int j, const Triangle& t, int except) const
-  {
-    Triangle sorted_t = t;
-    std::sort(sorted_t.begin(), sorted_t.end());
-    for(int g : vertex_faces_[static_cast<std::size_t>(j)])
-    {
-      if(g == except)
-        continue;
-      Triangle s = faces_[static_cast<std::size_t>(g)];
-      std::sort(s.begin(), s.end());
-      if(s == sorted_t)
-        return true;
-    }
-    return false;
-  }
-
+  // Which costs change after (i -> j), and how:
+  //  - cost(x -> j): Q_j grew (a sum of positive semi-definite terms): can only increase;
+  //  - cost(j -> x), cost(k -> x) for k a former neighbour of i: the sampling term's edge-length sum
+  //    of the source changed and may have decreased: those edges are re-queued eagerly when it did;
+  //    when it grew, or for Q_j's growth, the old entries stay valid lower bounds (lazy re-queue).
+  //  - edges created by the collapse, (j, k) for k not yet a neighbour of j: queued now.
   void collapse(int i, int j)
   {
-    const std::vector<int> old_neighbors = neighbors_[static_cast<std::size_t>(i)];
-
-    // faces: those on edge (i, j) disappear; the others get j instead of i (a duplicate of an
-    // existing face of j is dropped: two faces on the same three vertices bound nothing)
-    const std::vector<int> incident = vertex_faces_[static_cast<std::size_t>(i)];
-    for(int f : incident)
-    {
-      if(face_contains(f, j))
-      {
-        remove_face(f);
-        continue;
-      }
-      Triangle& t = faces_[static_cast<std::size_t>(f)];
-      for(int& v : t)
-        if(v == i)
-          v = j;
-      erase_value(vertex_faces_[static_cast<std::size_t>(i)], f);
-      vertex_faces_[static_cast<std::size_t>(j)].push_back(f);
-      if(has_same_face(j, t, f))
-        remove_face(f);
-    }
-
-    // edges: (i, k) becomes (j, k)
-    for(int k : old_neighbors)
-    {
-      if(k == j)
-        continue;
-      std::vector<int>& nk = neighbors_[static_cast<std::size_t>(k)];
-      erase_value(nk, i);
-      if(std::find(nk.begin(), nk.end(), j) == nk.end())
-      {
-        nk.push_back(j);
-        neighbors_[static_cast<std::size_t>(j)].push_back(k);
-      }
-    }
-    erase_value(neighbors_[static_cast<std::size_t>(j)], i);
-    neighbors_[static_cast<std::size_t>(i)].clear();
-    alive_[static_cast<std::size_t>(i)] = 0;
-    parent_[static_cast<std::size_t>(i)] = j;
+    ++stamp_;
+    for(int x : complex_.neighbors(j))
+      mark_[static_cast<std::size_t>(x)] = stamp_;
+    const std::vector<int> old_neighbors = complex_.collapse(i, j);
     collapses_.emplace_back(i, j);
 
     // Q_j <- Q_i + Q_j (Section 5, after equation 6)
     for(std::size_t s = 0; s < 10; ++s)
       quadrics_[static_cast<std::size_t>(j)][s] += quadrics_[static_cast<std::size_t>(i)][s];
 
-    update_edge_length_sum(j);
-    ++quadric_version_[static_cast<std::size_t>(j)];
-    ++out_version_[static_cast<std::size_t>(j)];
-    for(int k : old_neighbors)
-      if(k != j)
+    for(int v : old_neighbors)
+      touched_.push_back(v);
+    touched_.push_back(j);
+    for(int v : touched_)
+    {
+      const double before = edge_length_sum_[static_cast<std::size_t>(v)];
+      update_edge_length_sum(v);
+      ++version_[static_cast<std::size_t>(v)];
+      if(edge_length_sum_[static_cast<std::size_t>(v)] < before)
       {
-        update_edge_length_sum(k);
-        ++out_version_[static_cast<std::size_t>(k)];
+        ++eager_version_[static_cast<std::size_t>(v)];
+        push_out_edges(v);
       }
-
-    // new entries for every cost that changed: out of j, into j, out of i's former neighbours
-    for(int x : neighbors_[static_cast<std::size_t>(j)])
-      if(has_face(j, x))
-      {
-        push(j, x);
-        push(x, j);
-      }
+    }
+    touched_.clear();
     for(int k : old_neighbors)
-      if(k != j)
-        push_out_edges(k);
+      if(mark_[static_cast<std::size_t>(k)] != stamp_ && complex_.has_face(j, k))
+      {
+        push(j, k);
+        push(k, j);
+      }
   }
 
   void force_one_collapse()
   {
-    std::size_t f = 0;
-    while(!face_alive_[f])
+    int f = 0;
+    while(!complex_.is_face_alive(f))
       ++f;
-    const Triangle& t = faces_[f];
+    const Triangle t = complex_.face(f);
     int best_i = -1, best_j = -1;
     double best = 0.;
     for(int a = 0; a < 3; ++a)
@@ -387,33 +297,19 @@ private:
     collapse(best_i, best_j);
   }
 
-  int find_root(int v)
-  {
-    int root = v;
-    while(parent_[static_cast<std::size_t>(root)] != root)
-      root = parent_[static_cast<std::size_t>(root)];
-    while(parent_[static_cast<std::size_t>(v)] != root)
-    {
-      const int next = parent_[static_cast<std::size_t>(v)];
-      parent_[static_cast<std::size_t>(v)] = root;
-      v = next;
-    }
-    return root;
-  }
-
   Surgery_result make_result()
   {
     Surgery_result result;
-    const std::size_t n = alive_.size();
+    const std::size_t n = complex_.number_of_vertices();
     result.node_of_vertex.resize(n);
     for(std::size_t i = 0; i < n; ++i)
     {
-      result.node_of_vertex[i] = find_root(static_cast<int>(i));
-      if(alive_[i])
+      result.node_of_vertex[i] = complex_.representative(static_cast<int>(i));
+      if(complex_.is_alive(static_cast<int>(i)))
         result.survivors.push_back(static_cast<int>(i));
     }
     for(int v : result.survivors)
-      for(int k : neighbors_[static_cast<std::size_t>(v)])
+      for(int k : complex_.neighbors(v))
         if(v < k)
           result.edges.emplace_back(v, k);
     std::sort(result.edges.begin(), result.edges.end());
@@ -423,18 +319,15 @@ private:
   }
 
   Surgery_parameters parameters_;
+  Collapsible_complex complex_;
   Positions points_;
-  std::vector<Triangle> faces_;
-  std::vector<char> face_alive_;
-  std::size_t alive_faces_ = 0;
-  std::vector<std::vector<int> > vertex_faces_, neighbors_;
   std::vector<Quadric> quadrics_;
-  std::vector<char> alive_;
-  std::vector<int> parent_;
   std::vector<double> edge_length_sum_;
-  std::vector<unsigned> out_version_, quadric_version_;
+  std::vector<unsigned> version_, eager_version_;
   std::vector<unsigned> mark_;
   unsigned stamp_ = 0;
+  std::vector<int> touched_;
+  std::vector<int> common_;
   std::priority_queue<Entry, std::vector<Entry>, Entry_greater> queue_;
   std::vector<std::pair<int, int> > collapses_;
   std::size_t forced_collapses_ = 0;

@@ -1,0 +1,741 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Reading real-world meshes: validation, repair, and the map back to the file's vertices
+//
+// The contraction needs a closed 2-manifold triangle mesh (paper, Section 7, "Limitations"). Files
+// in the wild have NaN coordinates, polygons, duplicated vertices, unreferenced vertices, non-manifold
+// vertices, inconsistent orientations, zero-area faces and holes. This header reads a file as a
+// polygon soup (so that nothing is lost or reordered before we can record it), repairs what CGAL can
+// repair safely, and keeps, for every vertex of the file, the mesh vertex that stands for it. Every
+// problem it cannot repair becomes a `Mesh_contraction_skeletonization_error` whose message names the
+// file and the first offending element.
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_IO_READ_TRIANGLE_MESH_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_IO_READ_TRIANGLE_MESH_H
+
+#include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
+
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <istream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+
+// === Named parameters of the reader
+namespace internal_np {
+enum mcs_fill_holes_t { mcs_fill_holes };
+} // namespace internal_np
+
+namespace parameters {
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+/// Named parameter of `read_and_repair_triangle_mesh()` and `repair_triangle_mesh()`: close every
+/// boundary loop with `CGAL::Polygon_mesh_processing::triangulate_and_refine_hole()` instead of
+/// rejecting an open mesh. Default: `false`. Like the package's other named parameters it takes the
+/// rest of the chain as optional second argument, e.g. `fill_holes(true, repair_polygon_soup(false))`.
+template <class T = bool, class Tag = internal_np::all_default_t, class Base = internal_np::No_property>
+Named_function_parameters<bool, internal_np::mcs_fill_holes_t, Named_function_parameters<T, Tag, Base> >
+fill_holes(bool value, const Named_function_parameters<T, Tag, Base>& rest = Named_function_parameters<T, Tag, Base>())
+{
+  return Named_function_parameters<bool, internal_np::mcs_fill_holes_t, Named_function_parameters<T, Tag, Base> >(value, rest);
+}
+
+} // namespace parameters
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// What `repair_triangle_mesh()` did, and the map between the vertices of the file (the polygon
+/// soup) and the vertices of the repaired mesh.
+///
+/// Mesh vertex indices are the indices of the `Surface_mesh` returned (it has no garbage, so
+/// vertex `m` is `Surface_mesh::Vertex_index(m)`). What an input vertex maps to:
+/// - a vertex kept as it is: its own mesh vertex;
+/// - a duplicate (same coordinates as an earlier vertex of the file): the mesh vertex of that
+///   earlier vertex (both are the same point of the surface);
+/// - a vertex that the removal of zero-area faces collapsed away: the nearest remaining mesh vertex;
+/// - an unreferenced vertex (no face uses it): `npos` (it is not part of the surface; a caller that
+///   needs a skeleton node for it can take the node nearest to its position, as the tool does);
+/// - a non-manifold vertex split into several mesh vertices: the first of them (the others map back
+///   to it in `mesh_to_input`).
+/// Mesh vertices added by hole filling map to `npos` in `mesh_to_input`.
+struct Triangle_mesh_repair_report
+{
+  /// Marks "no vertex".
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+  /// Number of vertices in the file.
+  std::size_t number_of_input_vertices = 0;
+  /// Number of faces (polygons) in the file.
+  std::size_t number_of_input_faces = 0;
+
+  /// For each input vertex, the mesh vertex that stands for it, or `npos` (see above).
+  std::vector<std::size_t> input_to_mesh;
+  /// For each mesh vertex, the input vertex it comes from, or `npos` for a vertex added by hole filling.
+  std::vector<std::size_t> mesh_to_input;
+
+  std::size_t merged_duplicate_vertices = 0;   ///< input vertices merged into an earlier one
+  std::size_t unreferenced_vertices = 0;       ///< input vertices that no face uses
+  std::size_t dropped_degenerate_polygons = 0; ///< polygons with fewer than 3 distinct vertices
+  std::size_t dropped_duplicate_polygons = 0;  ///< polygons with the same vertices as an earlier one
+  std::size_t split_non_manifold_vertices = 0; ///< vertex copies made to make the surface manifold
+  std::size_t reoriented_polygons = 0;         ///< polygons reversed for a consistent orientation
+  std::size_t triangulated_polygons = 0;       ///< polygons with more than 3 vertices, triangulated
+  std::size_t removed_zero_area_faces = 0;     ///< zero-area faces repaired (removed or flipped away)
+  std::size_t kept_zero_area_faces = 0;        ///< zero-area faces left (the repair was not safe)
+  std::size_t boundary_loops = 0;              ///< boundary loops found (before filling)
+  std::size_t filled_holes = 0;                ///< boundary loops closed (with `fill_holes(true)`)
+  std::size_t hole_vertices = 0;               ///< vertices added by hole filling
+
+  /// One human-readable line per repair that changed something.
+  std::vector<std::string> notices;
+};
+
+namespace Mesh_contraction_internal {
+
+typedef Mesh_contraction_skeletonization_error Error;
+
+inline std::string lowercase_extension(const std::string& fname)
+{
+  const std::size_t dot = fname.find_last_of('.');
+  const std::size_t slash = fname.find_last_of("/\\");
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return std::string();
+  std::string ext = fname.substr(dot + 1);
+  for(char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// A token that strtod reads as NaN or infinity ("nan", "-inf", "1e999", ...). std::istream, which
+// CGAL's readers use, rejects most of them, so without this scan a NaN in a file would only give a
+// vague "cannot parse" message.
+inline bool is_non_finite_token(const std::string& token)
+{
+  if(token.empty())
+    return false;
+  char* end = nullptr;
+  const double d = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0' && !std::isfinite(d);
+}
+
+// Index of the first vertex of a text OFF / OBJ / ASCII PLY / ASCII STL stream that has a non-finite
+// coordinate, or npos. Only used to explain a failed or suspicious read, so it is lenient.
+inline std::size_t first_non_finite_vertex_in_text(std::istream& in, const std::string& ext)
+{
+  const std::size_t npos = Triangle_mesh_repair_report::npos;
+  std::string line;
+  auto tokens_of = [](const std::string& l) {
+    std::vector<std::string> t;
+    std::istringstream s(l.substr(0, l.find('#')));
+    std::string w;
+    while(s >> w)
+      t.push_back(w);
+    return t;
+  };
+  if(ext == "obj")
+  {
+    std::size_t index = 0;
+    while(std::getline(in, line))
+    {
+      const std::vector<std::string> t = tokens_of(line);
+      if(t.empty() || t[0] != "v")
+        continue;
+      for(std::size_t i = 1; i < t.size() && i <= 3; ++i)
+        if(is_non_finite_token(t[i]))
+          return index;
+      ++index;
+    }
+    return npos;
+  }
+  if(ext == "stl")
+  {
+    // STL has no shared vertices: a vertex is a distinct corner position, numbered in order of
+    // first appearance (as CGAL's reader numbers them). Binary if the size matches the header's
+    // triangle count, ASCII ("vertex x y z") otherwise.
+    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::set<std::array<double, 3> > seen;
+    auto corner = [&seen](const std::array<double, 3>& c) -> bool {
+      if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+        return true;
+      seen.insert(c);
+      return false;
+    };
+    if(bytes.size() >= 84)
+    {
+      std::uint32_t count = 0;
+      std::memcpy(&count, bytes.data() + 80, 4);
+      if(bytes.size() == 84 + 50 * static_cast<std::size_t>(count))
+      {
+        for(std::size_t t = 0; t < count; ++t)
+          for(std::size_t k = 0; k < 3; ++k)
+          {
+            float xyz[3];
+            std::memcpy(xyz, bytes.data() + 84 + 50 * t + 12 + 12 * k, 12);
+            if(corner({xyz[0], xyz[1], xyz[2]}))
+              return seen.size();
+          }
+        return npos;
+      }
+    }
+    std::istringstream text(std::string(bytes.begin(), bytes.end()));
+    while(std::getline(text, line))
+    {
+      const std::vector<std::string> t = tokens_of(line);
+      if(t.size() < 4 || t[0] != "vertex")
+        continue;
+      std::array<double, 3> c;
+      for(std::size_t i = 0; i < 3; ++i)
+        c[i] = std::strtod(t[i + 1].c_str(), nullptr);
+      if(corner(c))
+        return seen.size();
+    }
+    return npos;
+  }
+  if(ext == "off")
+  {
+    // Header keyword, then "nv nf ne", then nv vertex lines, comments and blank lines anywhere.
+    std::vector<std::string> all;
+    while(std::getline(in, line))
+      for(const std::string& w : tokens_of(line))
+        all.push_back(w);
+    std::size_t pos = 0;
+    if(pos < all.size() && all[pos].find("OFF") != std::string::npos)
+      ++pos;
+    if(pos + 3 > all.size())
+      return npos;
+    const long nv = std::strtol(all[pos].c_str(), nullptr, 10);
+    pos += 3;
+    if(nv <= 0)
+      return npos;
+    // Each vertex has 3 coordinates (colours or normals may follow; then this scan may misplace
+    // later vertices, but NaNs in such files are still found near the right place).
+    for(long v = 0; v < nv && pos + 3 <= all.size(); ++v, pos += 3)
+      for(std::size_t i = 0; i < 3; ++i)
+        if(is_non_finite_token(all[pos + i]))
+          return static_cast<std::size_t>(v);
+    return npos;
+  }
+  if(ext == "ply")
+  {
+    if(!std::getline(in, line) || line.compare(0, 3, "ply") != 0)
+      return npos;
+    long nv = 0;
+    bool ascii = false, in_vertex = false;
+    std::vector<std::string> properties;
+    while(std::getline(in, line))
+    {
+      const std::vector<std::string> t = tokens_of(line);
+      if(t.empty())
+        continue;
+      if(t[0] == "format")
+        ascii = t.size() > 1 && t[1] == "ascii";
+      else if(t[0] == "element")
+      {
+        in_vertex = t.size() > 2 && t[1] == "vertex";
+        if(in_vertex)
+          nv = std::strtol(t[2].c_str(), nullptr, 10);
+      }
+      else if(t[0] == "property" && in_vertex && t.size() > 2)
+        properties.push_back(t.back());
+      else if(t[0] == "end_header")
+        break;
+    }
+    if(!ascii)
+      return npos;
+    for(long v = 0; v < nv && std::getline(in, line); ++v)
+    {
+      const std::vector<std::string> t = tokens_of(line);
+      for(std::size_t i = 0; i < t.size() && i < properties.size(); ++i)
+        if((properties[i] == "x" || properties[i] == "y" || properties[i] == "z") && is_non_finite_token(t[i]))
+          return static_cast<std::size_t>(v);
+    }
+  }
+  return npos;
+}
+
+template <class Point>
+bool is_finite_point(const Point& p)
+{
+  return std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))
+         && std::isfinite(CGAL::to_double(p.z()));
+}
+
+// Checks that a soup just read is usable at all: not empty, finite, indices in range.
+template <class PointRange, class PolygonRange>
+void check_polygon_soup(const std::string& name, const PointRange& points, const PolygonRange& polygons)
+{
+  if(points.empty())
+    throw Error(Error::EMPTY_MESH, name + ": no vertices");
+  if(polygons.empty())
+    throw Error(Error::EMPTY_MESH, name + ": no faces");
+  for(std::size_t v = 0; v < points.size(); ++v)
+    if(!is_finite_point(points[v]))
+      throw Error(Error::NON_FINITE_POINT,
+                  name + ": vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t v : polygons[f])
+      if(v >= points.size())
+        throw Error(Error::EMPTY_MESH, name + ": face " + std::to_string(f) + " uses vertex " + std::to_string(v)
+                                         + " but there are only " + std::to_string(points.size()) + " vertices");
+}
+
+} // namespace Mesh_contraction_internal
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Reads an OFF stream as a polygon soup and checks it (the in-memory counterpart of
+/// `read_polygon_soup_for_skeletonization()`, used by the fuzzer).
+/// \param in the stream
+/// \param name names the stream in error messages
+/// \param points receives the vertices, in the order of the stream
+/// \param polygons receives the faces (indices into `points`)
+/// \throws Mesh_contraction_skeletonization_error if the stream is not valid OFF, is empty, has a
+///         non-finite coordinate (the message names the first such vertex) or an out-of-range index.
+template <class PointRange, class PolygonRange>
+void read_OFF_polygon_soup_for_skeletonization(std::istream& in, const std::string& name,
+                                               PointRange& points, PolygonRange& polygons)
+{
+  typedef Mesh_contraction_skeletonization_error Error;
+  points.clear();
+  polygons.clear();
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw Error(Error::EMPTY_MESH, name + ": the input is empty");
+  std::istringstream scan(text);
+  const std::size_t bad = Mesh_contraction_internal::first_non_finite_vertex_in_text(scan, "off");
+  if(bad != Triangle_mesh_repair_report::npos)
+    throw Error(Error::NON_FINITE_POINT,
+                name + ": vertex " + std::to_string(bad) + " has a non-finite coordinate (NaN or infinity)");
+  std::istringstream is(text);
+  if(!CGAL::IO::read_OFF(is, points, polygons))
+    throw Error(Error::EMPTY_MESH, name + ": not a valid OFF mesh (truncated or malformed)");
+  Mesh_contraction_internal::check_polygon_soup(name, points, polygons);
+}
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Reads a mesh file (OFF, OBJ, PLY or STL, chosen by the extension, case-insensitive) as a polygon
+/// soup and checks it. The points keep the order of the file (for STL: the order in which distinct
+/// points first appear), so indices into `points` are the file's vertex indices.
+/// \param fname the file name
+/// \param points receives the vertices
+/// \param polygons receives the faces (indices into `points`)
+/// \throws Mesh_contraction_skeletonization_error whose message starts with `fname` if the file is
+///         missing, unreadable, empty, of an unknown extension, not parseable (truncated, garbage),
+///         has no face, a non-finite coordinate (the message names the first such vertex) or an
+///         out-of-range vertex index.
+template <class PointRange, class PolygonRange>
+void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange& points, PolygonRange& polygons)
+{
+  typedef Mesh_contraction_skeletonization_error Error;
+  points.clear();
+  polygons.clear();
+  std::error_code ec;
+  if(std::filesystem::is_directory(fname, ec))
+    throw Error(Error::EMPTY_MESH, fname + ": is a folder, not a mesh file");
+  const std::string ext = Mesh_contraction_internal::lowercase_extension(fname);
+  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    throw Error(Error::EMPTY_MESH, fname + ": unknown file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
+  {
+    std::ifstream probe(fname, std::ios::binary);
+    if(!probe)
+      throw Error(Error::EMPTY_MESH, fname + ": cannot open the file (missing or unreadable)");
+    if(probe.peek() == std::ifstream::traits_type::eof())
+      throw Error(Error::EMPTY_MESH, fname + ": the file is empty");
+  }
+  if(ext == "off")
+  {
+    std::ifstream in(fname);
+    read_OFF_polygon_soup_for_skeletonization(in, fname, points, polygons);
+    return;
+  }
+  bool ok = false;
+  try
+  {
+    if(ext == "obj")
+      ok = CGAL::IO::read_OBJ(fname, points, polygons);
+    else if(ext == "ply")
+      ok = CGAL::IO::read_PLY(fname, points, polygons);
+    else
+      ok = CGAL::IO::read_STL(fname, points, polygons);
+  }
+  catch(const std::exception&)
+  {
+    // Some of CGAL's readers throw on malformed numbers; report it like any failed read.
+    ok = false;
+  }
+  std::ifstream scan(fname, std::ios::binary);
+  const std::size_t bad = Mesh_contraction_internal::first_non_finite_vertex_in_text(scan, ext);
+  if(bad != Triangle_mesh_repair_report::npos)
+    throw Error(Error::NON_FINITE_POINT,
+                fname + ": vertex " + std::to_string(bad) + " has a non-finite coordinate (NaN or infinity)");
+  if(!ok)
+    throw Error(Error::EMPTY_MESH, fname + ": not a valid " + ext + " mesh (truncated or malformed)");
+  Mesh_contraction_internal::check_polygon_soup(fname, points, polygons);
+}
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Turns a checked polygon soup into a closed 2-manifold triangle mesh ready for
+/// `Mesh_contraction_skeletonization`, repairing what can be repaired safely, in this order:
+/// 1. merge vertices with identical coordinates; drop polygons left with fewer than 3 distinct
+///    vertices and polygons that repeat an earlier one;
+/// 2. orient the soup consistently and split non-manifold vertices
+///    (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`);
+/// 3. build the mesh from the referenced vertices only (unreferenced vertices are left out);
+/// 4. triangulate faces with more than 3 vertices (`triangulate_faces()`);
+/// 5. count boundary loops: an error, or, with `fill_holes(true)`, each is closed by
+///    `triangulate_and_refine_hole()`;
+/// 6. remove zero-area faces with `remove_degenerate_faces()` when the result is still a closed
+///    triangle mesh, else keep them (the contraction guards degenerate triangles) with a notice.
+///
+/// \tparam Point a CGAL point type
+/// \param points the vertices (e.g. from `read_polygon_soup_for_skeletonization()`); not modified
+/// \param polygons the faces; not modified
+/// \param tm receives the mesh (cleared first), without garbage
+/// \param report receives the counts, the notices and the vertex maps (see `Triangle_mesh_repair_report`)
+/// \param name names the input in error messages (e.g. the file name)
+/// \param np optional named parameters:
+///   `repair_polygon_soup` (Boolean, default `true`): with `false`, steps 1, 2 and 6 are skipped and
+///   a soup that is not already a valid mesh is an error;
+///   `fill_holes` (Boolean, default `false`): step 5 closes holes instead of throwing.
+/// \throws Mesh_contraction_skeletonization_error (kind `OPEN_MESH`, `NON_MANIFOLD`, `EMPTY_MESH`,
+///         `NON_FINITE_POINT`) naming the problem.
+template <class Point, class PolygonRange, class NamedParameters = parameters::Default_named_parameters>
+void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& polygons,
+                          Surface_mesh<Point>& tm, Triangle_mesh_repair_report& report,
+                          const std::string& name = "input",
+                          const NamedParameters& np = parameters::default_values())
+{
+  typedef Mesh_contraction_skeletonization_error Error;
+  typedef Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  typedef typename Mesh::Halfedge_index Halfedge_index;
+  typedef typename Mesh::Face_index Face_index;
+  const std::size_t npos = Triangle_mesh_repair_report::npos;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+
+  const bool repair = choose_parameter(get_parameter(np, internal_np::repair_polygon_soup), true);
+  const bool fill = choose_parameter(get_parameter(np, internal_np::mcs_fill_holes), false);
+
+  Mesh_contraction_internal::check_polygon_soup(name, points, polygons);
+  report = Triangle_mesh_repair_report();
+  report.number_of_input_vertices = points.size();
+  report.number_of_input_faces = polygons.size();
+  auto notice = [&report](std::size_t count, const std::string& text) {
+    if(count > 0)
+      report.notices.push_back(std::to_string(count) + " " + text);
+  };
+
+  // --- 1. merge duplicates. representative[i]: the first input vertex with the coordinates of i.
+  const std::size_t n = points.size();
+  std::vector<std::size_t> representative(n);
+  {
+    std::map<Point, std::size_t> first_at;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const auto it = first_at.emplace(points[i], i).first;
+      representative[i] = repair ? it->second : i;
+      if(it->second != i && repair)
+        ++report.merged_duplicate_vertices;
+    }
+  }
+  std::vector<Point> soup_points(points.begin(), points.end());
+  std::vector<std::vector<std::size_t> > soup;
+  soup.reserve(polygons.size());
+  {
+    std::set<std::vector<std::size_t> > seen; // sorted vertex lists of the polygons kept
+    for(const auto& polygon : polygons)
+    {
+      std::vector<std::size_t> p;
+      for(std::size_t v : polygon)
+      {
+        const std::size_t r = representative[v];
+        if(p.empty() || p.back() != r)
+          p.push_back(r);
+      }
+      while(p.size() > 1 && p.front() == p.back())
+        p.pop_back();
+      std::vector<std::size_t> key = p;
+      std::sort(key.begin(), key.end());
+      if(std::adjacent_find(key.begin(), key.end()) != key.end() || p.size() < 3)
+      {
+        if(!repair)
+          throw Error(Error::NON_MANIFOLD, name + ": face " + std::to_string(soup.size()) + " uses a vertex twice");
+        ++report.dropped_degenerate_polygons;
+        continue;
+      }
+      if(repair && !seen.insert(key).second)
+      {
+        ++report.dropped_duplicate_polygons;
+        continue;
+      }
+      soup.push_back(p);
+    }
+  }
+  notice(report.merged_duplicate_vertices, "duplicate vertices merged into the earlier vertex at the same position");
+  notice(report.dropped_degenerate_polygons, "degenerate faces (fewer than 3 distinct vertices) dropped");
+  notice(report.dropped_duplicate_polygons, "duplicate faces dropped");
+  if(soup.empty())
+    throw Error(Error::EMPTY_MESH, name + ": no face is left after removing degenerate faces");
+
+  // --- 2. orientation and non-manifold vertices. Copies made by the orienter are appended to the
+  // points; copy_of[j] is the input vertex that point j stands for.
+  std::vector<std::size_t> copy_of(n);
+  for(std::size_t i = 0; i < n; ++i)
+    copy_of[i] = i;
+  if(repair)
+  {
+    struct Visitor : public PMP::Default_orientation_visitor
+    {
+      std::vector<std::size_t>* copy_of;
+      std::size_t* reversed;
+      void duplicated_vertex(std::size_t original, std::size_t copy)
+      {
+        if(copy_of->size() <= copy)
+          copy_of->resize(copy + 1, Triangle_mesh_repair_report::npos);
+        (*copy_of)[copy] = (*copy_of)[original];
+      }
+      void polygon_orientation_reversed(std::size_t) { ++*reversed; }
+    } visitor;
+    visitor.copy_of = &copy_of;
+    visitor.reversed = &report.reoriented_polygons;
+    PMP::orient_polygon_soup(soup_points, soup, parameters::visitor(visitor));
+    report.split_non_manifold_vertices = soup_points.size() - n;
+    copy_of.resize(soup_points.size(), npos);
+    notice(report.split_non_manifold_vertices, "non-manifold vertices split into separate copies");
+    notice(report.reoriented_polygons, "faces reversed for a consistent orientation");
+  }
+  if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
+    throw Error(Error::NON_MANIFOLD, name + (repair ? ": non-manifold or non-orientable surface that cannot be repaired"
+                                                    : ": non-manifold or inconsistently oriented surface"));
+
+  // --- 3. build the mesh from the referenced points, in soup order.
+  tm.clear();
+  std::vector<std::size_t> mesh_of_point(soup_points.size(), npos);
+  for(const auto& p : soup)
+    for(std::size_t v : p)
+      mesh_of_point[v] = 0;
+  for(std::size_t j = 0; j < soup_points.size(); ++j)
+    if(mesh_of_point[j] == 0)
+    {
+      mesh_of_point[j] = static_cast<std::size_t>(tm.add_vertex(soup_points[j]));
+      report.mesh_to_input.push_back(copy_of[j]);
+    }
+  for(const auto& p : soup)
+  {
+    std::vector<Vertex_index> f;
+    for(std::size_t v : p)
+      f.push_back(Vertex_index(static_cast<typename Mesh::size_type>(mesh_of_point[v])));
+    if(tm.add_face(f) == Mesh::null_face())
+      throw Error(Error::NON_MANIFOLD, name + ": the faces do not form a 2-manifold surface");
+  }
+  report.input_to_mesh.assign(n, npos);
+  for(std::size_t i = 0; i < n; ++i)
+    if(mesh_of_point[representative[i]] != npos)
+      report.input_to_mesh[i] = mesh_of_point[representative[i]];
+    else
+      ++report.unreferenced_vertices;
+  notice(report.unreferenced_vertices, "unreferenced vertices (used by no face) left out of the mesh");
+
+  // --- 4. triangulate polygons.
+  for(Face_index f : tm.faces())
+    if(tm.degree(f) > 3)
+      ++report.triangulated_polygons;
+  if(report.triangulated_polygons > 0)
+  {
+    if(!PMP::triangulate_faces(tm))
+      throw Error(Error::NOT_TRIANGLE_MESH, name + ": a face with more than 3 vertices could not be triangulated");
+    notice(report.triangulated_polygons, "faces with more than 3 vertices triangulated");
+  }
+
+  // --- 5. holes.
+  std::vector<Halfedge_index> loops;
+  {
+    std::vector<bool> visited(tm.number_of_halfedges(), false);
+    for(Halfedge_index h : tm.halfedges())
+    {
+      if(!tm.is_border(h) || visited[h])
+        continue;
+      loops.push_back(h);
+      Halfedge_index g = h;
+      do
+      {
+        visited[g] = true;
+        g = tm.next(g);
+      } while(g != h && !visited[g]);
+    }
+  }
+  report.boundary_loops = loops.size();
+  if(!loops.empty() && !fill)
+    throw Error(Error::OPEN_MESH, name + ": the mesh is not closed: it has " + std::to_string(loops.size())
+                                    + " boundary loop" + (loops.size() > 1 ? "s" : "")
+                                    + " (fill them with the fill_holes option)");
+  for(Halfedge_index h : loops)
+  {
+    std::vector<Face_index> patch;
+    std::vector<Vertex_index> added;
+    PMP::triangulate_and_refine_hole(tm, h, std::back_inserter(patch), std::back_inserter(added));
+    if(patch.empty() || !tm.is_valid(false))
+      throw Error(Error::OPEN_MESH, name + ": hole filling failed on one of the " + std::to_string(loops.size())
+                                      + " boundary loops");
+    ++report.filled_holes;
+    report.hole_vertices += added.size();
+  }
+  report.mesh_to_input.resize(tm.number_of_vertices(), npos);
+  if(report.filled_holes > 0)
+  {
+    std::size_t still_open = 0;
+    for(Halfedge_index h : tm.halfedges())
+      if(tm.is_border(h))
+        ++still_open;
+    if(still_open > 0)
+      throw Error(Error::OPEN_MESH, name + ": hole filling left " + std::to_string(still_open) + " boundary edges");
+    report.notices.push_back(std::to_string(report.filled_holes) + " holes filled with "
+                             + std::to_string(report.hole_vertices) + " new vertices");
+  }
+
+  // --- 6. zero-area faces.
+  std::size_t zero_area = 0;
+  for(Face_index f : tm.faces())
+  {
+    const Halfedge_index h = tm.halfedge(f);
+    if(CGAL::collinear(tm.point(tm.source(h)), tm.point(tm.target(h)), tm.point(tm.target(tm.next(h)))))
+      ++zero_area;
+  }
+  if(zero_area > 0 && repair)
+  {
+    Mesh repaired = tm;
+    bool ok = false;
+    try
+    {
+      ok = PMP::remove_degenerate_faces(repaired) && repaired.is_valid(false) && !repaired.is_empty();
+      for(Halfedge_index h : repaired.halfedges())
+        ok = ok && !repaired.is_border(h);
+      for(Face_index f : repaired.faces())
+        ok = ok && repaired.degree(f) == 3;
+    }
+    catch(const std::exception&)
+    {
+      ok = false;
+    }
+    if(ok)
+    {
+      // The removal collapses edges: vertices disappear, the others keep their indices until the
+      // garbage is collected. A removed vertex maps to the nearest surviving one.
+      std::vector<std::size_t> survivor(tm.number_of_vertices(), npos);
+      std::vector<Vertex_index> alive;
+      for(Vertex_index v : repaired.vertices())
+        alive.push_back(v);
+      for(Vertex_index v : tm.vertices())
+      {
+        if(!repaired.is_removed(v))
+        {
+          survivor[v] = v;
+          continue;
+        }
+        double best = std::numeric_limits<double>::infinity();
+        for(Vertex_index w : alive)
+        {
+          const double d = CGAL::to_double(CGAL::squared_distance(tm.point(v), repaired.point(w)));
+          if(d < best)
+          {
+            best = d;
+            survivor[v] = w;
+          }
+        }
+      }
+      std::vector<std::size_t> compact(tm.number_of_vertices(), npos);
+      Mesh result;
+      std::vector<std::size_t> mesh_to_input;
+      for(Vertex_index v : repaired.vertices())
+      {
+        compact[v] = static_cast<std::size_t>(result.add_vertex(repaired.point(v)));
+        mesh_to_input.push_back(report.mesh_to_input[v]);
+      }
+      for(Face_index f : repaired.faces())
+      {
+        std::vector<Vertex_index> fv;
+        for(Vertex_index v : vertices_around_face(repaired.halfedge(f), repaired))
+          fv.push_back(Vertex_index(static_cast<typename Mesh::size_type>(compact[v])));
+        result.add_face(fv);
+      }
+      for(std::size_t& m : report.input_to_mesh)
+        if(m != npos)
+          m = compact[survivor[m]];
+      report.mesh_to_input = mesh_to_input;
+      const std::size_t removed_vertices = tm.number_of_vertices() - result.number_of_vertices();
+      report.removed_zero_area_faces = zero_area;
+      tm = result;
+      report.notices.push_back(std::to_string(zero_area) + " zero-area faces repaired by edge flips or collapses ("
+                               + std::to_string(removed_vertices)
+                               + " vertices removed, each mapped to the nearest kept vertex)");
+    }
+    else
+    {
+      report.kept_zero_area_faces = zero_area;
+      notice(zero_area, "zero-area faces kept (removing them would break the surface)");
+    }
+  }
+  else if(zero_area > 0)
+    report.kept_zero_area_faces = zero_area;
+
+  // Validate what the contraction needs; each check names the first offender.
+  for(Vertex_index v : tm.vertices())
+    if(PMP::is_non_manifold_vertex(v, tm))
+      throw Error(Error::NON_MANIFOLD, name + ": vertex " + std::to_string(report.mesh_to_input[v])
+                                         + " is not manifold and could not be repaired");
+}
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// `read_polygon_soup_for_skeletonization()` followed by `repair_triangle_mesh()`.
+/// \param fname the file name (OFF, OBJ, PLY or STL)
+/// \param tm receives the closed triangle mesh
+/// \param report receives what the repair did and the vertex maps
+/// \param np the named parameters of `repair_triangle_mesh()`
+/// \throws Mesh_contraction_skeletonization_error naming `fname` and the problem
+template <class Point, class NamedParameters = parameters::Default_named_parameters>
+void read_and_repair_triangle_mesh(const std::string& fname, Surface_mesh<Point>& tm,
+                                   Triangle_mesh_repair_report& report,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  read_polygon_soup_for_skeletonization(fname, points, polygons);
+  repair_triangle_mesh(points, polygons, tm, report, fname, np);
+}
+
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_IO_READ_TRIANGLE_MESH_H
