@@ -6,8 +6,10 @@ find_package(Doxygen REQUIRED)
 
 set(MCS_DOC_OUTPUT_DIR "${CMAKE_BINARY_DIR}/doc")
 set(MCS_DOC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-set(MCS_DOC_INCLUDE_DIR "${PROJECT_SOURCE_DIR}/include")
-set(MCS_DOC_EXAMPLE_DIR "${PROJECT_SOURCE_DIR}/examples")
+# the package's root: this folder's parent, whatever project includes it
+get_filename_component(MCS_DOC_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+set(MCS_DOC_INCLUDE_DIR "${MCS_DOC_ROOT}/include")
+set(MCS_DOC_EXAMPLE_DIR "${MCS_DOC_ROOT}/examples")
 set(MCS_DOC_VERSION "${PROJECT_VERSION}")
 configure_file(Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
 

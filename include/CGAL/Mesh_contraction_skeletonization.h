@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/geometry_contraction.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/input_validation.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/proxy_simplification.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
@@ -242,6 +243,26 @@ public:
     merge_ratio_ = r;
   }
 
+  /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
+  /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
+  /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
+  /// input vertex follows the proxy vertex it was collapsed into, while the refinement uses every
+  /// input vertex. 0 disables the proxy. Default: 20000 (every mesh of CGAL's data set used in our
+  /// quality evaluation is below the 40000-vertex threshold and is contracted at full resolution).
+  std::size_t proxy_vertex_count() const { return proxy_vertex_count_; }
+  /// Sets the proxy size; resets the contraction.
+  void set_proxy_vertex_count(std::size_t n)
+  {
+    if(n != 0 && n < 100)
+      throw_invalid("proxy_vertex_count must be 0 or >= 100");
+    proxy_vertex_count_ = n;
+    proxy_.reset();
+    reset_contraction();
+  }
+
+  /// Whether the contraction runs on a simplified proxy (see `proxy_vertex_count()`).
+  bool uses_proxy() const { return proxy_vertex_count_ > 0 && mesh_.number_of_vertices() > 2 * proxy_vertex_count_; }
+
   /// @}
 
   /// \name Step 1: geometry contraction (Section 4)
@@ -253,6 +274,8 @@ public:
   {
     ensure_contraction();
     const Mesh_contraction_internal::Contraction_status status = contraction_->step(solver_);
+    if(proxy_)
+      prolongate_contracted_positions();
     if(status != Mesh_contraction_internal::Contraction_status::ok)
       throw Mesh_contraction_skeletonization_error(
         Mesh_contraction_skeletonization_error::SOLVER_FAILURE,
@@ -323,9 +346,23 @@ public:
   {
     if(iterations() == 0)
       contract_until_convergence();
-    Mesh_contraction_internal::Connectivity_surgery surgery(mesh_.faces, contracted_positions(), surgery_parameters_);
+    Mesh_contraction_internal::Connectivity_surgery surgery(work_mesh().faces, contraction_->positions(), surgery_parameters_);
     surgery_ = surgery.run();
-    unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, contracted_positions());
+    unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, contraction_->positions());
+    if(proxy_)
+    {
+      // regions hold proxy vertices: replace each by the input vertices collapsed into it
+      std::vector<int> node_of_proxy(proxy_->input_of_proxy.size(), -1);
+      for(std::size_t k = 0; k < unrefined_.regions.size(); ++k)
+      {
+        for(int p : unrefined_.regions[k])
+          node_of_proxy[static_cast<std::size_t>(p)] = static_cast<int>(k);
+        unrefined_.regions[k].clear();
+      }
+      for(std::size_t i = 0; i < proxy_->proxy_of_vertex.size(); ++i)
+        unrefined_.regions[static_cast<std::size_t>(node_of_proxy[static_cast<std::size_t>(proxy_->proxy_of_vertex[i])])]
+          .push_back(static_cast<int>(i));
+    }
     Mesh_contraction_internal::compute_radii(unrefined_, mesh_.points);
     has_surgery_ = true;
     to_skeleton(unrefined_, skeleton);
@@ -335,6 +372,19 @@ public:
   std::vector<Edge_collapse> edge_collapses() const
   {
     std::vector<Edge_collapse> result;
+    if(!has_surgery_)
+      return result;
+    if(proxy_)
+    {
+      // the proxy's simplification collapses come first: they are half-edge collapses too
+      result.reserve(proxy_->collapses.size() + surgery_.collapses.size());
+      for(const auto& c : proxy_->collapses)
+        result.push_back(Edge_collapse{input_vertex(c.first), input_vertex(c.second)});
+      for(const auto& c : surgery_.collapses)
+        result.push_back(Edge_collapse{input_vertex(proxy_->input_of_proxy[static_cast<std::size_t>(c.first)]),
+                                       input_vertex(proxy_->input_of_proxy[static_cast<std::size_t>(c.second)])});
+      return result;
+    }
     result.reserve(surgery_.collapses.size());
     for(const auto& c : surgery_.collapses)
       result.push_back(Edge_collapse{input_vertex(c.first), input_vertex(c.second)});
@@ -439,13 +489,34 @@ private:
 
   void ensure_contraction()
   {
-    if(!contraction_)
-      contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(mesh_, parameters_);
+    if(contraction_)
+      return;
+    if(uses_proxy() && !proxy_)
+    {
+      Mesh_contraction_internal::Proxy_simplification simplification(mesh_, proxy_vertex_count_);
+      proxy_ = std::make_unique<Mesh_contraction_internal::Proxy_mesh>(simplification.run());
+    }
+    contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(work_mesh(), parameters_);
+    if(proxy_)
+      prolongate_contracted_positions();
+  }
+
+  const Mesh_contraction_internal::Indexed_mesh& work_mesh() const { return proxy_ ? proxy_->mesh : mesh_; }
+
+  // every input vertex takes the contracted position of the proxy vertex it was collapsed into
+  void prolongate_contracted_positions()
+  {
+    const Mesh_contraction_internal::Positions& coarse = contraction_->positions();
+    fine_contracted_.resize(mesh_.points.rows(), 3);
+    for(std::size_t i = 0; i < proxy_->proxy_of_vertex.size(); ++i)
+      fine_contracted_.row(static_cast<Eigen::Index>(i)) = coarse.row(proxy_->proxy_of_vertex[i]);
   }
 
   const Mesh_contraction_internal::Positions& contracted_positions() const
   {
-    return contraction_ ? contraction_->positions() : mesh_.points;
+    if(!contraction_)
+      return mesh_.points;
+    return proxy_ ? fine_contracted_ : contraction_->positions();
   }
 
   Eigen::Index canonical_index(vertex_descriptor v) const
@@ -495,6 +566,9 @@ private:
   Mesh_contraction_internal::Index_skeleton unrefined_;
   bool has_surgery_ = false;
   std::unique_ptr<Mesh_contraction_internal::Inside_oracle> oracle_;
+  std::size_t proxy_vertex_count_ = 20000;
+  std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
+  Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0;
   std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
 };

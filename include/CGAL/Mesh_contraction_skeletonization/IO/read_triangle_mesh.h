@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -307,6 +308,122 @@ void check_polygon_soup(const std::string& name, const PointRange& points, const
                                          + " but there are only " + std::to_string(points.size()) + " vertices");
 }
 
+// A strict ASCII OFF parser. CGAL's OFF scanner has undefined behaviour on some malformed input
+// (a negative face degree is converted to an unsigned integer; found by our fuzzer), and its errors
+// do not say where the file is wrong; this one checks every count and index and names the first
+// problem. Accepted: an optional header keyword ending in "OFF" (OFF, COFF, NOFF, STOFF, ...) with
+// the counts on the same or the next line; per vertex a line whose first three numbers are the
+// coordinates (colours may follow); per face a line "n i_1 ... i_n" (a colour may follow); '#'
+// comments and blank lines anywhere.
+// A token of a file quoted in a one-line message: at most 20 printable characters.
+inline std::string printable(const std::string& token)
+{
+  std::string out = token.substr(0, 20);
+  for(char& c : out)
+    if(!std::isprint(static_cast<unsigned char>(c)))
+      c = '?';
+  return out;
+}
+
+template <class PointRange, class PolygonRange>
+void parse_ascii_OFF(const std::string& text, const std::string& name, PointRange& points, PolygonRange& polygons)
+{
+  typedef typename PointRange::value_type Point;
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_number = 0;
+  auto next_tokens = [&](std::vector<std::string>& t) {
+    t.clear();
+    while(t.empty() && std::getline(in, line))
+    {
+      ++line_number;
+      std::istringstream s(line.substr(0, line.find('#')));
+      std::string w;
+      while(s >> w)
+        t.push_back(w);
+    }
+    return !t.empty();
+  };
+  auto where = [&]() { return name + ": line " + std::to_string(line_number) + ": "; };
+  auto integer = [&](const std::string& token, long long lo, long long hi, const std::string& what) {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(token.c_str(), &end, 10);
+    if(end == token.c_str() || *end != '\0' || errno != 0 || v < lo || v > hi)
+      throw Error(Error::EMPTY_MESH, where() + what + " '" + printable(token) + "' is not an integer in [" + std::to_string(lo)
+                                       + ", " + std::to_string(hi) + "]");
+    return static_cast<std::size_t>(v);
+  };
+
+  std::vector<std::string> t;
+  if(!next_tokens(t))
+    throw Error(Error::EMPTY_MESH, name + ": the input is empty");
+  std::size_t first = 0;
+  if(t[0].size() >= 3 && t[0].compare(t[0].size() - 3, 3, "OFF") == 0)
+  {
+    first = 1;
+    if(t.size() == 1)
+    {
+      // The counts are on the next line.
+      if(!next_tokens(t))
+        throw Error(Error::EMPTY_MESH, name + ": truncated after the OFF header");
+      first = 0;
+    }
+  }
+  else if(!std::isdigit(static_cast<unsigned char>(t[0][0])))
+    throw Error(Error::EMPTY_MESH, name + ": not an OFF file (it starts with '" + printable(t[0]) + "')");
+  if(t.size() < first + 2)
+    throw Error(Error::EMPTY_MESH, where() + "expected the numbers of vertices and faces");
+  // Each vertex and face takes at least 2 characters of the file: larger counts are lies that would
+  // only make us allocate.
+  const long long limit = static_cast<long long>(text.size() / 2 + 1);
+  const std::size_t nv = integer(t[first], 0, limit, "number of vertices");
+  const std::size_t nf = integer(t[first + 1], 0, limit, "number of faces");
+  points.clear();
+  polygons.clear();
+  points.reserve(nv);
+  polygons.reserve(nf);
+  for(std::size_t v = 0; v < nv; ++v)
+  {
+    if(!next_tokens(t))
+      throw Error(Error::EMPTY_MESH, name + ": truncated: " + std::to_string(nv) + " vertices announced, "
+                                       + std::to_string(v) + " found");
+    if(t.size() < 3)
+      throw Error(Error::EMPTY_MESH, where() + "vertex " + std::to_string(v) + " has fewer than 3 coordinates");
+    double c[3];
+    for(int i = 0; i < 3; ++i)
+    {
+      char* end = nullptr;
+      c[i] = std::strtod(t[i].c_str(), &end);
+      if(end == t[i].c_str() || *end != '\0')
+        throw Error(Error::EMPTY_MESH, where() + "vertex " + std::to_string(v) + ": '" + printable(t[i])
+                                         + "' is not a number");
+      if(!std::isfinite(c[i]))
+        throw Error(Error::NON_FINITE_POINT,
+                    name + ": vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
+    }
+    points.push_back(Point(c[0], c[1], c[2]));
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    if(!next_tokens(t))
+      throw Error(Error::EMPTY_MESH, name + ": truncated: " + std::to_string(nf) + " faces announced, "
+                                       + std::to_string(f) + " found");
+    const std::size_t degree = integer(t[0], 1, static_cast<long long>(std::max<std::size_t>(nv, 1)),
+                                       "the vertex count of face " + std::to_string(f));
+    if(t.size() < degree + 1)
+      throw Error(Error::EMPTY_MESH, where() + "face " + std::to_string(f) + " announces " + std::to_string(degree)
+                                       + " vertices but lists " + std::to_string(t.size() - 1));
+    typename PolygonRange::value_type polygon;
+    for(std::size_t i = 1; i <= degree; ++i)
+    {
+      const std::size_t index = integer(t[i], 0, static_cast<long long>(nv) - 1, "a vertex index of face " + std::to_string(f));
+      polygon.push_back(index);
+    }
+    polygons.push_back(polygon);
+  }
+}
+
 } // namespace Mesh_contraction_internal
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
@@ -329,14 +446,15 @@ void read_OFF_polygon_soup_for_skeletonization(std::istream& in, const std::stri
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if(text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(Error::EMPTY_MESH, name + ": the input is empty");
-  std::istringstream scan(text);
-  const std::size_t bad = Mesh_contraction_internal::first_non_finite_vertex_in_text(scan, "off");
-  if(bad != Triangle_mesh_repair_report::npos)
-    throw Error(Error::NON_FINITE_POINT,
-                name + ": vertex " + std::to_string(bad) + " has a non-finite coordinate (NaN or infinity)");
-  std::istringstream is(text);
-  if(!CGAL::IO::read_OFF(is, points, polygons))
-    throw Error(Error::EMPTY_MESH, name + ": not a valid OFF mesh (truncated or malformed)");
+  if(text.find("BINARY") != std::string::npos && text.find("BINARY") < text.find('\n'))
+  {
+    // Binary OFF is rare; CGAL's reader handles it, then the soup is checked.
+    std::istringstream is(text);
+    if(!CGAL::IO::read_OFF(is, points, polygons))
+      throw Error(Error::EMPTY_MESH, name + ": not a valid binary OFF mesh (truncated or malformed)");
+  }
+  else
+    Mesh_contraction_internal::parse_ascii_OFF(text, name, points, polygons);
   Mesh_contraction_internal::check_polygon_soup(name, points, polygons);
 }
 

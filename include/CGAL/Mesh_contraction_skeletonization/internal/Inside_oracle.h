@@ -57,27 +57,66 @@ public:
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
   }
 
+  /// Strictly inside: a node on the surface is not centred either, so it counts as outside.
   bool is_inside(const Eigen::RowVector3d& p) const
   {
-    return (*side_)(Point(p(0), p(1), p(2))) != CGAL::ON_UNBOUNDED_SIDE;
+    return (*side_)(Point(p(0), p(1), p(2))) == CGAL::ON_BOUNDED_SIDE;
   }
 
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.
   bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
   {
     const auto closest = tree_->closest_point_and_primitive(Point(p(0), p(1), p(2)));
-    const Point c = closest.first;
-    const auto h = halfedge(closest.second, mesh_);
+    K::Vector_3 n;
+    if(!inward_normal(closest.second, n))
+      return false;
+    const auto skip = [&closest](Mesh::Face_index f) { return f == closest.second; };
+    return chord_midpoint(closest.first, n, skip, q);
+  }
+
+  /// Middle of the chord from input vertex `v` along its inward vertex normal (area-weighted face
+  /// normals); false if there is none.
+  bool inside_point_from_vertex(int v, Eigen::RowVector3d& q) const
+  {
+    const Mesh::Vertex_index vd(static_cast<Mesh::size_type>(v));
+    K::Vector_3 sum(0., 0., 0.);
+    for(Mesh::Face_index f : faces_around_target(halfedge(vd, mesh_), mesh_))
+    {
+      K::Vector_3 n;
+      if(f != Mesh::null_face() && inward_normal(f, n))
+        sum = sum + n;
+    }
+    const double length = std::sqrt(CGAL::to_double(sum.squared_length()));
+    if(!(length > 0.))
+      return false;
+    const auto skip = [this, vd](Mesh::Face_index f) {
+      for(Mesh::Vertex_index w : vertices_around_face(halfedge(f, mesh_), mesh_))
+        if(w == vd)
+          return true;
+      return false;
+    };
+    return chord_midpoint(mesh_.point(vd), sum / length, skip, q);
+  }
+
+private:
+  bool inward_normal(Mesh::Face_index f, K::Vector_3& n) const
+  {
+    const auto h = halfedge(f, mesh_);
     const Point a = mesh_.point(source(h, mesh_)), b = mesh_.point(target(h, mesh_)),
                 d = mesh_.point(target(next(h, mesh_), mesh_));
-    K::Vector_3 n = CGAL::cross_product(b - a, d - a);
+    n = CGAL::cross_product(b - a, d - a);
     const double length = std::sqrt(CGAL::to_double(n.squared_length()));
     if(!(length > 0.))
       return false;
     n = n * (inward_sign_ / length);
+    return true;
+  }
+
+  template <class Skip>
+  bool chord_midpoint(const Point& c, const K::Vector_3& n, const Skip& skip, Eigen::RowVector3d& q) const
+  {
     const K::Ray_3 ray(c + n * tolerance_, n);
-    const auto skip_self = [&closest](Mesh::Face_index f) { return f == closest.second; };
-    const auto hit = tree_->first_intersection(ray, skip_self);
+    const auto hit = tree_->first_intersection(ray, skip);
     if(!hit)
       return false;
     const Point* h_point = boost::get<Point>(&(hit->first));
@@ -87,7 +126,6 @@ public:
     return true;
   }
 
-private:
   Mesh mesh_;
   std::unique_ptr<Tree> tree_;
   std::unique_ptr<Side> side_;

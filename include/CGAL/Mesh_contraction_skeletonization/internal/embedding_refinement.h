@@ -306,11 +306,11 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
   return merges;
 }
 
-/// Moves every node that `oracle` reports outside the input surface to a point inside and returns
-/// how many were moved. `Oracle` provides `bool is_inside(const Eigen::RowVector3d&)` and
-/// `bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q)`, a point q inside
-/// the surface close to p (Inside_oracle.h). A node whose region vertices' mean is inside falls back
-/// to that mean when no such q is found.
+/// Moves every node that `oracle` reports outside the input surface (or on it) to a point inside and
+/// returns how many were moved. Candidates, first one inside wins: the middle of the inward chord at
+/// the surface point closest to the node; the middle of the inward chords at the region's vertices,
+/// nearest first (at most 16 tried); the mean of the region's vertices. `Oracle` provides
+/// `is_inside(p)`, `inside_point_near(p, q)` and `inside_point_from_vertex(v, q)` (Inside_oracle.h).
 template <class Oracle>
 std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
 {
@@ -320,20 +320,29 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
     const Eigen::RowVector3d p = skeleton.positions.row(k);
     if(oracle.is_inside(p))
       continue;
+    const std::vector<int>& region = skeleton.regions[static_cast<std::size_t>(k)];
     Eigen::RowVector3d q;
-    if(oracle.inside_point_near(p, q) && oracle.is_inside(q))
+    bool found = oracle.inside_point_near(p, q) && oracle.is_inside(q);
+    if(!found)
+    {
+      std::vector<std::pair<double, int> > by_distance;
+      for(int v : region)
+        by_distance.emplace_back((points.row(v) - p).squaredNorm(), v);
+      std::sort(by_distance.begin(), by_distance.end());
+      for(std::size_t c = 0; c < by_distance.size() && c < 16 && !found; ++c)
+        found = oracle.inside_point_from_vertex(by_distance[c].second, q) && oracle.is_inside(q);
+    }
+    if(!found && !region.empty())
+    {
+      q = Eigen::RowVector3d::Zero();
+      for(int v : region)
+        q += points.row(v);
+      q /= static_cast<double>(region.size());
+      found = oracle.is_inside(q);
+    }
+    if(found)
     {
       skeleton.positions.row(k) = q;
-      ++moved;
-      continue;
-    }
-    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
-    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
-      mean += points.row(v);
-    mean /= static_cast<double>(std::max<std::size_t>(1, skeleton.regions[static_cast<std::size_t>(k)].size()));
-    if(oracle.is_inside(mean))
-    {
-      skeleton.positions.row(k) = mean;
       ++moved;
     }
   }

@@ -149,6 +149,20 @@ public:
   Geometry_contraction(const Indexed_mesh& mesh, const Contraction_parameters& parameters)
     : mesh_(mesh), parameters_(parameters), positions_(mesh.points)
   {
+    // The solve runs on positions translated to their centroid and divided by the bounding-box
+    // diagonal. In exact arithmetic that changes nothing (L is scale invariant and L 1 = 0); in
+    // floating point, L t for a translation t is only zero up to rounding, and W_L^2 (up to 1e8 and
+    // more) amplifies that rounding: an elephant moved 2.5 diagonals away lost two of its three
+    // cycles before this normalisation.
+    if(positions_.rows() > 0)
+    {
+      centre_ = positions_.colwise().mean();
+      scale_ = bounding_box_diagonal(positions_);
+      if(!(scale_ > 0.))
+        scale_ = 1.;
+      positions_ = (positions_.rowwise() - centre_) / scale_;
+    }
+    output_ = mesh.points;
     const std::size_t n = mesh.number_of_vertices();
     laplacian_.build_pattern(mesh);
     one_ring_areas(mesh.faces, positions_, n, original_ring_areas_);
@@ -170,30 +184,21 @@ public:
     if(!pattern_analyzed_)
       normal_matrix_.build_pattern(laplacian_.matrix());
 
-    squared_contraction_.assign(n, contraction_weight_ * contraction_weight_);
-    squared_attraction_.resize(n);
-    for(std::size_t i = 0; i < n; ++i)
-      squared_attraction_[i] = attraction_[i] * attraction_[i];
-    normal_matrix_.assemble(laplacian_.matrix(), squared_contraction_, squared_attraction_);
-
-    if(!pattern_analyzed_)
+    // A factorization can fail once W_L^2 L^2 swamps W_H^2 in floating point (seen on a noisy
+    // elephant after 20 iterations). Each retry halves W_L, which makes the matrix better
+    // conditioned; the iteration then goes on with the weight that worked.
+    Dense_matrix next;
+    Contraction_status status = Contraction_status::solver_failed;
+    for(int attempt = 0; attempt < 8 && status != Contraction_status::ok; ++attempt)
     {
-      if(!solver.analyze_pattern(normal_matrix_.matrix()))
-        return Contraction_status::solver_failed;
-      pattern_analyzed_ = true;
+      if(attempt > 0)
+        contraction_weight_ *= 0.5;
+      status = solve(solver, n, next);
     }
-    if(!solver.factorize(normal_matrix_.matrix()))
-      return Contraction_status::solver_failed;
-
-    Dense_matrix rhs(static_cast<Eigen::Index>(n), 3);
-    for(std::size_t i = 0; i < n; ++i)
-      rhs.row(static_cast<Eigen::Index>(i)) = squared_attraction_[i] * positions_.row(static_cast<Eigen::Index>(i));
-    Dense_matrix next = positions_;
-    if(!solver.solve(rhs, next))
-      return Contraction_status::solver_failed;
-    if(!next.allFinite())
-      return Contraction_status::non_finite;
+    if(status != Contraction_status::ok)
+      return status;
     positions_ = next;
+    output_ = (positions_ * scale_).rowwise() + centre_;
 
     // === Step 2: W_L <- s_L W_L,  W_H,i <- W_H,i^0 sqrt(A_i^0 / A_i^{t+1})
     contraction_weight_ *= parameters_.contraction_weight_growth;
@@ -215,10 +220,40 @@ public:
     return Contraction_status::ok;
   }
 
+  // Assembles M = W_L^2 L^2 + W_H^2 and solves M V' = W_H^2 V (normal equations of system (2)).
+  Contraction_status solve(SolverTraits& solver, std::size_t n, Dense_matrix& next)
+  {
+    squared_contraction_.assign(n, contraction_weight_ * contraction_weight_);
+    squared_attraction_.resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+      squared_attraction_[i] = attraction_[i] * attraction_[i];
+    normal_matrix_.assemble(laplacian_.matrix(), squared_contraction_, squared_attraction_);
+
+    if(!pattern_analyzed_)
+    {
+      if(!solver.analyze_pattern(normal_matrix_.matrix()))
+        return Contraction_status::solver_failed;
+      pattern_analyzed_ = true;
+    }
+    if(!solver.factorize(normal_matrix_.matrix()))
+      return Contraction_status::solver_failed;
+
+    Dense_matrix rhs(static_cast<Eigen::Index>(n), 3);
+    for(std::size_t i = 0; i < n; ++i)
+      rhs.row(static_cast<Eigen::Index>(i)) = squared_attraction_[i] * positions_.row(static_cast<Eigen::Index>(i));
+    next = positions_;
+    if(!solver.solve(rhs, next))
+      return Contraction_status::solver_failed;
+    if(!next.allFinite())
+      return Contraction_status::non_finite;
+    return Contraction_status::ok;
+  }
+
   bool is_converged() const { return volume_ratio_ < parameters_.volume_ratio_threshold; }
   bool reached_iteration_limit() const { return iterations_ >= parameters_.max_iterations; }
 
-  const Positions& positions() const { return positions_; }
+  /// Contracted positions, in the input's coordinates.
+  const Positions& positions() const { return output_; }
   Contraction_parameters& parameters() { return parameters_; }
   std::size_t iterations() const { return iterations_; }
   double volume_ratio() const { return volume_ratio_; }
@@ -231,7 +266,10 @@ public:
 private:
   const Indexed_mesh& mesh_;
   Contraction_parameters parameters_;
-  Positions positions_;
+  Positions positions_;                 // normalised: (p - centre_) / scale_
+  Positions output_;                    // positions_ in the input's coordinates
+  Eigen::RowVector3d centre_ = Eigen::RowVector3d::Zero();
+  double scale_ = 1.;
   Cotangent_laplacian laplacian_;
   Normal_equation_matrix normal_matrix_;
   bool pattern_analyzed_ = false;

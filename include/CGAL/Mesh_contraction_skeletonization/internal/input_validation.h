@@ -52,11 +52,11 @@ std::size_t number_of_boundary_loops(const TriangleMesh& tm)
   return loops;
 }
 
-/// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertices[i]`) and
+/// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertex_list[i]`) and
 /// throws a Mesh_contraction_skeletonization_error for the first violated precondition.
 template <class TriangleMesh, class VertexPointMap, class Traits>
 void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Traits& traits,
-                          std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertices,
+                          std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_list,
                           std::vector<std::array<double, 3> >& xyz, std::vector<Triangle>& faces_out)
 {
   typedef Mesh_contraction_skeletonization_error Error;
@@ -64,26 +64,26 @@ void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Trai
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
 
-  vertices.clear();
+  vertex_list.clear();
   xyz.clear();
   faces_out.clear();
   std::unordered_map<vertex_descriptor, int, boost::hash<vertex_descriptor> > index;
-  for(vertex_descriptor v : CGAL::vertices(tm))
+  for(vertex_descriptor v : vertices(tm))
   {
     const auto& p = get(vpm, v);
     const std::array<double, 3> c = {CGAL::to_double(traits.compute_x_3_object()(p)),
                                      CGAL::to_double(traits.compute_y_3_object()(p)),
                                      CGAL::to_double(traits.compute_z_3_object()(p))};
     if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
-      throw Error(Error::NON_FINITE_POINT, "vertex " + std::to_string(vertices.size())
+      throw Error(Error::NON_FINITE_POINT, "vertex " + std::to_string(vertex_list.size())
                                              + " has a non-finite coordinate (NaN or infinity)");
-    index.emplace(v, static_cast<int>(vertices.size()));
-    vertices.push_back(v);
+    index.emplace(v, static_cast<int>(vertex_list.size()));
+    vertex_list.push_back(v);
     xyz.push_back(c);
   }
 
   std::size_t face_number = 0;
-  for(face_descriptor f : CGAL::faces(tm))
+  for(face_descriptor f : faces(tm))
   {
     Triangle t;
     std::size_t count = 0;
@@ -112,12 +112,12 @@ void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Trai
   // A vertex is manifold when one umbrella (the halfedges around it, walked with next/opposite)
   // holds every halfedge that points to it. One pass over the halfedges counts them; PMP's
   // is_non_manifold_vertex() answers the same question but costs O(n) per vertex.
-  std::vector<std::size_t> incoming(vertices.size(), 0);
-  for(halfedge_descriptor h : CGAL::halfedges(tm))
+  std::vector<std::size_t> incoming(vertex_list.size(), 0);
+  for(halfedge_descriptor h : halfedges(tm))
     ++incoming[static_cast<std::size_t>(index.at(target(h, tm)))];
-  for(std::size_t i = 0; i < vertices.size(); ++i)
+  for(std::size_t i = 0; i < vertex_list.size(); ++i)
   {
-    const halfedge_descriptor h = halfedge(vertices[i], tm);
+    const halfedge_descriptor h = halfedge(vertex_list[i], tm);
     if(h == boost::graph_traits<TriangleMesh>::null_halfedge())
       continue; // isolated vertex: no face references it, the pipeline ignores it
     std::size_t umbrella = 0;

@@ -1,0 +1,38 @@
+# The package's examples. Each one is a single .cpp that takes the mesh as argv[1] and defaults to
+# CGAL's elephant (MCS_DEFAULT_MESH); the tests run each one on ${MCS_MESH_DIR}/elephant.off.
+
+set(MCS_EXAMPLES
+  simple_skeleton_example        # extract_mesh_contraction_skeleton() on a Surface_mesh, polylines out
+  step_by_step_example           # contraction, surgery, refinement one at a time, with a visitor
+  polyhedron_example             # the same on a Polyhedron_3
+  correspondence_example         # input vertex -> skeleton node, as CSV
+  branch_thickness_example)      # local thickness per branch (segmentation, Section 8.1)
+
+set(MCS_EXAMPLE_MESH "${MCS_MESH_DIR}/elephant.off")
+
+foreach(example IN LISTS MCS_EXAMPLES)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL::Mesh_contraction_skeletonization)
+  target_compile_definitions(${example} PRIVATE MCS_DEFAULT_MESH="${MCS_EXAMPLE_MESH}")
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${example} PRIVATE -Wall -Wextra)
+  endif()
+endforeach()
+
+if(NOT MCS_BUILD_TESTS)
+  return()
+endif()
+
+# Outputs that the examples write go to the build folder, never next to the sources.
+set(MCS_EXAMPLE_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}")
+add_test(NAME example_simple_skeleton
+         COMMAND simple_skeleton_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_polylines.txt")
+add_test(NAME example_step_by_step COMMAND step_by_step_example "${MCS_EXAMPLE_MESH}")
+add_test(NAME example_polyhedron COMMAND polyhedron_example "${MCS_EXAMPLE_MESH}")
+add_test(NAME example_correspondence
+         COMMAND correspondence_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_correspondence.csv")
+add_test(NAME example_branch_thickness COMMAND branch_thickness_example "${MCS_EXAMPLE_MESH}")
+
+# The step-by-step example must report a converged contraction (the iteration limit is not an error
+# for the library, but on the elephant it would mean a regression).
+set_tests_properties(example_step_by_step PROPERTIES FAIL_REGULAR_EXPRESSION "NOT converged")

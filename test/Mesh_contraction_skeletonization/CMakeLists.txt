@@ -1,0 +1,41 @@
+# Unit tests of the package (Boost.Test, registered with CTest).
+#
+# Few executables on purpose: every translation unit that includes the package and CGAL takes about a
+# minute to compile. Each executable is registered once per test suite, so that `ctest -j` spreads
+# the suites over the cores and a failure names its suite.
+
+find_package(Boost REQUIRED COMPONENTS unit_test_framework)
+
+option(MCS_FUZZ "Build the fuzz targets in test/Mesh_contraction_skeletonization/fuzz" OFF)
+
+# mcs_add_boost_test(<name> SOURCES <files...> SUITES <suites...>)
+# Builds <name> from SOURCES against the package and Boost.Test (shared library), and adds one CTest
+# test <name>.<suite> per suite (all of <name> if SUITES is empty).
+function(mcs_add_boost_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;SUITES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_contraction_skeletonization Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK "MCS_MESH_DIR=\"${MCS_MESH_DIR}\"")
+  if(ARG_SUITES)
+    foreach(suite IN LISTS ARG_SUITES)
+      add_test(NAME ${name}.${suite} COMMAND ${name} --run_test=${suite} --report_level=short)
+    endforeach()
+  else()
+    add_test(NAME ${name} COMMAND ${name} --report_level=short)
+  endif()
+endfunction()
+
+# Section 4: the Laplacian, convergence, invariance, resolution, degeneracies, mesh types, API.
+mcs_add_boost_test(test_contraction
+  SOURCES test_contraction.cpp
+  SUITES laplacian convergence invariance resolution degenerate mesh_types api)
+
+# Sections 5 and 6: the skeleton's topology, mapping, determinism, refinement and radii.
+mcs_add_boost_test(test_skeleton
+  SOURCES test_skeleton.cpp
+  SUITES real_meshes generated invariance refinement api)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MCS_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,128 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Test shapes defined as implicit surfaces f(p) = 0 (f < 0 inside), meshed by CGAL's
+// Surface_mesher with the Manifold_tag, so that the result is a closed 2-manifold triangle mesh
+// with well-shaped (Delaunay) triangles:
+//   - double torus (genus 2): a tube around a figure-eight curve;
+//   - k-armed star: a ball with k capsule-shaped arms (k terminal nodes expected);
+//   - C-shaped tube: a thick tube bent along 270 degrees of a circle, whose centre of mass lies
+//     outside it (the paper's failure case for the embedding refinement, Section 6).
+
+#ifndef MCS_TEST_IMPLICIT_SHAPES_H
+#define MCS_TEST_IMPLICIT_SHAPES_H
+
+#include "mcs_test_shapes.h"
+
+#include <CGAL/Complex_2_in_triangulation_3.h>
+#include <CGAL/IO/facets_in_complex_2_to_triangle_mesh.h>
+#include <CGAL/Implicit_surface_3.h>
+#include <CGAL/Surface_mesh_default_triangulation_3.h>
+#include <CGAL/make_surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+namespace mcs_test {
+
+/// Meshes {f = 0} inside the ball (`centre`, `radius`); f(centre) must be < 0. `size` bounds the
+/// radius of the surface Delaunay balls (about the edge length), `distance` the distance from the
+/// triangles' circumcentres to the surface.
+inline Mesh mesh_implicit(const std::function<double(const Point&)>& f, const Point& centre, double radius,
+                          double size, double distance)
+{
+  typedef CGAL::Surface_mesh_default_triangulation_3 Tr;
+  typedef CGAL::Complex_2_in_triangulation_3<Tr> C2t3;
+  typedef Tr::Geom_traits GT;
+  typedef CGAL::Implicit_surface_3<GT, std::function<GT::FT(GT::Point_3)> > Surface;
+  if(!(f(centre) < 0.))
+    throw std::logic_error("mesh_implicit: the centre of the bounding ball must be inside the surface");
+  Tr tr;
+  C2t3 c2t3(tr);
+  // relative error bound of the oracle's bisection: far below the triangle size
+  Surface surface([&f](GT::Point_3 p) { return GT::FT(f(Point(p.x(), p.y(), p.z()))); },
+                  GT::Sphere_3(GT::Point_3(centre.x(), centre.y(), centre.z()), radius * radius), 1e-6);
+  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(25., size, distance);
+  CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag());
+  Mesh mesh;
+  CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, mesh);
+  if(mesh.is_empty() || !CGAL::is_closed(mesh))
+    throw std::logic_error("mesh_implicit: the surface mesher did not produce a closed mesh");
+  return mesh;
+}
+
+/// Distance from p to the segment [a, b].
+inline double distance_to_segment(const Point& p, const Point& a, const Point& b)
+{
+  const Vector ab = b - a;
+  const double t = std::clamp(CGAL::to_double((p - a) * ab / ab.squared_length()), 0., 1.);
+  return std::sqrt(CGAL::squared_distance(p, a + t * ab));
+}
+
+/// Polynomial smooth minimum (fillet of width ~k where two shapes meet): keeps the union's surface
+/// smooth so that the mesher need not resolve a sharp crease.
+inline double smooth_min(double a, double b, double k)
+{
+  const double h = std::max(k - std::abs(a - b), 0.) / k;
+  return std::min(a, b) - 0.25 * h * h * k;
+}
+
+/// Genus-2 surface (g(x) + y^2)^2 + z^2 = 0.01 with g(x) = x (x - 1)^2 (x - 2): a tube of radius
+/// about 0.1 around the figure-eight curve y^2 = -g(x), x in [0, 2], whose two loops meet at
+/// (1, 0, 0). Both holes stay open: at their centres (0.5, 0, 0) and (1.5, 0, 0), f = 0.025 > 0.
+inline Mesh make_double_torus()
+{
+  const auto f = [](const Point& p) {
+    const double x = p.x(), y = p.y(), z = p.z();
+    const double g = x * (x - 1.) * (x - 1.) * (x - 2.);
+    return (g + y * y) * (g + y * y) + z * z - 0.01;
+  };
+  return mesh_implicit(f, Point(1., 0., 0.), 1.3, 0.02, 0.002);
+}
+
+/// A ball of radius 1 with k capsule arms of radius `arm_radius` reaching `arm_length` from the
+/// centre, evenly spaced in the xy plane: a skeleton with exactly k terminal nodes.
+inline Mesh make_star(std::size_t k, double arm_radius = 0.25, double arm_length = 2.5)
+{
+  std::vector<Point> tips;
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const double a = 2. * pi * double(i) / double(k) + 0.1; // off-axis, so no symmetry plane is a grid plane
+    tips.emplace_back(arm_length * std::cos(a), arm_length * std::sin(a), 0.);
+  }
+  const auto f = [tips, arm_radius](const Point& p) {
+    double d = std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1.;
+    for(const Point& t : tips)
+      d = smooth_min(d, distance_to_segment(p, CGAL::ORIGIN, t) - arm_radius, 0.15);
+    return d;
+  };
+  return mesh_implicit(f, CGAL::ORIGIN, arm_length + arm_radius + 0.2, 0.06, 0.006);
+}
+
+/// Tube of radius `tube_radius` around the arc of radius 1 in the xy plane, angles in
+/// [-135, 135] degrees, with round ends. Its centre of mass is near (0.3, 0, 0), outside the tube.
+inline Mesh make_c_shape(double tube_radius = 0.3)
+{
+  const double half = 0.75 * pi;
+  const Point end_a(std::cos(half), std::sin(half), 0.), end_b(std::cos(half), -std::sin(half), 0.);
+  const auto f = [=](const Point& p) {
+    const double angle = std::atan2(p.y(), p.x());
+    double d;
+    if(std::abs(angle) <= half)
+    {
+      const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
+      d = std::sqrt((rho - 1.) * (rho - 1.) + p.z() * p.z());
+    }
+    else
+      d = std::sqrt(std::min(CGAL::squared_distance(p, end_a), CGAL::squared_distance(p, end_b)));
+    return d - tube_radius;
+  };
+  return mesh_implicit(f, Point(1., 0., 0.), 2.2 + tube_radius, 0.05, 0.005);
+}
+
+} // namespace mcs_test
+
+#endif // MCS_TEST_IMPLICIT_SHAPES_H

@@ -1,0 +1,586 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the skeleton: connectivity surgery (paper, Section 5) and embedding refinement
+// (Section 6) on CGAL's meshes and on generated shapes with known answers: the mapping of input
+// vertices to nodes, topology (components, cycles = genus, terminals), determinism, invariance,
+// nodes inside the shape, thickness, and the agreement of the free function with the step API.
+
+#define BOOST_TEST_MODULE Mesh_contraction_skeletonization skeleton
+#include <boost/test/data/monomorphic.hpp>
+#include <boost/test/data/test_case.hpp>
+#include <boost/test/unit_test.hpp>
+
+#include "mcs_test_compare.h"
+#include "mcs_test_implicit_shapes.h"
+#include "mcs_test_shapes.h"
+
+#include <CGAL/Mesh_contraction_skeletonization.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace bdata = boost::unit_test::data;
+using namespace mcs_test;
+namespace internal = CGAL::Mesh_contraction_internal;
+
+namespace {
+
+typedef Skeletonization::Edge_collapse Edge_collapse;
+
+/// Everything the step API produces for one mesh.
+struct Pipeline
+{
+  std::unique_ptr<Mesh> mesh; // the skeletonization refers to it: keep its address stable
+  std::unique_ptr<Skeletonization> skeletonization;
+  Skeleton unrefined, refined;
+  std::vector<Edge_collapse> collapses;
+};
+
+std::unique_ptr<Pipeline> run_pipeline(const Mesh& mesh)
+{
+  auto p = std::make_unique<Pipeline>();
+  p->mesh = std::make_unique<Mesh>(mesh);
+  p->skeletonization = std::make_unique<Skeletonization>(*p->mesh);
+  p->skeletonization->contract_until_convergence();
+  p->skeletonization->connectivity_surgery(p->unrefined);
+  p->collapses = p->skeletonization->edge_collapses();
+  p->skeletonization->refine_embedding(p->refined);
+  return p;
+}
+
+double capsule_radius() { return 0.5; }
+double capsule_length() { return 5.; }
+
+/// CGAL's meshes (file names) and generated shapes ("gen:...") run once per process.
+const Pipeline& pipeline(const std::string& name)
+{
+  static std::map<std::string, std::unique_ptr<Pipeline> > cache;
+  auto it = cache.find(name);
+  if(it != cache.end())
+    return *it->second;
+  Mesh mesh;
+  if(name == "gen:torus")
+    mesh = make_torus(2., 0.5, 64, 20);
+  else if(name == "gen:double_torus")
+    mesh = make_double_torus();
+  else if(name == "gen:star3")
+    mesh = make_star(3);
+  else if(name == "gen:star5")
+    mesh = make_star(5);
+  else if(name == "gen:capsule")
+    mesh = make_capsule(capsule_radius(), capsule_length(), 32);
+  else if(name == "gen:c_shape")
+    mesh = make_c_shape();
+  else
+    mesh = read_mesh(name);
+  return *cache.emplace(name, run_pipeline(mesh)).first->second;
+}
+
+const std::vector<std::string> real_meshes = {"elephant.off", "eight.off", "knot.off", "elk.off", "bones.off",
+                                              "hand.off", "dino.off", "camel.off", "man.off", "armadillo.off"};
+const std::vector<std::string> generated = {"gen:torus", "gen:double_torus", "gen:star3", "gen:star5", "gen:capsule",
+                                            "gen:c_shape"};
+
+std::vector<std::string> all_meshes()
+{
+  std::vector<std::string> all = real_meshes;
+  all.insert(all.end(), generated.begin(), generated.end());
+  return all;
+}
+
+/// Genus stated by issue 3 for CGAL's meshes (a check that our reading of the data is right).
+const std::map<std::string, std::size_t> stated_genus = {{"eight.off", 2}, {"knot.off", 1}, {"elk.off", 1},
+                                                         {"elephant.off", 3}, {"gen:torus", 1}, {"gen:double_torus", 2}};
+
+/// Exact comparison: same nodes in the same order, same edges, same regions and radii.
+std::string identical(const Skeleton& a, const Skeleton& b)
+{
+  if(num_vertices(a) != num_vertices(b) || num_edges(a) != num_edges(b))
+    return "sizes differ: " + invariants(a).str() + " vs " + invariants(b).str();
+  for(std::size_t k = 0; k < num_vertices(a); ++k)
+  {
+    if(a[k].point != b[k].point)
+      return "node " + std::to_string(k) + " has a different position";
+    if(a[k].vertices != b[k].vertices)
+      return "node " + std::to_string(k) + " has different vertices";
+    if(a[k].radius != b[k].radius)
+      return "node " + std::to_string(k) + " has a different radius";
+  }
+  std::set<std::pair<std::size_t, std::size_t> > ea, eb;
+  for(auto e : CGAL::make_range(boost::edges(a)))
+    ea.insert(std::minmax(source(e, a), target(e, a)));
+  for(auto e : CGAL::make_range(boost::edges(b)))
+    eb.insert(std::minmax(source(e, b), target(e, b)));
+  if(ea != eb)
+    return "edge sets differ";
+  return "";
+}
+
+} // namespace
+
+// =====================================================================================================
+BOOST_AUTO_TEST_SUITE(real_meshes)
+
+// Issue 3: every input vertex belongs to exactly one node, before and after refinement (junction
+// merging must keep the mapping exact).
+BOOST_DATA_TEST_CASE(every_vertex_mapped_exactly_once, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  BOOST_TEST(check_partition(p.unrefined, *p.mesh) == "", name << " (unrefined)");
+  BOOST_TEST(check_partition(p.refined, *p.mesh) == "", name << " (refined)");
+}
+
+// One skeleton component per mesh component (bones.off has 26).
+BOOST_DATA_TEST_CASE(components_equal_mesh_components, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  const std::size_t expected = number_of_components(*p.mesh);
+  if(name == "bones.off")
+    BOOST_TEST(expected == 26u);
+  BOOST_TEST(invariants(p.unrefined).components == expected, name << ": unrefined " << invariants(p.unrefined).str());
+  BOOST_TEST(invariants(p.refined).components == expected, name << ": refined " << invariants(p.refined).str());
+}
+
+// Homotopy (the tunnel rule of Section 5): independent cycles E - V + C = genus.
+BOOST_DATA_TEST_CASE(cycles_equal_genus, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  const std::size_t genus = total_genus(*p.mesh);
+  const auto stated = stated_genus.find(name);
+  if(stated != stated_genus.end())
+    BOOST_TEST(genus == stated->second, name << ": the mesh's Euler characteristic gives genus " << genus);
+  BOOST_TEST(invariants(p.unrefined).cycles == long(genus), name << ": unrefined " << invariants(p.unrefined).str());
+  BOOST_TEST(invariants(p.refined).cycles == long(genus), name << ": refined " << invariants(p.refined).str());
+  BOOST_TEST(p.skeletonization->number_of_forced_collapses() == 0u);
+}
+
+BOOST_DATA_TEST_CASE(no_self_loops_or_parallel_edges, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  for(const Skeleton* s : {&p.unrefined, &p.refined})
+  {
+    const Skeleton_invariants i = invariants(*s);
+    BOOST_TEST(i.self_loops == 0u, name << ": " << i.str());
+    BOOST_TEST(i.parallel_edges == 0u, name << ": " << i.str());
+  }
+}
+
+// The recorded collapses replay the surgery: every vertex that is not a node's survivor is the
+// source of exactly one collapse, no survivor ever is, each target is still alive when used, and
+// following the collapses from any vertex ends at the node that lists it.
+BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  const Mesh& mesh = *p.mesh;
+  // the survivor of an unrefined node is the vertex whose contracted position is the node's
+  std::map<Vertex, std::size_t> node_of;
+  std::map<Vertex, std::size_t> survivor_node;
+  for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
+    for(Vertex v : p.unrefined[k].vertices)
+    {
+      node_of[v] = k;
+      if(p.skeletonization->contracted_point(v) == p.unrefined[k].point)
+        survivor_node[v] = k;
+    }
+  std::map<Vertex, std::size_t> as_source;
+  std::set<Vertex> removed;
+  std::map<Vertex, Vertex> merged_into;
+  std::size_t dead_targets = 0;
+  for(const Edge_collapse& c : p.collapses)
+  {
+    ++as_source[c.source];
+    if(removed.count(c.target))
+      ++dead_targets;
+    removed.insert(c.source);
+    merged_into[c.source] = c.target;
+  }
+  BOOST_TEST(dead_targets == 0u, name << ": " << dead_targets << " collapses into an already removed vertex");
+  BOOST_TEST(p.collapses.size() == mesh.number_of_vertices() - num_vertices(p.unrefined),
+             name << ": " << p.collapses.size() << " collapses for " << mesh.number_of_vertices() << " vertices and "
+                  << num_vertices(p.unrefined) << " nodes");
+  std::size_t wrong = 0, twice = 0;
+  for(Vertex v : mesh.vertices())
+  {
+    const auto s = as_source.find(v);
+    const std::size_t times = s == as_source.end() ? 0 : s->second;
+    if(times > 1)
+      ++twice;
+    Vertex end = v;
+    for(auto m = merged_into.find(end); m != merged_into.end(); m = merged_into.find(end))
+      end = m->second;
+    if(removed.count(end) || !node_of.count(v) || node_of.at(v) != node_of.at(end)
+       || p.unrefined[node_of.at(v)].point != p.skeletonization->contracted_point(end))
+      ++wrong;
+  }
+  BOOST_TEST(twice == 0u, name << ": " << twice << " vertices collapsed more than once");
+  BOOST_TEST(wrong == 0u, name << ": for " << wrong << " vertices the collapses do not lead to their node's survivor");
+  BOOST_TEST(survivor_node.size() >= num_vertices(p.unrefined));
+}
+
+// Junction merging (Section 6) only unites whole regions: each refined node's vertices are the union
+// of some unrefined nodes' vertices, and the node count drops by the number of merges.
+BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  std::map<Vertex, std::size_t> unrefined_node;
+  for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
+    for(Vertex v : p.unrefined[k].vertices)
+      unrefined_node[v] = k;
+  std::map<std::size_t, std::size_t> refined_of_unrefined;
+  std::size_t split = 0;
+  for(std::size_t k = 0; k < num_vertices(p.refined); ++k)
+    for(Vertex v : p.refined[k].vertices)
+    {
+      const auto inserted = refined_of_unrefined.emplace(unrefined_node.at(v), k);
+      if(!inserted.second && inserted.first->second != k)
+        ++split;
+    }
+  BOOST_TEST(split == 0u, name << ": an unrefined region is split between refined nodes");
+  BOOST_TEST(num_vertices(p.refined) + p.skeletonization->number_of_junction_merges() == num_vertices(p.unrefined),
+             name << ": " << num_vertices(p.unrefined) << " nodes, " << p.skeletonization->number_of_junction_merges()
+                  << " merges, " << num_vertices(p.refined) << " refined nodes");
+}
+
+// Issue 4: the refined skeleton lies inside the shape: every node (CGAL::Side_of_triangle_mesh),
+// and >= 95% of points sampled along the edges on every mesh.
+BOOST_DATA_TEST_CASE(refined_skeleton_inside_the_mesh, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  const CGAL::Side_of_triangle_mesh<Mesh, K> side(*p.mesh);
+  std::size_t outside_nodes = 0;
+  for(auto n : CGAL::make_range(boost::vertices(p.refined)))
+    if(side(p.refined[n].point) == CGAL::ON_UNBOUNDED_SIDE)
+      ++outside_nodes;
+  BOOST_TEST(outside_nodes == 0u, name << ": " << outside_nodes << " of " << num_vertices(p.refined) << " nodes outside");
+  const std::vector<Point> samples = sample_skeleton(p.refined, 0.002 * bbox_diagonal(*p.mesh));
+  std::size_t inside = 0;
+  for(const Point& q : samples)
+    if(side(q) != CGAL::ON_UNBOUNDED_SIDE)
+      ++inside;
+  const double fraction = double(inside) / double(samples.size());
+  BOOST_TEST(fraction >= 0.95, name << ": " << 100. * fraction << "% of " << samples.size() << " edge samples inside");
+}
+
+// Thickness r_k (Section 8.1) is positive and finite for every node.
+BOOST_DATA_TEST_CASE(radii_positive, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  std::size_t bad = 0;
+  for(auto n : CGAL::make_range(boost::vertices(p.refined)))
+    if(!(p.refined[n].radius > 0.) || !std::isfinite(p.refined[n].radius))
+      ++bad;
+  BOOST_TEST(bad == 0u, name << ": " << bad << " nodes with a radius that is not a positive number");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =====================================================================================================
+BOOST_AUTO_TEST_SUITE(generated)
+
+// Issue 3: a k-armed star has exactly k terminal nodes (and is a tree).
+BOOST_DATA_TEST_CASE(star_has_k_terminals, bdata::make(std::vector<std::size_t>{3, 5}), k)
+{
+  const Pipeline& p = pipeline("gen:star" + std::to_string(k));
+  for(const Skeleton* s : {&p.unrefined, &p.refined})
+  {
+    const Skeleton_invariants i = invariants(*s);
+    BOOST_TEST(i.terminals == k, "star with " << k << " arms: " << i.str());
+    BOOST_TEST(i.cycles == 0);
+    BOOST_TEST(i.components == 1u);
+  }
+}
+
+// The skeleton of a torus is its core circle: every node and edge sample near it (within a quarter
+// of the tube radius), and the circle covered (every point of the circle near the skeleton).
+BOOST_AUTO_TEST_CASE(torus_skeleton_is_the_core_circle)
+{
+  const double R = 2., r = 0.5;
+  const Pipeline& p = pipeline("gen:torus");
+  double worst = 0.;
+  for(const Point& q : sample_skeleton(p.refined, 0.01))
+  {
+    const double rho = std::sqrt(q.x() * q.x() + q.y() * q.y());
+    worst = std::max(worst, std::sqrt((rho - R) * (rho - R) + q.z() * q.z()));
+  }
+  BOOST_TEST(worst <= 0.25 * r, "a skeleton point is " << worst / r << " tube radii from the core circle");
+  const std::vector<Point> samples = sample_skeleton(p.refined, 0.01);
+  double gap = 0.;
+  for(int i = 0; i < 360; ++i)
+  {
+    const Point c(R * std::cos(i * pi / 180.), R * std::sin(i * pi / 180.), 0.);
+    double best = 1e300;
+    for(const Point& q : samples)
+      best = std::min(best, std::sqrt(CGAL::squared_distance(c, q)));
+    gap = std::max(gap, best);
+  }
+  BOOST_TEST(gap <= 0.25 * r, "a point of the core circle is " << gap / r << " tube radii from the skeleton");
+}
+
+// Radius on a capsule of known radius r: positive everywhere, and r within 10% at the nodes of the
+// cylindrical part (away from the caps by more than r). A node's region there is a band of the
+// cylinder of height ~ the node spacing s, so the mean distance is about sqrt(r^2 + s^2 / 12): for
+// the spacing of this mesh (s < r) within 4% of r; 10% leaves room for a node slightly off the axis.
+BOOST_AUTO_TEST_CASE(capsule_radius_is_the_tube_radius)
+{
+  const double r = capsule_radius(), half = 0.5 * capsule_length();
+  const Pipeline& p = pipeline("gen:capsule");
+  std::size_t checked = 0;
+  for(auto n : CGAL::make_range(boost::vertices(p.refined)))
+  {
+    const Point& q = p.refined[n].point;
+    const double radius = p.refined[n].radius;
+    BOOST_TEST(radius > 0.);
+    const double axis_distance = std::sqrt(q.x() * q.x() + q.y() * q.y());
+    BOOST_TEST(axis_distance <= 0.05 * r, "node at " << q << " is " << axis_distance / r << " radii off the axis");
+    if(std::abs(q.z()) < half - r)
+    {
+      ++checked;
+      BOOST_TEST(std::abs(radius - r) <= 0.1 * r, "node at z = " << q.z() << ": radius " << radius << ", tube radius " << r);
+    }
+  }
+  BOOST_TEST(checked >= 3u, "only " << checked << " nodes on the cylindrical part");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =====================================================================================================
+BOOST_AUTO_TEST_SUITE(invariance)
+
+// Issue 3: deterministic: the same input gives bit-identical output (node order included) twice.
+BOOST_DATA_TEST_CASE(same_output_twice, bdata::make(std::vector<std::string>{"elephant.off", "bones.off", "gen:star5"}), name)
+{
+  const Pipeline& first = pipeline(name);
+  const std::unique_ptr<Pipeline> second = run_pipeline(*first.mesh);
+  BOOST_TEST(identical(first.unrefined, second->unrefined) == "", name << " (unrefined)");
+  BOOST_TEST(identical(first.refined, second->refined) == "", name << " (refined)");
+  bool same_collapses = first.collapses.size() == second->collapses.size();
+  for(std::size_t i = 0; same_collapses && i < first.collapses.size(); ++i)
+  {
+    // the copy of the mesh has the same vertex indices
+    same_collapses = first.collapses[i].source == second->collapses[i].source
+                     && first.collapses[i].target == second->collapses[i].target;
+  }
+  BOOST_TEST(same_collapses, name << ": the collapse sequences differ");
+}
+
+// Issue 3: a shuffled vertex and face order gives the identical skeleton up to relabelling: node
+// positions equal bit for bit, edges equal through their end positions, regions through the input
+// positions of their vertices.
+BOOST_DATA_TEST_CASE(identical_skeleton_for_shuffled_order,
+                     bdata::make(std::vector<std::string>{"elephant.off", "bones.off", "gen:torus"})
+                       * bdata::make(std::vector<unsigned>{1u, 2u}),
+                     name, seed)
+{
+  const Pipeline& reference = pipeline(name);
+  const Shuffled_mesh shuffle = shuffled(*reference.mesh, seed);
+  const std::unique_ptr<Pipeline> p = run_pipeline(shuffle.mesh);
+  const Canonical_skeleton a = canonical(reference.unrefined, *reference.mesh), b = canonical(p->unrefined, *p->mesh);
+  BOOST_TEST((a == b), name << " shuffled (seed " << seed << "), unrefined: " << first_difference(a, b));
+  const Canonical_skeleton c = canonical(reference.refined, *reference.mesh), d = canonical(p->refined, *p->mesh);
+  BOOST_TEST((c == d), name << " shuffled (seed " << seed << "), refined: " << first_difference(c, d));
+}
+
+// Issue 4: rotation, uniform scaling and translation change the final skeleton by < 0.5% of the
+// bounding-box diagonal (symmetric Hausdorff distance of the edge samples, after undoing the
+// transform); the topology must not change at all.
+BOOST_DATA_TEST_CASE(skeleton_under_similarity,
+                     bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "gen:star5"})
+                       * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), random_rotation(1),
+                                                             translation(2.5, -1.5, 4.)}),
+                     name, transform)
+{
+  const Pipeline& reference = pipeline(name);
+  const double diagonal = bbox_diagonal(*reference.mesh);
+  Similarity similarity = transform;
+  for(double& c : similarity.translation) // translations are given in diagonals
+    c *= diagonal;
+  const std::unique_ptr<Pipeline> p = run_pipeline(transformed(*reference.mesh, similarity));
+  const auto back = [&similarity](const Point& q) { return similarity.inverse(q); };
+  const Skeleton refined = map_positions(p->refined, back), unrefined = map_positions(p->unrefined, back);
+  const double step = 1e-3 * diagonal;
+  const Hausdorff_result h = skeleton_hausdorff(reference.refined, refined, step);
+  BOOST_TEST(h.distance < 5e-3 * diagonal,
+             name << ", " << transform << ": " << h.explain(diagonal) << "; before refinement: "
+                  << skeleton_hausdorff(reference.unrefined, unrefined, step).explain(diagonal) << "; skeletons "
+                  << invariants(reference.refined).str() << " and " << invariants(refined).str());
+  BOOST_TEST(invariants(refined).cycles == invariants(reference.refined).cycles);
+  BOOST_TEST(invariants(refined).components == invariants(reference.refined).components);
+}
+
+// Issue 4 (the paper's claim of noise insensitivity): Gaussian noise of 0.5 mean edge lengths
+// along the normals changes the skeleton by < 2% of the diagonal.
+BOOST_DATA_TEST_CASE(skeleton_under_normal_noise, bdata::make(std::vector<std::string>{"elephant.off", "dino.off"}), name)
+{
+  const Pipeline& reference = pipeline(name);
+  const double diagonal = bbox_diagonal(*reference.mesh);
+  const std::unique_ptr<Pipeline> p = run_pipeline(with_normal_noise(*reference.mesh, 0.5, 2026));
+  const Hausdorff_result h = skeleton_hausdorff(reference.refined, p->refined, 1e-3 * diagonal);
+  BOOST_TEST(h.distance < 2e-2 * diagonal, name << " with noise: " << h.explain(diagonal) << "; skeletons "
+                                                << invariants(reference.refined).str() << " and "
+                                                << invariants(p->refined).str());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =====================================================================================================
+BOOST_AUTO_TEST_SUITE(refinement)
+
+// The paper admits that centring a node at its region's boundary displacements can leave it outside
+// a C-shaped cross-section; ours moves such a node back inside. Forced case: one node whose region
+// is the whole C-shaped tube, placed at the region's centre of mass, which is outside the tube.
+BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
+{
+  const double tube_radius = 0.3;
+  const Mesh mesh = make_c_shape(tube_radius);
+  std::vector<Point> points;
+  std::vector<Index_triangle> triangles;
+  mesh_to_arrays(mesh, points, triangles);
+  std::vector<std::array<double, 3> > xyz;
+  for(const Point& q : points)
+    xyz.push_back({q.x(), q.y(), q.z()});
+  std::vector<internal::Triangle> faces;
+  for(const Index_triangle& t : triangles)
+    faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+  const internal::Indexed_mesh indexed = internal::make_canonical_indexed_mesh(xyz, faces);
+
+  internal::Index_skeleton skeleton;
+  skeleton.regions.resize(1);
+  for(int i = 0; i < int(indexed.number_of_vertices()); ++i)
+    skeleton.regions[0].push_back(i);
+  skeleton.positions = indexed.points.colwise().mean();
+  const CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
+  const auto as_point = [](const Eigen::RowVector3d& q) { return Point(q(0), q(1), q(2)); };
+  BOOST_TEST_REQUIRE(side(as_point(skeleton.positions.row(0))) == CGAL::ON_UNBOUNDED_SIDE); // the premise
+
+  const internal::Inside_oracle oracle(indexed);
+  const std::size_t moved = internal::move_nodes_inside(skeleton, oracle, indexed.points);
+  BOOST_TEST(moved == 1u);
+  const Point q = as_point(skeleton.positions.row(0));
+  BOOST_TEST(side(q) == CGAL::ON_BOUNDED_SIDE, "the node was moved to " << q << ", not strictly inside");
+  BOOST_TEST(std::isfinite(q.x()));
+
+  // nodes already inside stay where they are
+  const Eigen::RowVector3d inside_point(1., 0., 0.);
+  internal::Index_skeleton kept = skeleton;
+  kept.positions.row(0) = inside_point;
+  BOOST_TEST(internal::move_nodes_inside(kept, oracle, indexed.points) == 0u);
+  BOOST_TEST(kept.positions.row(0) == inside_point);
+
+  // and the whole pipeline on the C shape keeps every node inside
+  const Pipeline& p = pipeline("gen:c_shape");
+  std::size_t outside = 0;
+  for(auto n : CGAL::make_range(boost::vertices(p.refined)))
+    if(side(p.refined[n].point) == CGAL::ON_UNBOUNDED_SIDE)
+      ++outside;
+  BOOST_TEST(outside == 0u);
+}
+
+// unrefined_skeleton() gives back the surgery's output, and refinement with merging disabled keeps
+// the graph (same nodes, same edges), only moving the nodes.
+BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
+{
+  const Pipeline& p = pipeline("elephant.off");
+  Skeleton again;
+  p.skeletonization->unrefined_skeleton(again);
+  BOOST_TEST(identical(again, p.unrefined) == "");
+
+  Skeletonization s(*p.mesh);
+  s.set_junction_merge_ratio(0.);
+  Skeleton unrefined, refined;
+  s.connectivity_surgery(unrefined);
+  s.refine_embedding(refined);
+  BOOST_TEST(s.number_of_junction_merges() == 0u);
+  BOOST_TEST(num_vertices(refined) == num_vertices(unrefined));
+  BOOST_TEST(num_edges(refined) == num_edges(unrefined));
+  for(std::size_t k = 0; k < num_vertices(refined); ++k)
+    BOOST_TEST_REQUIRE(refined[k].vertices == unrefined[k].vertices);
+}
+
+// Refinement centres the nodes (the purpose of Section 6): the mean centredness sigma_k (standard
+// deviation of the distances from node k to its region's input vertices, relative to the mean
+// distance) must not get worse on average.
+BOOST_DATA_TEST_CASE(refinement_improves_centredness, bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "camel.off", "gen:c_shape"}), name)
+{
+  const Pipeline& p = pipeline(name);
+  const auto mean_relative_sigma = [&p](const Skeleton& s) {
+    double total = 0.;
+    for(auto n : CGAL::make_range(boost::vertices(s)))
+    {
+      double sum = 0., sum2 = 0.;
+      for(Vertex v : s[n].vertices)
+      {
+        const double d = std::sqrt(CGAL::squared_distance(s[n].point, p.mesh->point(v)));
+        sum += d;
+        sum2 += d * d;
+      }
+      const double m = double(s[n].vertices.size());
+      const double mean = sum / m;
+      total += std::sqrt(std::max(0., sum2 / m - mean * mean)) / mean;
+    }
+    return total / double(num_vertices(s));
+  };
+  const double before = mean_relative_sigma(p.unrefined), after = mean_relative_sigma(p.refined);
+  BOOST_TEST(after <= before, name << ": mean relative sigma " << before << " before refinement, " << after << " after");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =====================================================================================================
+BOOST_AUTO_TEST_SUITE(api)
+
+// The free function runs the same three steps as operator() and the step API: identical results.
+BOOST_DATA_TEST_CASE(free_function_and_step_api_agree, bdata::make(std::vector<std::string>{"elephant.off", "gen:star3"}), name)
+{
+  const Pipeline& p = pipeline(name);
+  Skeleton from_function;
+  CGAL::extract_mesh_contraction_skeleton(*p.mesh, from_function);
+  BOOST_TEST(identical(from_function, p.refined) == "", name << ": free function vs steps");
+  Skeleton from_operator;
+  Skeletonization s(*p.mesh);
+  s(from_operator);
+  BOOST_TEST(identical(from_operator, p.refined) == "", name << ": operator() vs steps");
+}
+
+// Named parameters reach the algorithm: the same as the corresponding setters.
+BOOST_AUTO_TEST_CASE(named_parameters_match_setters)
+{
+  const Mesh& mesh = *pipeline("elephant.off").mesh;
+  Skeleton from_function;
+  CGAL::extract_mesh_contraction_skeleton(
+    mesh, from_function,
+    CGAL::parameters::contraction_strength(3e-3, CGAL::parameters::sampling_weight(0.2, CGAL::parameters::junction_merge_ratio(0.5)))
+      .number_of_iterations(20));
+  Skeletonization s(mesh);
+  s.set_contraction_strength(3e-3);
+  s.set_sampling_weight(0.2);
+  s.set_junction_merge_ratio(0.5);
+  s.set_max_iterations(20);
+  Skeleton from_setters;
+  s(from_setters);
+  BOOST_TEST(identical(from_function, from_setters) == "");
+  // and they do change something: the defaults give another skeleton
+  BOOST_TEST(identical(from_function, pipeline("elephant.off").refined) != "");
+}
+
+// connectivity_surgery() on a fresh object contracts first; the node positions of the surgery are
+// contracted positions of vertices.
+BOOST_AUTO_TEST_CASE(surgery_contracts_first)
+{
+  const Pipeline& p = pipeline("eight.off");
+  Skeletonization s(*p.mesh);
+  Skeleton skeleton;
+  s.connectivity_surgery(skeleton);
+  BOOST_TEST(s.is_converged());
+  BOOST_TEST(identical(skeleton, p.unrefined) == "");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
