@@ -40,6 +40,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <istream>
 #include <limits>
 #include <map>
@@ -349,7 +350,7 @@ void parse_ascii_OFF(const std::string& text, const std::string& name, PointRang
     char* end = nullptr;
     errno = 0;
     const long long v = std::strtoll(token.c_str(), &end, 10);
-    if(end == token.c_str() || *end != '\0' || errno != 0 || v < lo || v > hi)
+    if(end == token.c_str() || end != token.c_str() + token.size() || errno != 0 || v < lo || v > hi)
       throw Error(Error::EMPTY_MESH, where() + what + " '" + printable(token) + "' is not an integer in [" + std::to_string(lo)
                                        + ", " + std::to_string(hi) + "]");
     return static_cast<std::size_t>(v);
@@ -395,7 +396,7 @@ void parse_ascii_OFF(const std::string& text, const std::string& name, PointRang
     {
       char* end = nullptr;
       c[i] = std::strtod(t[i].c_str(), &end);
-      if(end == t[i].c_str() || *end != '\0')
+      if(end == t[i].c_str() || end != t[i].c_str() + t[i].size())
         throw Error(Error::EMPTY_MESH, where() + "vertex " + std::to_string(v) + ": '" + printable(t[i])
                                          + "' is not a number");
       if(!std::isfinite(c[i]))
@@ -827,6 +828,57 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   }
   else if(zero_area > 0)
     report.kept_zero_area_faces = zero_area;
+
+  // --- 7. every component must enclose a volume. A flat closed surface (e.g. two triangles glued
+  // back to back, or a filled hole that closes a planar patch) has no interior: the volume ratio of
+  // the contraction is undefined and "inside the mesh" is meaningless (CGAL's ray casting
+  // Side_of_triangle_mesh was seen never to return on one, found by our fuzzer).
+  {
+    std::vector<std::size_t> component(tm.number_of_vertices());
+    for(std::size_t i = 0; i < component.size(); ++i)
+      component[i] = i;
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t i) {
+      while(component[i] != i)
+        i = component[i] = component[component[i]];
+      return i;
+    };
+    for(Halfedge_index h : tm.halfedges())
+      component[find(tm.source(h))] = find(tm.target(h));
+    std::map<std::size_t, std::array<double, 7> > stats; // volume, bounding box
+    for(Face_index f : tm.faces())
+    {
+      const Halfedge_index h = tm.halfedge(f);
+      const Point& a = tm.point(tm.source(h));
+      const Point& b = tm.point(tm.target(h));
+      const Point& c = tm.point(tm.target(tm.next(h)));
+      const double v = CGAL::to_double(CGAL::scalar_product(a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN))) / 6.;
+      auto it = stats.find(find(tm.source(h)));
+      if(it == stats.end())
+      {
+        const double x = CGAL::to_double(a.x()), y = CGAL::to_double(a.y()), z = CGAL::to_double(a.z());
+        it = stats.emplace(find(tm.source(h)), std::array<double, 7>{0., x, y, z, x, y, z}).first;
+      }
+      std::array<double, 7>& st = it->second;
+      st[0] += v;
+      for(const Point* p : {&a, &b, &c})
+        for(int i = 0; i < 3; ++i)
+        {
+          const double x = CGAL::to_double((*p)[i]);
+          st[1 + i] = (std::min)(st[1 + i], x);
+          st[4 + i] = (std::max)(st[4 + i], x);
+        }
+    }
+    for(const auto& entry : stats)
+    {
+      const std::array<double, 7>& st = entry.second;
+      const double diagonal = std::sqrt(CGAL::square(st[4] - st[1]) + CGAL::square(st[5] - st[2]) + CGAL::square(st[6] - st[3]));
+      // 1e-9 of the bounding cube of the diagonal: far below any real shape, far above rounding.
+      if(!(std::abs(st[0]) > 1e-9 * diagonal * diagonal * diagonal))
+        throw Error(Error::EMPTY_MESH, name + ": a connected component (with vertex "
+                                         + std::to_string(report.mesh_to_input[entry.first] != npos ? report.mesh_to_input[entry.first] : entry.first)
+                                         + ") encloses no volume (it is flat)");
+    }
+  }
 
   // Validate what the contraction needs; each check names the first offender.
   for(Vertex_index v : tm.vertices())

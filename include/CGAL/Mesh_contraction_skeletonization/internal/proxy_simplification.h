@@ -14,15 +14,17 @@
 // keeps cycles = genus): a collapse (i -> j) must satisfy the link condition (every common neighbour
 // of i and j spans a face with them, and the edge bounds exactly two faces), must not flip or
 // degenerate a face, and must leave every component at least `minimum_component_size` vertices.
-// Cost: Garland-Heckbert plane quadrics, (Q_i + Q_j)(v_j); vertices keep their input positions, so
-// the proxy's vertices are a subset of the input's.
+// Cost: the edge's squared length, shortest first, so the proxy keeps a uniform sampling like the
+// meshes the contraction weights were designed for. (Garland-Heckbert quadrics, tried first, give an
+// adaptive proxy with large flat triangles; on armadillo x4 it lost the tail and the ears: 11
+// terminals instead of 17.) Vertices keep their input positions, so the proxy's vertices are a subset
+// of the input's.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 
 #include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
-#include <CGAL/Mesh_contraction_skeletonization/internal/connectivity_surgery.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -57,27 +59,6 @@ public:
     for(Eigen::Index i = 0; i < mesh.points.rows(); ++i)
       points_.row(i) = (mesh.points.row(i) - centroid) / (diagonal > 0. ? diagonal : 1.);
 
-    // plane quadrics, weighted by face area so that the error is an integral over the surface
-    quadrics_.assign(n, Quadric{});
-    for(const Triangle& t : mesh.faces)
-    {
-      const Eigen::RowVector3d a = points_.row(t[0]);
-      const Eigen::RowVector3d normal = (points_.row(t[1]) - a).cross(points_.row(t[2]) - a);
-      const double twice_area = normal.norm();
-      if(!(twice_area > 0.))
-        continue;
-      const Eigen::RowVector3d u = normal / twice_area;
-      const double p[4] = {u(0), u(1), u(2), -u.dot(a)};
-      Quadric q{};
-      int slot = 0;
-      for(int r = 0; r < 4; ++r)
-        for(int c = r; c < 4; ++c, ++slot)
-          q[static_cast<std::size_t>(slot)] = 0.5 * twice_area * p[r] * p[c];
-      for(int v : t)
-        for(std::size_t s = 0; s < 10; ++s)
-          quadrics_[static_cast<std::size_t>(v)][s] += q[s];
-    }
-
     // component sizes, so that no component is simplified below a tetrahedron-like remnant
     component_.assign(n, -1);
     std::vector<int> stack;
@@ -102,7 +83,6 @@ public:
           }
       }
     }
-    version_.assign(n, 0);
   }
 
   Proxy_mesh run()
@@ -118,13 +98,6 @@ public:
       queue_.pop();
       if(!complex_.is_alive(e.source) || !complex_.is_alive(e.target))
         continue;
-      if(version_[static_cast<std::size_t>(e.source)] != e.source_version
-         || version_[static_cast<std::size_t>(e.target)] != e.target_version)
-      {
-        // quadrics only grow: the stored cost was a lower bound, re-queue with the current one
-        push(e.source, e.target);
-        continue;
-      }
       if(!is_valid_collapse(e.source, e.target))
         continue;
       collapse(e.source, e.target);
@@ -138,7 +111,6 @@ private:
   {
     double cost;
     int source, target;
-    unsigned source_version, target_version;
   };
   struct Entry_greater
   {
@@ -152,16 +124,10 @@ private:
     }
   };
 
-  double cost(int i, int j) const
-  {
-    const Eigen::RowVector3d vj = points_.row(j);
-    return std::max(0., evaluate_quadric(quadrics_[static_cast<std::size_t>(i)], vj)
-                          + evaluate_quadric(quadrics_[static_cast<std::size_t>(j)], vj));
-  }
-
+  // an edge's length never changes (vertices keep their positions): entries never go stale
   void push(int i, int j)
   {
-    queue_.push(Entry{cost(i, j), i, j, version_[static_cast<std::size_t>(i)], version_[static_cast<std::size_t>(j)]});
+    queue_.push(Entry{(points_.row(i) - points_.row(j)).squaredNorm(), i, j});
   }
 
   bool is_valid_collapse(int i, int j)
@@ -180,7 +146,7 @@ private:
       if(!complex_.has_triangle(i, j, k))
         return false;
     // no face of i may flip or degenerate when i moves to v_j
-    const Eigen::RowVector3d vi = mesh_.points.row(i), vj = mesh_.points.row(j);
+    const Eigen::RowVector3d vj = mesh_.points.row(j);
     for(int f : complex_.incident_faces(i))
     {
       const Triangle& t = complex_.face(f);
@@ -199,7 +165,6 @@ private:
       if(!(before.dot(after) > 0.) || !(after.norm() > 1e-3 * longest))
         return false;
     }
-    (void)vi;
     return true;
   }
 
@@ -209,11 +174,8 @@ private:
     std::sort(old_j_neighbors.begin(), old_j_neighbors.end());
     const std::vector<int> old_neighbors = complex_.collapse(i, j);
     collapses_.emplace_back(i, j);
-    for(std::size_t s = 0; s < 10; ++s)
-      quadrics_[static_cast<std::size_t>(j)][s] += quadrics_[static_cast<std::size_t>(i)][s];
-    ++version_[static_cast<std::size_t>(j)];
     --component_size_[static_cast<std::size_t>(component_[static_cast<std::size_t>(j)])];
-    // costs only grew (lazy), except that the edges (j, k) new to j need entries
+    // the edges (j, k) new to j need entries
     for(int k : old_neighbors)
       if(!std::binary_search(old_j_neighbors.begin(), old_j_neighbors.end(), k))
       {
@@ -256,10 +218,8 @@ private:
   std::size_t target_;
   Collapsible_complex complex_;
   Positions points_;
-  std::vector<Quadric> quadrics_;
   std::vector<int> component_;
   std::vector<std::size_t> component_size_;
-  std::vector<unsigned> version_;
   std::vector<int> common_;
   std::priority_queue<Entry, std::vector<Entry>, Entry_greater> queue_;
   std::vector<std::pair<int, int> > collapses_;
