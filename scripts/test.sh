@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
-# The README's second command: install what is missing, build, and run every test (unit tests,
-# examples, the command-line tool, the documentation with warnings as errors, the sanitizer build
-# and a bounded fuzzing run).
+# The README's second command: install what is missing, build, and run every test: unit tests,
+# examples, the command-line tool's tests, the documentation (warnings are errors), the same tests
+# under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/), and a bounded libFuzzer run
+# (build-fuzz/, about a minute).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
 scripts/build.sh
 cmake --build build --target doc
 (cd build && ctest --output-on-failure -j 2)
+tools/tests/run_sanitizers.sh
+tools/tests/run_fuzz.sh
+echo "all tests passed"
