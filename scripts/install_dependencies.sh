@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs, if any is missing. Safe to run again.
 set -euo pipefail
-packages=(build-essential cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-graph-dev
+packages=(build-essential cmake python3 libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-graph-dev
           libboost-test-dev libsuitesparse-dev doxygen clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do

@@ -4,8 +4,7 @@
 // === Inside test and "move back inside" for skeleton nodes (our addition to Section 6)
 //
 // The paper's refinement moves a node to the centre of mass of its region, which lies outside the
-// shape for C-shaped cross-sections. We detect such nodes with CGAL::Side_of_triangle_mesh (exact
-// predicates) and move each one to the middle of the chord through the surface at its closest point:
+// shape for C-shaped cross-sections. We detect such nodes by ray parity and move each one to the middle of the chord through the surface at its closest point:
 // from the closest surface point c, shoot a ray along the inward normal of c's face; the first hit h
 // bounds the local cross-section, and (c + h) / 2 is the centre of the largest inscribed segment in
 // that direction, inside the shape whenever the surface is closed and consistently oriented.
@@ -19,9 +18,10 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -36,7 +36,6 @@ class Inside_oracle
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
   typedef CGAL::AABB_traits<K, Primitive> Traits;
   typedef CGAL::AABB_tree<Traits> Tree;
-  typedef CGAL::Side_of_triangle_mesh<Mesh, K, Default, Tree> Side;
 
 public:
   explicit Inside_oracle(const Indexed_mesh& mesh)
@@ -52,15 +51,46 @@ public:
     // validation in front of the pipeline rejects such meshes before we get here
     tree_ = std::make_unique<Tree>(faces(mesh_).first, faces(mesh_).second, mesh_);
     tree_->accelerate_distance_queries();
-    side_ = std::make_unique<Side>(*tree_);
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
   }
 
   /// Strictly inside: a node on the surface is not centred either, so it counts as outside.
+  ///
+  /// Ray parity with a bounded number of rays. CGAL::Side_of_triangle_mesh retries random rays until
+  /// one misses every edge and vertex, and never returned on a degenerate hole-filled tube the fuzzer
+  /// found; here a ray that grazes an edge, a vertex or a face's plane is discarded and the next of
+  /// seven fixed directions is tried; if all graze, the point counts as outside (the caller then
+  /// looks for another candidate).
   bool is_inside(const Eigen::RowVector3d& p) const
   {
-    return (*side_)(Point(p(0), p(1), p(2))) == CGAL::ON_BOUNDED_SIDE;
+    static const double directions[7][3] = {{0.5773, 0.5774, 0.5773}, {-0.8017, 0.2673, 0.5345},
+                                            {0.1961, -0.9806, 0.0123}, {0.3015, 0.3015, -0.9045},
+                                            {-0.4082, -0.8165, -0.4082}, {0.9487, 0.0012, -0.3162},
+                                            {-0.2357, 0.9428, -0.2357}};
+    std::vector<Mesh::Face_index> hits;
+    for(const auto& dir : directions)
+    {
+      const Eigen::RowVector3d d = Eigen::RowVector3d(dir[0], dir[1], dir[2]).normalized();
+      hits.clear();
+      tree_->all_intersected_primitives(K::Ray_3(Point(p(0), p(1), p(2)), K::Vector_3(d(0), d(1), d(2))),
+                                        std::back_inserter(hits));
+      std::size_t crossings = 0;
+      bool grazing = false;
+      for(Mesh::Face_index f : hits)
+      {
+        const int hit = ray_hits_face(p, d, f);
+        if(hit < 0)
+        {
+          grazing = true;
+          break;
+        }
+        crossings += static_cast<std::size_t>(hit);
+      }
+      if(!grazing)
+        return crossings % 2 == 1;
+    }
+    return false;
   }
 
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.
@@ -99,6 +129,34 @@ public:
   }
 
 private:
+  // Moller-Trumbore in double: 1 if the ray p + t d (t > 0) crosses face f's interior, 0 if it
+  // misses, -1 if the answer is fragile (near an edge or vertex, near-parallel, or p on the face).
+  int ray_hits_face(const Eigen::RowVector3d& p, const Eigen::RowVector3d& d, Mesh::Face_index f) const
+  {
+    const auto h = halfedge(f, mesh_);
+    const Point& pa = mesh_.point(source(h, mesh_));
+    const Point& pb = mesh_.point(target(h, mesh_));
+    const Point& pc = mesh_.point(target(next(h, mesh_), mesh_));
+    const Eigen::RowVector3d a(pa.x(), pa.y(), pa.z()), b(pb.x(), pb.y(), pb.z()), c(pc.x(), pc.y(), pc.z());
+    const Eigen::RowVector3d e1 = b - a, e2 = c - a;
+    const Eigen::RowVector3d q = d.cross(e2);
+    const double det = e1.dot(q);
+    const double scale = e1.norm() * e2.norm();
+    if(!(std::abs(det) > 1e-9 * scale))
+      return -1;
+    const Eigen::RowVector3d s = p - a;
+    const double u = s.dot(q) / det;
+    const Eigen::RowVector3d r = s.cross(e1);
+    const double v = d.dot(r) / det;
+    const double t = e2.dot(r) / det;
+    const double margin = 1e-7;
+    if(u < -margin || v < -margin || u + v > 1. + margin)
+      return 0;
+    if(u < margin || v < margin || u + v > 1. - margin || std::abs(t) <= tolerance_)
+      return -1;
+    return t > 0. ? 1 : 0;
+  }
+
   bool inward_normal(Mesh::Face_index f, K::Vector_3& n) const
   {
     const auto h = halfedge(f, mesh_);
@@ -128,7 +186,6 @@ private:
 
   Mesh mesh_;
   std::unique_ptr<Tree> tree_;
-  std::unique_ptr<Side> side_;
   double inward_sign_ = -1.;
   double tolerance_ = 0.;
 };

@@ -1,0 +1,551 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// skeletonize: the command-line face of the package. Reads a mesh (OFF, OBJ, PLY, STL), repairs it
+// (IO/read_triangle_mesh.h), runs the three steps of Au et al. 2008 (contraction, surgery,
+// refinement) and writes the results. Every vertex index it writes is a 0-based position in the
+// INPUT FILE's vertex order, whatever the repair did. See usage() for the options and exit codes.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Mesh_contraction_skeletonization.h>
+#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
+
+#include "svg_writer.h"
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <array>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#ifndef MCS_DEFAULT_MESH
+#define MCS_DEFAULT_MESH "elephant.off"
+#endif
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef CGAL::Mesh_contraction_skeletonization<Mesh> Skeletonization;
+typedef Skeletonization::Skeleton Skeleton;
+typedef CGAL::Triangle_mesh_repair_report Report;
+
+enum Exit_code { EXIT_OK = 0, EXIT_OUTPUT_FAILED = 1, EXIT_USAGE = 2, EXIT_BAD_INPUT = 3 };
+
+const char* const program = "skeletonize";
+
+void usage(std::ostream& out)
+{
+  out << "Usage: " << program << " [INPUT] [options]\n"
+      << "\n"
+      << "Extracts the curve skeleton of a closed triangle mesh by mesh contraction (Au et al., SIGGRAPH 2008).\n"
+      << "INPUT is an OFF, OBJ, PLY or STL file; without it the tool runs on CGAL's elephant:\n"
+      << "  " << MCS_DEFAULT_MESH << "\n"
+      << "\n"
+      << "Outputs (each written to a temporary file in the same folder, then renamed; never over INPUT):\n"
+      << "  --json FILE            result document: input, contraction, skeleton (nodes with id, position,\n"
+      << "                         input vertices and radius; edges), surgery, refinement, total_seconds\n"
+      << "  --obj FILE             skeleton as OBJ 'v' and 'l' lines\n"
+      << "  --polylines FILE       skeleton as polylines, one line '2 x1 y1 z1 x2 y2 z2' per edge\n"
+      << "  --correspondence FILE  CSV 'vertex,node': the skeleton node of every input vertex\n"
+      << "  --contracted FILE      contracted mesh as OFF, with the input's vertex order and faces\n"
+      << "  --svg FILE             picture: front, side and top views of the mesh with the skeleton\n"
+      << "\n"
+      << "Parameters:\n"
+      << "  --contraction-strength K  kappa in W_L^0 = kappa * area / mean face area (> 0, default 2e-3)\n"
+      << "  --attraction-weight W     W_H^0, the initial attraction weight (> 0, default 1)\n"
+      << "  --max-iterations N        maximum contraction iterations (>= 1, default 30); if the volume\n"
+      << "                            ratio has not reached 1e-6 by then, the result says\n"
+      << "                            \"converged\": false and a warning is printed\n"
+      << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
+      << "\n"
+      << "Input repair (on by default):\n"
+      << "  vertices with identical coordinates are merged, degenerate and duplicate faces dropped,\n"
+      << "  orientation made consistent, non-manifold vertices split, polygons triangulated, zero-area\n"
+      << "  faces removed where that keeps the surface closed. Each repair prints a notice.\n"
+      << "  --fill-holes              close the holes of an open mesh (otherwise an open mesh is an error);\n"
+      << "                            vertices added to fill them belong to no input vertex and appear\n"
+      << "                            in no output vertex list\n"
+      << "  --no-repair               only triangulate polygons and leave out unreferenced vertices;\n"
+      << "                            duplicates, degenerate faces, non-manifold vertices and bad\n"
+      << "                            orientation are errors\n"
+      << "  Every input vertex is mapped to exactly one node: a merged duplicate to the node of the\n"
+      << "  vertex it was merged with, a vertex removed with a zero-area face to the node of the nearest\n"
+      << "  kept vertex, an unreferenced vertex (used by no face) to the nearest node.\n"
+      << "\n"
+      << "Other:\n"
+      << "  --quiet                   no progress lines or repair notices (warnings and errors remain)\n"
+      << "  --help                    this text\n"
+      << "\n"
+      << "Progress: one line per contraction iteration on stderr.\n"
+      << "Exit status: 0 success; 1 an output file could not be written; 2 usage error (unknown option,\n"
+      << "bad value, an output equal to INPUT); 3 the input cannot be processed (missing, empty,\n"
+      << "garbage or truncated file, unknown extension, NaN/infinite coordinates, open mesh without\n"
+      << "--fill-holes, unrepairable surface, solver failure), with a one-line reason on stderr.\n";
+}
+
+struct Usage_error
+{
+  std::string message;
+};
+
+struct Options
+{
+  std::string input = MCS_DEFAULT_MESH;
+  std::string json, obj, polylines, correspondence, contracted, svg;
+  double contraction_strength = 2e-3;
+  double attraction_weight = 1.;
+  std::size_t max_iterations = 30;
+  bool skip_refinement = false, quiet = false, fill_holes = false, repair = true, help = false;
+};
+
+double parse_positive(const std::string& option, const std::string& value)
+{
+  char* end = nullptr;
+  const double d = std::strtod(value.c_str(), &end);
+  if(value.empty() || *end != '\0' || !std::isfinite(d) || !(d > 0.))
+    throw Usage_error{option + " needs a finite number > 0, got '" + value + "'"};
+  return d;
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  bool have_input = false;
+  for(int i = 1; i < argc; ++i)
+  {
+    std::string arg = argv[i], value;
+    bool inline_value = false;
+    if(arg.size() > 2 && arg.compare(0, 2, "--") == 0 && arg.find('=') != std::string::npos)
+    {
+      value = arg.substr(arg.find('=') + 1);
+      arg = arg.substr(0, arg.find('='));
+      inline_value = true;
+    }
+    auto next = [&]() -> std::string {
+      if(inline_value)
+        return value;
+      if(i + 1 >= argc)
+        throw Usage_error{arg + " needs a value"};
+      return argv[++i];
+    };
+    auto flag = [&]() {
+      if(inline_value)
+        throw Usage_error{arg + " takes no value"};
+      return true;
+    };
+    if(arg == "--help" || arg == "-h") o.help = flag();
+    else if(arg == "--quiet" || arg == "-q") o.quiet = flag();
+    else if(arg == "--skip-refinement") o.skip_refinement = flag();
+    else if(arg == "--fill-holes") o.fill_holes = flag();
+    else if(arg == "--no-repair") o.repair = !flag();
+    else if(arg == "--json") o.json = next();
+    else if(arg == "--obj") o.obj = next();
+    else if(arg == "--polylines") o.polylines = next();
+    else if(arg == "--correspondence") o.correspondence = next();
+    else if(arg == "--contracted") o.contracted = next();
+    else if(arg == "--svg") o.svg = next();
+    else if(arg == "--contraction-strength") o.contraction_strength = parse_positive(arg, next());
+    else if(arg == "--attraction-weight") o.attraction_weight = parse_positive(arg, next());
+    else if(arg == "--max-iterations")
+    {
+      const std::string v = next();
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if(v.empty() || *end != '\0' || n < 1 || n > 100000)
+        throw Usage_error{"--max-iterations needs an integer in [1, 100000], got '" + v + "'"};
+      o.max_iterations = static_cast<std::size_t>(n);
+    }
+    else if(arg.size() > 1 && arg[0] == '-')
+      throw Usage_error{"unknown option '" + arg + "'"};
+    else if(have_input)
+      throw Usage_error{"more than one input file ('" + o.input + "' and '" + arg + "')"};
+    else
+    {
+      o.input = arg;
+      have_input = true;
+    }
+  }
+  for(const std::string* out : {&o.json, &o.obj, &o.polylines, &o.correspondence, &o.contracted, &o.svg})
+    if(out != nullptr && !out->empty() && out->back() == '/')
+      throw Usage_error{"output '" + *out + "' is a folder"};
+  return o;
+}
+
+// Two names of the same file? Canonical paths catch "./a.off" vs "a.off" and symbolic links;
+// equivalent() catches hard links.
+bool same_file(const std::string& a, const std::string& b)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec1, ec2;
+  const fs::path ca = fs::weakly_canonical(a, ec1), cb = fs::weakly_canonical(b, ec2);
+  if(!ec1 && !ec2 && ca == cb)
+    return true;
+  std::error_code ec;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+// === Atomic output: write to a temporary name in the target's folder, then rename(2), which
+// replaces the target in one step. A signal during the write removes the temporary file.
+volatile std::sig_atomic_t writing = 0;
+char temporary_name[4096];
+
+extern "C" void on_signal(int sig)
+{
+  if(writing)
+    ::unlink(temporary_name);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+bool write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, std::string& error)
+{
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string temporary =
+    (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+  if(temporary.size() >= sizeof(temporary_name))
+  {
+    error = path + ": path too long";
+    return false;
+  }
+  std::snprintf(temporary_name, sizeof(temporary_name), "%s", temporary.c_str());
+  writing = 1;
+  bool ok;
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    ok = static_cast<bool>(out);
+    if(ok)
+    {
+      write(out);
+      out.flush();
+      ok = static_cast<bool>(out);
+    }
+  }
+  if(ok)
+    ok = std::rename(temporary.c_str(), path.c_str()) == 0;
+  if(!ok)
+  {
+    std::remove(temporary.c_str());
+    error = path + ": cannot write the file";
+  }
+  writing = 0;
+  return ok;
+}
+
+std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(unsigned char c : s)
+  {
+    if(c == '"' || c == '\\')
+      out += '\\', out += static_cast<char>(c);
+    else if(c < 0x20)
+    {
+      char buffer[8];
+      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+      out += buffer;
+    }
+    else
+      out += static_cast<char>(c);
+  }
+  return out + "\"";
+}
+
+// JSON has no NaN or infinity; the library never produces them, but a number that is not finite
+// must not make the document unreadable.
+std::string json_number(double x)
+{
+  if(!std::isfinite(x))
+    return "null";
+  std::ostringstream s;
+  s << std::setprecision(17) << x;
+  return s.str();
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct Result
+{
+  std::size_t iterations = 0;
+  double volume_ratio = 1.;
+  bool converged = false;
+  double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
+  std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
+  std::vector<long long> node_of_input;                       // per input vertex
+};
+
+int run(const Options& o)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::pair<const char*, const std::string*> > outputs = {
+    {"--json", &o.json}, {"--obj", &o.obj}, {"--polylines", &o.polylines},
+    {"--correspondence", &o.correspondence}, {"--contracted", &o.contracted}, {"--svg", &o.svg}};
+  for(std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    if(outputs[i].second->empty())
+      continue;
+    if(same_file(*outputs[i].second, o.input))
+      throw Usage_error{std::string(outputs[i].first) + " " + *outputs[i].second + " is the input file; refusing to overwrite it"};
+    for(std::size_t j = 0; j < i; ++j)
+      if(!outputs[j].second->empty() && same_file(*outputs[i].second, *outputs[j].second))
+        throw Usage_error{std::string(outputs[i].first) + " and " + outputs[j].first + " name the same file"};
+  }
+
+  // --- Read and repair.
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  Mesh mesh;
+  Report report;
+  CGAL::read_polygon_soup_for_skeletonization(o.input, points, polygons);
+  CGAL::repair_triangle_mesh(points, polygons, mesh, report, o.input,
+                             CGAL::parameters::fill_holes(o.fill_holes).repair_polygon_soup(o.repair));
+  if(!o.quiet)
+    for(const std::string& line : report.notices)
+      std::cerr << program << ": notice: " << o.input << ": " << line << "\n";
+
+  // --- The three steps.
+  Skeletonization skeletonization(mesh);
+  skeletonization.set_contraction_strength(o.contraction_strength);
+  skeletonization.set_attraction_weight(o.attraction_weight);
+  skeletonization.set_max_iterations(o.max_iterations);
+
+  Result r;
+  auto step_start = std::chrono::steady_clock::now();
+  skeletonization.contract_until_convergence([&](std::size_t iteration, double ratio) {
+    if(!o.quiet)
+      std::cerr << program << ": contraction iteration " << iteration << ", volume ratio "
+                << std::setprecision(3) << std::scientific << ratio << std::defaultfloat << "\n";
+    return true;
+  });
+  r.contraction_seconds = seconds_since(step_start);
+  r.iterations = skeletonization.iterations();
+  r.volume_ratio = skeletonization.volume_ratio();
+  r.converged = skeletonization.is_converged();
+  if(!r.converged)
+    std::cerr << program << ": warning: " << o.input << ": the contraction did not converge in "
+              << r.iterations << " iterations (volume ratio " << r.volume_ratio
+              << "); the skeleton may be poor (try a larger --max-iterations or --contraction-strength)\n";
+
+  Skeleton skeleton;
+  step_start = std::chrono::steady_clock::now();
+  skeletonization.connectivity_surgery(skeleton);
+  r.surgery_seconds = seconds_since(step_start);
+  if(!o.skip_refinement)
+  {
+    step_start = std::chrono::steady_clock::now();
+    skeletonization.refine_embedding(skeleton);
+    r.refinement_seconds = seconds_since(step_start);
+  }
+
+  // --- Map the skeleton back to the input file's vertices.
+  const std::size_t number_of_nodes = boost::num_vertices(skeleton);
+  std::vector<long long> node_of_mesh(mesh.number_of_vertices(), -1);
+  for(std::size_t k = 0; k < number_of_nodes; ++k)
+    for(Mesh::Vertex_index v : skeleton[k].vertices)
+      node_of_mesh[static_cast<std::size_t>(v)] = static_cast<long long>(k);
+  r.node_of_input.assign(points.size(), -1);
+  r.node_input_vertices.assign(number_of_nodes, {});
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    long long node = -1;
+    const std::size_t m = report.input_to_mesh[i];
+    if(m != Report::npos)
+      node = node_of_mesh[m];
+    if(node < 0)
+    {
+      // An unreferenced vertex belongs to no region Pi_k: give it the nearest node, so that every
+      // input vertex is in exactly one node, as for a clean mesh.
+      double best = std::numeric_limits<double>::infinity();
+      for(std::size_t k = 0; k < number_of_nodes; ++k)
+      {
+        const double d = CGAL::squared_distance(points[i], skeleton[k].point);
+        if(d < best)
+        {
+          best = d;
+          node = static_cast<long long>(k);
+        }
+      }
+    }
+    r.node_of_input[i] = node;
+    if(node >= 0)
+      r.node_input_vertices[static_cast<std::size_t>(node)].push_back(i);
+  }
+
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(auto e : CGAL::make_range(boost::edges(skeleton)))
+  {
+    std::size_t a = boost::source(e, skeleton), b = boost::target(e, skeleton);
+    if(a > b)
+      std::swap(a, b);
+    edges.emplace_back(a, b);
+  }
+  std::sort(edges.begin(), edges.end());
+
+  // --- Write.
+  std::vector<std::pair<std::string, std::function<void(std::ostream&)> > > writers;
+  if(!o.obj.empty())
+    writers.emplace_back(o.obj, [&](std::ostream& out) {
+      out << std::setprecision(17) << "# skeleton of " << o.input << ": " << number_of_nodes << " nodes, "
+          << edges.size() << " edges\n";
+      for(std::size_t k = 0; k < number_of_nodes; ++k)
+        out << "v " << skeleton[k].point.x() << ' ' << skeleton[k].point.y() << ' ' << skeleton[k].point.z() << '\n';
+      for(const auto& e : edges)
+        out << "l " << e.first + 1 << ' ' << e.second + 1 << '\n';
+    });
+  if(!o.polylines.empty())
+    writers.emplace_back(o.polylines, [&](std::ostream& out) {
+      out << std::setprecision(17);
+      for(const auto& e : edges)
+        out << "2 " << skeleton[e.first].point << ' ' << skeleton[e.second].point << '\n';
+    });
+  if(!o.correspondence.empty())
+    writers.emplace_back(o.correspondence, [&](std::ostream& out) {
+      out << "vertex,node\n";
+      for(std::size_t i = 0; i < r.node_of_input.size(); ++i)
+        out << i << ',' << r.node_of_input[i] << '\n';
+    });
+  if(!o.contracted.empty())
+    writers.emplace_back(o.contracted, [&](std::ostream& out) {
+      out << std::setprecision(17) << "OFF\n" << points.size() << ' ' << polygons.size() << " 0\n";
+      for(std::size_t i = 0; i < points.size(); ++i)
+      {
+        const std::size_t m = report.input_to_mesh[i];
+        // A vertex that is on no face does not move.
+        const Point p = m == Report::npos ? points[i]
+                                          : skeletonization.contracted_point(Mesh::Vertex_index(static_cast<Mesh::size_type>(m)));
+        out << p << '\n';
+      }
+      for(const auto& polygon : polygons)
+      {
+        out << polygon.size();
+        for(std::size_t v : polygon)
+          out << ' ' << v;
+        out << '\n';
+      }
+    });
+  if(!o.svg.empty())
+    writers.emplace_back(o.svg, [&](std::ostream& out) {
+      mcs_tool::Svg_scene scene;
+      for(Mesh::Vertex_index v : mesh.vertices())
+        scene.mesh_points.push_back({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
+      for(Mesh::Face_index f : mesh.faces())
+      {
+        std::array<std::size_t, 3> t;
+        std::size_t c = 0;
+        for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
+          if(c < 3)
+            t[c++] = static_cast<std::size_t>(v);
+        scene.triangles.push_back(t);
+      }
+      for(std::size_t k = 0; k < number_of_nodes; ++k)
+      {
+        scene.node_points.push_back({skeleton[k].point.x(), skeleton[k].point.y(), skeleton[k].point.z()});
+        scene.node_radii.push_back(skeleton[k].radius);
+      }
+      scene.edges = edges;
+      scene.title = std::filesystem::path(o.input).filename().string() + ": " + std::to_string(number_of_nodes)
+                    + " nodes, " + std::to_string(edges.size()) + " edges";
+      mcs_tool::write_svg(out, scene);
+    });
+
+  r.total_seconds = seconds_since(start);
+  if(!o.json.empty())
+    writers.emplace_back(o.json, [&](std::ostream& out) {
+      out << "{\n  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
+          << ", \"faces\": " << report.number_of_input_faces << "},\n"
+          << "  \"contraction\": {\"iterations\": " << r.iterations << ", \"volume_ratio\": " << json_number(r.volume_ratio)
+          << ", \"converged\": " << (r.converged ? "true" : "false") << ", \"seconds\": " << json_number(r.contraction_seconds)
+          << "},\n  \"skeleton\": {\n    \"nodes\": [";
+      for(std::size_t k = 0; k < number_of_nodes; ++k)
+      {
+        const Point& p = skeleton[k].point;
+        out << (k ? ",\n" : "\n") << "      {\"id\": " << k << ", \"position\": [" << json_number(p.x()) << ", "
+            << json_number(p.y()) << ", " << json_number(p.z()) << "], \"vertices\": [";
+        const auto& vs = r.node_input_vertices[k];
+        for(std::size_t j = 0; j < vs.size(); ++j)
+          out << (j ? ", " : "") << vs[j];
+        out << "], \"radius\": " << json_number(skeleton[k].radius) << "}";
+      }
+      out << "\n    ],\n    \"edges\": [";
+      for(std::size_t j = 0; j < edges.size(); ++j)
+        out << (j ? ", " : "") << '[' << edges[j].first << ", " << edges[j].second << ']';
+      out << "]\n  },\n  \"surgery\": {\"seconds\": " << json_number(r.surgery_seconds) << "},\n"
+          << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds) << "},\n"
+          << "  \"total_seconds\": " << json_number(seconds_since(start)) << "\n}\n";
+    });
+
+  int status = EXIT_OK;
+  for(const auto& w : writers)
+  {
+    std::string error;
+    if(!write_atomically(w.first, w.second, error))
+    {
+      std::cerr << program << ": error: " << error << "\n";
+      status = EXIT_OUTPUT_FAILED;
+    }
+  }
+  if(!o.quiet)
+    std::cerr << program << ": " << o.input << ": " << number_of_nodes << " nodes, " << edges.size() << " edges, "
+              << r.iterations << " contraction iterations, " << std::fixed << std::setprecision(2)
+              << seconds_since(start) << " s\n";
+  return status;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
+  Options options;
+  try
+  {
+    options = parse(argc, argv);
+    if(options.help)
+    {
+      usage(std::cout);
+      return EXIT_OK;
+    }
+    return run(options);
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << program << ": " << e.message << " (see --help)\n";
+    return EXIT_USAGE;
+  }
+  catch(const CGAL::Mesh_contraction_skeletonization_error& e)
+  {
+    // Messages from the reader start with the file name; the library's own (validation, solver)
+    // do not, so name the file here.
+    const std::string what = e.what();
+    const bool named = what.compare(0, options.input.size(), options.input) == 0;
+    std::cerr << program << ": error: " << (named ? "" : options.input + ": ") << what << "\n";
+    return e.kind() == CGAL::Mesh_contraction_skeletonization_error::INVALID_PARAMETER ? EXIT_USAGE : EXIT_BAD_INPUT;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << program << ": error: " << options.input << ": " << e.what() << "\n";
+    return EXIT_BAD_INPUT;
+  }
+}

@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+# Checks the outputs of one `skeletonize` run; exits non-zero with a reason when a property fails.
+# Usage: check_outputs.py JSON INPUT_VERTICES [--components C] [--cycles L] [--converged true|false]
+#          [--csv FILE] [--obj FILE] [--polylines FILE] [--contracted FILE INPUT_FACES] [--svg FILE]
+#          [--same-node A B]... [--refined true|false]
+import json
+import math
+import sys
+import xml.etree.ElementTree as ET
+
+TOP_KEYS = {"input", "contraction", "skeleton", "surgery", "refinement", "total_seconds"}
+KEYS = {
+    "input": {"path", "vertices", "faces"},
+    "contraction": {"iterations", "volume_ratio", "converged", "seconds"},
+    "skeleton": {"nodes", "edges"},
+    "surgery": {"seconds"},
+    "refinement": {"seconds"},
+}
+NODE_KEYS = {"id", "position", "vertices", "radius"}
+
+
+def fail(message):
+    print("check_outputs: " + message)
+    sys.exit(1)
+
+
+def finite(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+def components_and_cycles(n, edges):
+    parent = list(range(n))
+
+    def find(a):
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for a, b in edges:
+        parent[find(a)] = find(b)
+    c = len({find(i) for i in range(n)})
+    return c, len(edges) - n + c
+
+
+def main(argv):
+    doc = json.load(open(argv[0]))
+    nv = int(argv[1])
+    opts = argv[2:]
+    if set(doc) != TOP_KEYS:
+        fail("top-level keys %s" % sorted(doc))
+    for k, keys in KEYS.items():
+        if set(doc[k]) != keys:
+            fail("keys of %s: %s" % (k, sorted(doc[k])))
+    if doc["input"]["vertices"] != nv:
+        fail("input.vertices = %s, expected %d" % (doc["input"]["vertices"], nv))
+    c = doc["contraction"]
+    if not isinstance(c["converged"], bool) or not isinstance(c["iterations"], int) or c["iterations"] < 1:
+        fail("bad contraction block %s" % c)
+    for x in (c["volume_ratio"], c["seconds"], doc["surgery"]["seconds"], doc["refinement"]["seconds"], doc["total_seconds"]):
+        if not finite(x) or x < 0:
+            fail("non-finite or negative number %r" % x)
+    nodes = doc["skeleton"]["nodes"]
+    if not nodes:
+        fail("no skeleton node")
+    seen = [0] * nv
+    node_of = [-1] * nv
+    for i, node in enumerate(nodes):
+        if set(node) != NODE_KEYS:
+            fail("node keys %s" % sorted(node))
+        if node["id"] != i:
+            fail("node %d has id %s" % (i, node["id"]))
+        if len(node["position"]) != 3 or not all(finite(x) for x in node["position"]):
+            fail("node %d position %s" % (i, node["position"]))
+        if not finite(node["radius"]) or node["radius"] < 0:
+            fail("node %d radius %s" % (i, node["radius"]))
+        for v in node["vertices"]:
+            if not isinstance(v, int) or v < 0 or v >= nv:
+                fail("node %d lists vertex %r, not an input vertex (0..%d)" % (i, v, nv - 1))
+            seen[v] += 1
+            node_of[v] = i
+    bad = [v for v in range(nv) if seen[v] != 1]
+    if bad:
+        fail("input vertices not in exactly one node: %s (counts %s)" % (bad[:10], [seen[v] for v in bad[:10]]))
+    edges = doc["skeleton"]["edges"]
+    pairs = set()
+    for e in edges:
+        if len(e) != 2 or not all(isinstance(x, int) and 0 <= x < len(nodes) for x in e) or e[0] == e[1]:
+            fail("bad edge %s" % e)
+        key = tuple(sorted(e))
+        if key in pairs:
+            fail("parallel edge %s" % e)
+        pairs.add(key)
+    comps, cycles = components_and_cycles(len(nodes), edges)
+
+    i = 0
+    while i < len(opts):
+        o = opts[i]
+        if o == "--components":
+            if comps != int(opts[i + 1]):
+                fail("%d skeleton components, expected %s" % (comps, opts[i + 1]))
+            i += 2
+        elif o == "--cycles":
+            if cycles != int(opts[i + 1]):
+                fail("%d independent cycles, expected %s" % (cycles, opts[i + 1]))
+            i += 2
+        elif o == "--converged":
+            if c["converged"] != (opts[i + 1] == "true"):
+                fail("converged = %s, expected %s" % (c["converged"], opts[i + 1]))
+            i += 2
+        elif o == "--refined":
+            if (doc["refinement"]["seconds"] > 0) != (opts[i + 1] == "true"):
+                fail("refinement seconds %s" % doc["refinement"]["seconds"])
+            i += 2
+        elif o == "--same-node":
+            a, b = int(opts[i + 1]), int(opts[i + 2])
+            if node_of[a] != node_of[b]:
+                fail("vertices %d and %d are in nodes %d and %d" % (a, b, node_of[a], node_of[b]))
+            i += 3
+        elif o == "--csv":
+            lines = open(opts[i + 1]).read().splitlines()
+            if lines[0] != "vertex,node" or len(lines) != nv + 1:
+                fail("correspondence: header %r, %d rows for %d vertices" % (lines[0], len(lines) - 1, nv))
+            for row, line in enumerate(lines[1:]):
+                v, n = (int(x) for x in line.split(","))
+                if v != row or n != node_of[v]:
+                    fail("correspondence row %d = %s, JSON says node %d" % (row, line, node_of[row]))
+            i += 2
+        elif o == "--obj":
+            vl = [l for l in open(opts[i + 1]) if l.startswith("v ")]
+            ll = [l for l in open(opts[i + 1]) if l.startswith("l ")]
+            if len(vl) != len(nodes) or len(ll) != len(edges):
+                fail("obj: %d v, %d l lines for %d nodes, %d edges" % (len(vl), len(ll), len(nodes), len(edges)))
+            for l in vl:
+                if not all(math.isfinite(float(x)) for x in l.split()[1:4]):
+                    fail("obj: %s" % l)
+            i += 2
+        elif o == "--polylines":
+            pl = open(opts[i + 1]).read().splitlines()
+            if len(pl) != len(edges) or not all(len(l.split()) == 7 and l.split()[0] == "2" for l in pl):
+                fail("polylines: %d lines for %d edges" % (len(pl), len(edges)))
+            i += 2
+        elif o == "--contracted":
+            tokens = [l.split("#")[0].split() for l in open(opts[i + 1])]
+            tokens = [t for t in tokens if t]
+            nf = int(opts[i + 2])
+            if tokens[0] != ["OFF"] or tokens[1][:2] != [str(nv), str(nf)] or len(tokens) != 2 + nv + nf:
+                fail("contracted OFF header %s %s, %d lines" % (tokens[0], tokens[1], len(tokens)))
+            if not all(math.isfinite(float(x)) for t in tokens[2:2 + nv] for x in t):
+                fail("contracted OFF has a non-finite coordinate")
+            i += 3
+        elif o == "--svg":
+            root = ET.parse(opts[i + 1]).getroot()
+            ns = "{http://www.w3.org/2000/svg}"
+            if root.tag != ns + "svg":
+                fail("svg root %s" % root.tag)
+            polys = root.findall(".//" + ns + "polygon")
+            circles = root.findall(".//" + ns + "circle")
+            lines = root.findall(".//" + ns + "line")
+            # Three views: each draws every node twice (thickness circle and marker) and every edge.
+            if len(circles) < 3 * 2 * len(nodes) or len(lines) != 3 * len(edges) or not polys:
+                fail("svg: %d polygons, %d circles, %d lines" % (len(polys), len(circles), len(lines)))
+            i += 2
+        else:
+            fail("unknown option %s" % o)
+    print("check_outputs: ok: %d nodes, %d edges, %d components, %d cycles" % (len(nodes), len(edges), comps, cycles))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

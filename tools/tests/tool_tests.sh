@@ -1,0 +1,249 @@
+#!/usr/bin/env bash
+# Tests of the command-line tool, one case per CTest test (tools/CMakeLists.txt).
+# Usage: tool_tests.sh CASE TOOL WORKDIR PYTHON3 MESH_DIR
+# Every case generates its inputs (make_meshes.py) in WORKDIR, runs the tool and asserts exit
+# status, messages and the properties of the outputs (check_outputs.py).
+set -uo pipefail
+CASE=$1 TOOL=$2 WORK=$3 PY=$4 MESHES=$5
+HERE=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK" || exit 1
+"$PY" "$HERE/make_meshes.py" m || exit 1
+
+fail() { echo "FAIL [$CASE]: $*"; exit 1; }
+
+# run EXPECTED_STATUS ARGS...: runs the tool, keeps stderr in err.txt, checks the exit status.
+run() {
+  local expected=$1; shift
+  "$TOOL" "$@" >out.txt 2>err.txt
+  local status=$?
+  [ "$status" -eq "$expected" ] || { cat err.txt; fail "exit $status, expected $expected: skeletonize $*"; }
+}
+# stderr_has REGEX: the last run's stderr matches (extended regex).
+stderr_has() { grep -Eq -- "$1" err.txt || { cat err.txt; fail "stderr does not match '$1'"; }; }
+# one_line: an error is reported as one line.
+one_line() { [ "$(grep -c . err.txt)" -eq 1 ] || { cat err.txt; fail "expected a one-line message"; }; }
+check() { "$PY" "$HERE/check_outputs.py" "$@" || fail "outputs: check_outputs.py $*"; }
+vertices_of() { "$PY" -c "import sys; t=[l.split('#')[0].split() for l in open(sys.argv[1])]; t=[x for x in t if x]; print(t[1][0])" "$1"; }
+faces_of() { "$PY" -c "import sys; t=[l.split('#')[0].split() for l in open(sys.argv[1])]; t=[x for x in t if x]; print(t[1][1])" "$1"; }
+
+case "$CASE" in
+help)
+  run 0 --help
+  for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --quiet \
+                --help --contraction-strength --attraction-weight --max-iterations --fill-holes --no-repair; do
+    grep -q -- "$option" out.txt || fail "--help does not document $option"
+  done
+  grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
+  ;;
+usage_errors)
+  run 2 --no-such-option; stderr_has "unknown option"; one_line
+  run 2 m/tetrahedron.off --json; stderr_has "needs a value"
+  run 2 m/tetrahedron.off --contraction-strength abc; stderr_has "contraction-strength"
+  run 2 m/tetrahedron.off --contraction-strength -1
+  run 2 m/tetrahedron.off --attraction-weight nan
+  run 2 m/tetrahedron.off --max-iterations 0
+  run 2 m/tetrahedron.off --max-iterations 2.5
+  run 2 m/tetrahedron.off m/cube_quads.off; stderr_has "more than one input"
+  run 2 m/tetrahedron.off --quiet=yes
+  run 2 m/tetrahedron.off --json a.json --obj a.json; stderr_has "same file"
+  ;;
+missing_empty_garbage)
+  for f in m/does_not_exist.off m/empty.off m/garbage.off m/garbage_text.off m/truncated.off m/bad_index.off m/no_faces.off; do
+    run 3 "$f" --quiet; stderr_has "$f"; one_line
+  done
+  run 3 m/does_not_exist.off; stderr_has "cannot open"
+  run 3 m/empty.off; stderr_has "empty"
+  run 3 m/bad_index.off; stderr_has "m/bad_index.off: .*face 3 .*9"
+  run 3 m/no_faces.off; stderr_has "no faces"
+  run 3 m; stderr_has "m: is a folder"
+  ;;
+unknown_extension)
+  run 3 m/tetrahedron.xyz; stderr_has "m/tetrahedron.xyz.*unknown file extension"; one_line
+  run 3 m/tetrahedron_noext; stderr_has "unknown file extension"
+  ;;
+non_finite)
+  run 3 m/nan.off; stderr_has "m/nan.off: vertex 2 has a non-finite coordinate"; one_line
+  run 3 m/inf.off; stderr_has "m/inf.off: vertex 3 has a non-finite coordinate"
+  run 3 m/nan.obj; stderr_has "m/nan.obj: vertex 1 has a non-finite coordinate"
+  run 3 m/nan.stl; stderr_has "m/nan.stl: vertex 3 has a non-finite coordinate"
+  ;;
+output_is_input)
+  cp m/tetrahedron.off in.off
+  before=$(cksum < in.off)
+  for opt in --json --obj --polylines --correspondence --contracted --svg; do
+    run 2 in.off $opt in.off; stderr_has "input file"
+    run 2 in.off $opt ./in.off
+    run 2 in.off $opt "$PWD/m/../in.off"
+  done
+  ln -s in.off link.off
+  run 2 in.off --contracted link.off
+  ln in.off hard.off
+  run 2 in.off --contracted hard.off
+  [ "$(cksum < in.off)" = "$before" ] || fail "the input file changed"
+  ;;
+tetrahedron)
+  # A tiny mesh in every supported format: a valid skeleton (a node or a short path).
+  for f in tetrahedron.off tetrahedron.obj tetrahedron.ply tetrahedron.stl; do
+    run 0 m/$f --json t.json --correspondence t.csv --obj t.obj --polylines t.txt --contracted c.off --svg t.svg
+    stderr_has "contraction iteration 1, volume ratio"
+    check t.json 4 --components 1 --cycles 0 --csv t.csv --obj t.obj --polylines t.txt --contracted c.off 4 --svg t.svg
+  done
+  ;;
+cube_quads)
+  run 0 m/cube_quads.off --json c.json --correspondence c.csv --contracted c.off
+  stderr_has "6 faces with more than 3 vertices triangulated"
+  check c.json 8 --components 1 --cycles 0 --csv c.csv --contracted c.off 6
+  ;;
+octahedron)
+  run 0 m/octahedron.off --json o.json --svg o.svg
+  check o.json 6 --components 1 --cycles 0 --svg o.svg
+  ;;
+hole)
+  run 3 m/cube_open1.off; stderr_has "m/cube_open1.off: .*1 boundary loop"; one_line
+  run 3 m/cube_open2.off; stderr_has "2 boundary loops"
+  run 0 m/cube_open1.off --fill-holes --json h.json --correspondence h.csv
+  stderr_has "holes filled"
+  check h.json 8 --components 1 --cycles 0 --csv h.csv
+  run 0 m/cube_open2.off --fill-holes --json h2.json
+  check h2.json 8 --components 1
+  run 3 m/flat.off --fill-holes; stderr_has "m/flat.off: .*encloses no volume"; one_line
+  ;;
+duplicates)
+  # 24 vertices, each cube corner 3 times: every copy in the correspondence, in its twin's node.
+  run 0 m/cube_soup.off --json d.json --correspondence d.csv --contracted d.off
+  stderr_has "16 duplicate vertices merged"
+  check d.json 24 --components 1 --cycles 0 --csv d.csv --contracted d.off 6 \
+    --same-node 0 8 --same-node 0 16 --same-node 1 12
+  run 0 m/octahedron_duplicate.off --json d2.json --correspondence d2.csv
+  check d2.json 7 --components 1 --csv d2.csv --same-node 4 6
+  ;;
+unreferenced)
+  run 0 m/tetrahedron_unreferenced.off --json u.json --correspondence u.csv --contracted u.off
+  stderr_has "2 unreferenced vertices"
+  check u.json 6 --components 1 --csv u.csv --contracted u.off 4
+  ;;
+non_manifold)
+  run 0 m/bowtie.off --json b.json --correspondence b.csv
+  stderr_has "non-manifold vertices split"
+  check b.json 7 --components 2 --cycles 0 --csv b.csv
+  run 3 m/bowtie.off --no-repair; stderr_has "m/bowtie.off: .*manifold"; one_line
+  ;;
+orientation)
+  run 0 m/octahedron_flipped.off --json f.json
+  stderr_has "faces reversed"
+  check f.json 6 --components 1 --cycles 0
+  ;;
+zero_area)
+  run 0 m/zero_area.off --json z.json --correspondence z.csv
+  stderr_has "1 zero-area faces (repaired|kept)"
+  check z.json 7 --components 1 --cycles 0 --csv z.csv
+  ;;
+no_repair)
+  run 3 m/cube_soup.off --no-repair; stderr_has "m/cube_soup.off"; one_line
+  run 0 m/cube_quads.off --no-repair --json q.json
+  check q.json 8
+  ;;
+skip_refinement)
+  run 0 m/ellipsoid.off --skip-refinement --json s.json --obj s.obj
+  check s.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0 --refined false --obj s.obj
+  run 0 m/ellipsoid.off --json r.json
+  check r.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0 --refined true
+  ;;
+not_converged)
+  run 0 m/ellipsoid.off --max-iterations 1 --json n.json
+  stderr_has "warning: .*did not converge in 1 iterations"
+  check n.json "$(vertices_of m/ellipsoid.off)" --converged false --components 1
+  # --quiet keeps the warning, drops the progress lines.
+  run 0 m/ellipsoid.off --max-iterations 1 --quiet
+  stderr_has "did not converge"
+  ! grep -q "contraction iteration" err.txt || fail "--quiet printed progress"
+  ;;
+scale)
+  # Same skeleton (up to the scale) at 1e-9, 1 and 1e9.
+  n=$(vertices_of m/ellipsoid.off)
+  for s in "" _1e-9 _1e9; do
+    run 0 m/ellipsoid$s.off --quiet --json e$s.json
+    check e$s.json "$n" --components 1 --cycles 0
+  done
+  "$PY" - <<'EOF' || fail "skeletons differ across scales"
+import json, math
+ref = json.load(open("e.json"))["skeleton"]
+for name, s in (("e_1e-9.json", 1e-9), ("e_1e9.json", 1e9)):
+    sk = json.load(open(name))["skeleton"]
+    assert len(sk["nodes"]) == len(ref["nodes"]), (name, len(sk["nodes"]), len(ref["nodes"]))
+    assert sorted(map(sorted, sk["edges"])) == sorted(map(sorted, ref["edges"])), name
+    for a, b in zip(sk["nodes"], ref["nodes"]):
+        assert sorted(a["vertices"]) == sorted(b["vertices"]), name
+        d = math.dist([x / s for x in a["position"]], b["position"])
+        assert d < 1e-3 * 6, (name, d)  # 6: the ellipsoid's diameter; measured: 7e-5 of it
+        assert abs(a["radius"] / s - b["radius"]) < 1e-6, name
+EOF
+  ;;
+components)
+  # Two disjoint closed meshes in one file: one skeleton component each.
+  "$PY" - <<'EOF'
+v = [l for l in open("m/octahedron.off").read().split("\n")[2:8]]
+f = [l for l in open("m/octahedron.off").read().split("\n")[8:16]]
+w = ["%g %g %g" % (float(a) + 5, float(b), float(c)) for a, b, c in (x.split() for x in v)]
+g = ["3 " + " ".join(str(int(i) + 6) for i in x.split()[1:]) for x in f]
+open("two.off", "w").write("OFF\n12 16 0\n" + "\n".join(v + w + f + g) + "\n")
+EOF
+  run 0 two.off --json two.json --correspondence two.csv
+  check two.json 12 --components 2 --cycles 0 --csv two.csv
+  ;;
+default_mesh)
+  # No INPUT: CGAL's elephant (genus 3: three cycles).
+  [ -f "$MESHES/elephant.off" ] || fail "CGAL's data set is missing ($MESHES/elephant.off)"
+  run 0 --json e.json --correspondence e.csv --obj e.obj --polylines e.txt --contracted e.off --svg e.svg
+  stderr_has "contraction iteration"
+  stderr_has "elephant.off"
+  check e.json "$(vertices_of "$MESHES/elephant.off")" --components 1 --cycles 3 --converged true --csv e.csv \
+    --obj e.obj --polylines e.txt --contracted e.off "$(faces_of "$MESHES/elephant.off")" --svg e.svg
+  ;;
+atomic_outputs)
+  # Outputs replace existing files in one step; no temporary file is left behind, also when a
+  # write fails; an unwritable output is status 1, and the other outputs are still written.
+  echo old > o.json
+  run 0 m/tetrahedron.off --json o.json --obj o.obj
+  check o.json 4
+  mkdir ro && chmod 555 ro
+  if [ "$(id -u)" != 0 ]; then
+    run 1 m/tetrahedron.off --json ro/x.json --obj o2.obj; stderr_has "ro/x.json: cannot write"
+    [ -f o2.obj ] || fail "the writable output was not written"
+  fi
+  run 1 m/tetrahedron.off --json no_such_dir/x.json; stderr_has "no_such_dir/x.json"
+  chmod 755 ro
+  leftovers=$(find . -name '.*.tmp-*' | wc -l)
+  [ "$leftovers" -eq 0 ] || fail "temporary files left: $(find . -name '.*.tmp-*')"
+  # An interrupted run leaves the previous output intact (never a half-written file).
+  cp "$MESHES/elephant.off" big.off
+  echo previous > keep.json
+  "$TOOL" big.off --json keep.json --quiet & pid=$!
+  sleep 1; kill -TERM $pid; wait $pid
+  [ "$(cat keep.json)" = previous ] || "$PY" -c "import json; json.load(open('keep.json'))" \
+    || fail "interrupted run left a broken keep.json"
+  [ "$(find . -name '.*.tmp-*' | wc -l)" -eq 0 ] || fail "interrupted run left a temporary file"
+  ;;
+fuzz_regressions)
+  # Inputs that once crashed the fuzzer, and the fuzzer's seeds: a clean exit (0 or 3), never a crash.
+  shopt -s nullglob
+  files=("$HERE"/../../test/Mesh_contraction_skeletonization/fuzz/regressions/* m/*.off)
+  [ ${#files[@]} -gt 0 ] || fail "no regression inputs"
+  for f in "${files[@]}"; do
+    cp "$f" in.off
+    timeout 60 "$TOOL" in.off --quiet --max-iterations 10 --fill-holes --json r.json >/dev/null 2>err.txt
+    status=$?
+    [ $status -ne 124 ] || fail "$f: no answer within 60 s (a hang)"
+    [ $status -eq 0 ] || [ $status -eq 3 ] || { cat err.txt; fail "$f: exit status $status"; }
+    if [ $status -eq 0 ]; then
+      "$PY" -c "import json; json.load(open('r.json'))" || fail "$f: invalid JSON"
+    else
+      one_line
+    fi
+  done
+  ;;
+*)
+  fail "unknown case"
+  ;;
+esac
+echo "PASS [$CASE]"
