@@ -72,6 +72,8 @@ void usage(std::ostream& out)
       << "  --max-iterations N        maximum contraction iterations (>= 1, default 30); if the volume\n"
       << "                            ratio has not reached 1e-6 by then, the result says\n"
       << "                            \"converged\": false and a warning is printed\n"
+      << "  --proxy-vertices N        meshes above 2N vertices are contracted on a topology-preserving\n"
+      << "                            proxy of about N vertices (default 20000); 0: full resolution\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
       << "Input repair (on by default):\n"
@@ -110,6 +112,7 @@ struct Options
   std::string json, obj, polylines, correspondence, contracted, svg;
   double contraction_strength = 2e-3;
   double attraction_weight = 1.;
+  std::size_t proxy_vertices = 20000;
   std::size_t max_iterations = 30;
   bool skip_refinement = false, quiet = false, fill_holes = false, repair = true, help = false;
 };
@@ -170,6 +173,15 @@ Options parse(int argc, char** argv)
       if(v.empty() || *end != '\0' || n < 1 || n > 100000)
         throw Usage_error{"--max-iterations needs an integer in [1, 100000], got '" + v + "'"};
       o.max_iterations = static_cast<std::size_t>(n);
+    }
+    else if(arg == "--proxy-vertices")
+    {
+      const std::string v = next();
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if(v.empty() || *end != '\0' || (n != 0 && n < 100) || n > 100000000)
+        throw Usage_error{"--proxy-vertices needs 0 or an integer in [100, 1e8], got '" + v + "'"};
+      o.proxy_vertices = static_cast<std::size_t>(n);
     }
     else if(arg.size() > 1 && arg[0] == '-')
       throw Usage_error{"unknown option '" + arg + "'"};
@@ -328,6 +340,7 @@ int run(const Options& o)
   skeletonization.set_contraction_strength(o.contraction_strength);
   skeletonization.set_attraction_weight(o.attraction_weight);
   skeletonization.set_max_iterations(o.max_iterations);
+  skeletonization.set_proxy_vertex_count(o.proxy_vertices);
 
   Result r;
   auto step_start = std::chrono::steady_clock::now();

@@ -313,8 +313,14 @@ public:
   std::size_t iterations() const { return contraction_ ? contraction_->iterations() : 0; }
   /// Current volume divided by the original volume (1 before the first iteration).
   double volume_ratio() const { return contraction_ ? contraction_->volume_ratio() : 1.; }
-  /// Whether the volume ratio is below `volume_ratio_threshold()`.
+  /// Whether the contraction has converged: the volume ratio is below `volume_ratio_threshold()`, or
+  /// it stopped on a plateau: the best ratio was below 100 times the threshold and two iterations in a
+  /// row did not improve it, in which case the thinnest iterate is kept. (Beyond that point the signed
+  /// volume of the collapsed shape is noise, and more iterations only let \f$ W_L \f$ grow until the
+  /// system breaks down; see the user manual.)
   bool is_converged() const { return contraction_ && contraction_->is_converged(); }
+  /// Whether the contraction stopped on such a plateau.
+  bool stopped_at_plateau() const { return contraction_ && contraction_->stopped_at_plateau(); }
 
   /// Contracted position of input vertex `v` (its input position before the first iteration).
   /// \pre `v` is a vertex of the input mesh referenced by at least one face.
@@ -589,6 +595,7 @@ enum mcs_volume_ratio_threshold_t { mcs_volume_ratio_threshold };
 enum mcs_shape_weight_t { mcs_shape_weight };
 enum mcs_sampling_weight_t { mcs_sampling_weight };
 enum mcs_junction_merge_ratio_t { mcs_junction_merge_ratio };
+enum mcs_proxy_vertex_count_t { mcs_proxy_vertex_count };
 } // namespace internal_np
 
 namespace parameters {
@@ -613,6 +620,7 @@ CGAL_MCS_NAMED_PARAMETER(volume_ratio_threshold)
 CGAL_MCS_NAMED_PARAMETER(shape_weight)
 CGAL_MCS_NAMED_PARAMETER(sampling_weight)
 CGAL_MCS_NAMED_PARAMETER(junction_merge_ratio)
+CGAL_MCS_NAMED_PARAMETER(proxy_vertex_count)
 /// @}
 #undef CGAL_MCS_NAMED_PARAMETER
 
@@ -682,6 +690,11 @@ CGAL_MCS_NAMED_PARAMETER(junction_merge_ratio)
 ///     \cgalParamDescription{ratio of the junction merging of Section 6; 0 disables it}
 ///     \cgalParamDefault{0.9}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{proxy_vertex_count}
+///     \cgalParamDescription{size of the coarse level for meshes above twice that many vertices, see
+///       `Mesh_contraction_skeletonization::set_proxy_vertex_count()`; 0 contracts at full resolution}
+///     \cgalParamDefault{20000}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \throws Mesh_contraction_skeletonization_error for invalid input or parameters, or a solver failure.
@@ -709,6 +722,8 @@ void extract_mesh_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skel
   skeletonization.set_shape_weight(choose_parameter(get_parameter(np, internal_np::mcs_shape_weight), 1.));
   skeletonization.set_sampling_weight(choose_parameter(get_parameter(np, internal_np::mcs_sampling_weight), 0.1));
   skeletonization.set_junction_merge_ratio(choose_parameter(get_parameter(np, internal_np::mcs_junction_merge_ratio), 0.9));
+  skeletonization.set_proxy_vertex_count(
+    static_cast<std::size_t>(choose_parameter(get_parameter(np, internal_np::mcs_proxy_vertex_count), 20000.)));
 
   const auto visitor = choose_parameter(get_parameter(np, internal_np::visitor),
                                         [](std::size_t, double) { return true; });

@@ -47,6 +47,9 @@ struct Contraction_parameters
   double volume_ratio_threshold = 1e-6;
   /// Hard limit on the number of iterations (the paper gives none).
   std::size_t max_iterations = 30;
+  /// The plateau guard stops when the best volume ratio is below plateau_factor * epsilon_vol and two
+  /// iterations did not improve it (see Geometry_contraction::step()).
+  double plateau_factor = 100.;
   /// Upper bound on W_H,i / W_H^0, i.e. on sqrt(A_i^0 / A_i^t). A fully collapsed one-ring has zero
   /// area and would get an infinite weight; 1e4 is far above anything the iteration needs (a vertex
   /// whose ring shrank 1e8 times does not move any more) and keeps the system well scaled.
@@ -217,6 +220,29 @@ public:
 
     ++iterations_;
     volume_ratio_ = original_volume_ != 0. ? std::abs(signed_volume(mesh_.faces, positions_) / original_volume_) : 0.;
+
+    // === Plateau guard (not in the paper)
+    // Once the shape is thin, the signed volume is dominated by folds and rounding: on CGAL's cow,
+    // bull, femur and triceratops it reaches ~1e-6 after 5 to 8 iterations, then oscillates between
+    // 1e-6 and 1e-4 while W_L keeps doubling, until the normal equations break down (bull, femur) or
+    // the thin parts are pulled into spikes (cow, triceratops: 72 and 81 terminals). So when the best
+    // ratio so far is below `plateau_factor` * epsilon_vol and two iterations in a row did not improve
+    // it, the contraction stops and goes back to its thinnest iterate. A ratio that still decreases,
+    // however slowly, never triggers it.
+    if(volume_ratio_ < best_volume_ratio_)
+    {
+      best_volume_ratio_ = volume_ratio_;
+      best_positions_ = positions_;
+      iterations_without_progress_ = 0;
+    }
+    else if(++iterations_without_progress_ >= 2
+            && best_volume_ratio_ < parameters_.plateau_factor * parameters_.volume_ratio_threshold)
+    {
+      positions_ = best_positions_;
+      output_ = (positions_ * scale_).rowwise() + centre_;
+      volume_ratio_ = best_volume_ratio_;
+      stopped_at_plateau_ = true;
+    }
     return Contraction_status::ok;
   }
 
@@ -249,7 +275,9 @@ public:
     return Contraction_status::ok;
   }
 
-  bool is_converged() const { return volume_ratio_ < parameters_.volume_ratio_threshold; }
+  /// Volume ratio below epsilon_vol, or stopped on a plateau just above it (see the plateau guard).
+  bool is_converged() const { return volume_ratio_ < parameters_.volume_ratio_threshold || stopped_at_plateau_; }
+  bool stopped_at_plateau() const { return stopped_at_plateau_; }
   bool reached_iteration_limit() const { return iterations_ >= parameters_.max_iterations; }
 
   /// Contracted positions, in the input's coordinates.
@@ -278,6 +306,10 @@ private:
   std::vector<double> squared_contraction_, squared_attraction_;
   double contraction_weight_ = 0., initial_contraction_weight_ = 0.;
   double original_volume_ = 0., volume_ratio_ = 1.;
+  double best_volume_ratio_ = 2.;
+  Positions best_positions_;
+  std::size_t iterations_without_progress_ = 0;
+  bool stopped_at_plateau_ = false;
   std::size_t iterations_ = 0;
 };
 
