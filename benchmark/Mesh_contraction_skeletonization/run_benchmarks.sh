@@ -1,0 +1,200 @@
+#!/usr/bin/env bash
+# Builds the benchmark programs, runs the quality evaluation (ours vs CGAL's MCF, issue 4) and the
+# scaling series (issue 5), and writes benchmark/Mesh_contraction_skeletonization/RESULTS.md with the
+# tables, the machine, the compiler and flags, and the date.
+#
+# usage: run_benchmarks.sh [--build DIR] [--full] [--max-vertices N] [--quality-only | --scaling-only]
+#                          [--meshes "elephant armadillo ..."] [--time-limit S] [--output FILE]
+#   --build DIR        build folder (default: build/ at the repository root; configured if needed)
+#   --full             scaling series up to 1.12M vertices (default: up to 104k). Slow: CGAL's MCF
+#                      alone takes ~66 s and 1.7 GB at 416k, ~121 s and 3.2 GB at 711k
+#   --max-vertices N   scaling series up to N vertices
+#   --quality-only / --scaling-only
+#                      run one part; the other part of RESULTS.md is taken from the last run's
+#                      raw output in DIR/benchmark_results/ (if any)
+#   --report-only      run nothing: rewrite the report from the last raw outputs
+#   --meshes "..."     quality meshes (names in the CGAL data set, or paths to .off files)
+#   --time-limit S     kill a scaling run after S seconds (default: none)
+#   --output FILE      where to write the report (default: RESULTS.md beside this script)
+# Environment: MCS_BENCHMARK_CODE_LABEL names the code measured when the tree is no git checkout.
+# Raw outputs (Markdown and CSV) stay in DIR/benchmark_results/; generated meshes in
+# DIR/benchmark_cache/ (never in git).
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+build="$root/build"
+scaling_args=()
+run_quality=1
+run_scaling=1
+meshes="elephant armadillo camel man dino elk hand bull cow homer knot eight bones fandisk triceratops femur"
+time_limit=0
+output="$here/RESULTS.md"
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build="$(realpath -m "$2")"; shift 2 ;;
+    --full) scaling_args+=(--full); shift ;;
+    --max-vertices) scaling_args+=(--max-vertices "$2"); shift 2 ;;
+    --quality-only) run_scaling=0; shift ;;
+    --scaling-only) run_quality=0; shift ;;
+    --report-only) run_quality=0; run_scaling=0; shift ;;
+    --meshes) meshes="$2"; shift 2 ;;
+    --time-limit) time_limit="$2"; shift 2 ;;
+    --output) output="$(realpath -m "$2")"; shift 2 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    *) echo "run_benchmarks.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+# === Build (Release unless the folder was configured otherwise: the report states the flags).
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build "$build" --target mcs_quality_evaluation mcs_scaling_benchmark -j "$(nproc)"
+
+cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt" | head -n 1; }
+mesh_dir="$(cache_value MCS_DATA_DIR)/meshes"
+build_type="$(cache_value CMAKE_BUILD_TYPE)"
+compiler="$(cache_value CMAKE_CXX_COMPILER)"
+# The flags the benchmark programs were really compiled with (CMake's and CGAL's, e.g. -frounding-math).
+flags_file="$build/benchmark/Mesh_contraction_skeletonization/CMakeFiles/mcs_quality_evaluation.dir/flags.make"
+flags="$(sed -n 's/^CXX_FLAGS = //p' "$flags_file" 2>/dev/null)"
+if [ -z "$flags" ]; then
+  flags="$(cache_value CMAKE_CXX_FLAGS) $(cache_value "CMAKE_CXX_FLAGS_$(echo "$build_type" | tr '[:lower:]' '[:upper:]')")"
+fi
+bin="$build/bin"
+results="$build/benchmark_results"
+mkdir -p "$results"
+
+# === Quality (issue 4). The program exits 1 when our pipeline fails on a mesh: that is a result to
+# report, so the run goes on.
+if [ "$run_quality" = 1 ]; then
+  files=()
+  for m in $meshes; do
+    case "$m" in
+      */*|*.off) files+=("$m") ;;
+      *) files+=("$mesh_dir/$m.off") ;;
+    esac
+  done
+  echo "== quality evaluation on ${#files[@]} meshes" >&2
+  load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+  status=0
+  "$bin/mcs_quality_evaluation" --csv "$results/quality.csv" "${files[@]}" > "$results/quality.md.partial" || status=$?
+  if [ "$status" -gt 1 ]; then
+    echo "mcs_quality_evaluation failed (exit $status)" >&2
+    exit "$status"
+  fi
+  mv "$results/quality.md.partial" "$results/quality.md"
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/quality.date"
+fi
+
+# === Scaling (issue 5).
+if [ "$run_scaling" = 1 ]; then
+  echo "== scaling series" >&2
+  load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+  status=0
+  "$bin/mcs_scaling_benchmark" --mesh-dir "$mesh_dir" --cache "$build/benchmark_cache" --time-limit "$time_limit" \
+    --csv "$results/scaling.csv" "${scaling_args[@]}" > "$results/scaling.md.partial" || status=$?
+  if [ "$status" -gt 1 ]; then
+    echo "mcs_scaling_benchmark failed (exit $status)" >&2
+    exit "$status"
+  fi
+  mv "$results/scaling.md.partial" "$results/scaling.md"
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/scaling.date"
+fi
+
+# === Report.
+cpu="$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)"
+cores="$(nproc)"
+memory="$(free -g | awk '/^Mem:/ { print $2 " GiB" }')"
+compiler_version="$("$compiler" --version | head -n 1)"
+cgal_version="$(sed -n 's/^#define CGAL_VERSION \(.*\)/\1/p' /usr/include/CGAL/version.h 2>/dev/null | head -n 1)"
+eigen_version="$(awk '/#define EIGEN_(WORLD|MAJOR|MINOR)_VERSION/ { v = v (v ? "." : "") $3 } END { print v }' /usr/include/eigen3/Eigen/src/Core/util/Macros.h 2>/dev/null)"
+commit="commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+if [ -n "$(git -C "$root" status --porcelain -- include 2>/dev/null)" ]; then
+  commit="$commit + uncommitted changes in include/"
+fi
+# For a run on an exported tree (git archive), which is no git checkout.
+commit="${MCS_BENCHMARK_CODE_LABEL:-$commit}"
+
+section() { # file date-file
+  if [ -f "$1" ]; then
+    [ -f "$2" ] && echo "Measured $(cat "$2")." && echo
+    cat "$1"
+  else
+    echo "_Not measured yet: run \`run_benchmarks.sh\`._"
+  fi
+}
+
+# A hand-written analysis between these markers survives reruns (say which run it describes).
+notes=""
+if [ -f "$output" ]; then
+  notes="$(sed -n '/^<!-- analysis begin -->$/,/^<!-- analysis end -->$/p' "$output")"
+fi
+if [ -z "$notes" ]; then
+  notes="$(printf '%s\n%s\n%s' '<!-- analysis begin -->' '_No analysis written yet._' '<!-- analysis end -->')"
+fi
+
+tmp="$output.partial"
+{
+  cat <<EOF
+# Benchmark results
+
+Generated by \`benchmark/Mesh_contraction_skeletonization/run_benchmarks.sh\` on $(date -u '+%Y-%m-%d'); do not
+edit by hand, rerun the script (\`--help\` for its options).
+
+- Machine: $cpu, $cores cores, $memory memory
+- Compiler: $compiler_version; build type $build_type, flags \`$(echo $flags)\`
+- Libraries: CGAL ${cgal_version:-?}, Eigen ${eigen_version:-?}; ours with its default solver traits
+- Code: $commit
+- The machine may be shared: the load average before each run is given with its date (on 2 cores,
+  a load above 1 means other processes competed for the CPU and wall times are inflated; the
+  scaling table's CPU column is less affected).
+
+## Analysis (hand-written, kept by the script between the markers)
+
+$notes
+
+## Quality: ours vs CGAL's Mean_curvature_flow_skeletonization (issue 4)
+
+Both methods with their default parameters, on the same \`Surface_mesh\` in the same process
+(\`mcs_quality_evaluation\`). Time: the whole skeletonization, mesh already in memory.
+
+Definitions:
+- **cycles**: independent cycles of the skeleton graph, E - V + C; for a closed mesh it should equal
+  the genus. **terminals**: nodes of degree 1; **junctions**: degree >= 3.
+- **samples inside**: every node plus 20 evenly spaced interior points on every edge, tested with
+  \`CGAL::Side_of_triangle_mesh\` (on the boundary counts as inside).
+- **centredness** (higher is better, in [0, 1]): per node k, c_k = d(p_k, surface) / r_k, where d is
+  the distance from the node to the closest point of the mesh (AABB tree) and r_k the mean distance
+  from the node to the input vertices of its region (the vertices the skeleton maps to it); c_k = 0 for
+  a node outside the mesh. Since every vertex lies on the surface, d <= r_k, and c_k = 1 only for a
+  node as far from the surface as from all its vertices (the centre of a round cross-section). The
+  score is the mean of c_k over the nodes.
+- **robustness**: the skeleton of the transformed mesh, mapped back by the inverse transformation,
+  against the skeleton of the input: symmetric Hausdorff distance between the two sampled skeletons
+  (each sample to the nearest point of the other skeleton's edges), in % of the input's bounding-box
+  diagonal; in parentheses the mean sample distance, which tells one moved branch from a global
+  drift. Transformations: a random rotation (seeded), uniform scaling by 1e-3 and 1e3, a random
+  order of vertices and faces, Gaussian noise of standard deviation 0.5 x mean edge length along
+  the vertex normals. CGAL's MCF gives different skeletons from one run to the next on the same
+  input, so its robustness numbers vary between runs of the script.
+
+$(section "$results/quality.md" "$results/quality.date")
+
+## Scaling: whole pipeline on Loop-subdivided meshes (issue 5)
+
+Each run is a separate process (\`mcs_scaling_benchmark --run\`): read the OFF file, skeletonize,
+write the skeleton (polylines) and the vertex correspondence. Ours: contraction includes input
+validation and setup; MCF: contraction is \`contract_until_convergence()\` (with its remeshing),
+"surgery" is \`convert_to_skeleton()\`. Peak memory: \`ru_maxrss\` of the run's own process
+(\`wait4\`). Series: elephant at Loop levels 0-4, armadillo at levels 0-2 (level 3 has 1.66M
+vertices: \`--max-vertices 1700000\`), man at level 3 (1.12M); default up to 104k vertices, \`--full\`
+for all up to 1.12M.
+
+$(section "$results/scaling.md" "$results/scaling.date")
+EOF
+} > "$tmp"
+mv "$tmp" "$output"
+echo "wrote $output" >&2
