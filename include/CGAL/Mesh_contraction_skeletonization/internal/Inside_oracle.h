@@ -69,6 +69,7 @@ public:
                                             {-0.4082, -0.8165, -0.4082}, {0.9487, 0.0012, -0.3162},
                                             {-0.2357, 0.9428, -0.2357}};
     std::vector<Mesh::Face_index> hits;
+    int inside_votes = 0, outside_votes = 0;
     for(const auto& dir : directions)
     {
       const Eigen::RowVector3d d = Eigen::RowVector3d(dir[0], dir[1], dir[2]).normalized();
@@ -87,10 +88,16 @@ public:
         }
         crossings += static_cast<std::size_t>(hit);
       }
-      if(!grazing)
-        return crossings % 2 == 1;
+      if(grazing)
+        continue;
+      if(crossings % 2 == 1)
+        ++inside_votes;
+      else
+        ++outside_votes;
     }
-    return false;
+    // every usable ray votes: on a mesh with self-intersections (common in scans and in CGAL's man)
+    // single rays disagree, and a majority is the robust answer
+    return inside_votes > outside_votes;
   }
 
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.

@@ -309,7 +309,7 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
 /// Moves every node that `oracle` reports outside the input surface (or on it) to a point inside and
 /// returns how many were moved. Candidates, first one inside wins: the middle of the inward chord at
 /// the surface point closest to the node; the middle of the inward chords at the region's vertices,
-/// nearest first (at most 16 tried); the mean of the region's vertices. `Oracle` provides
+/// nearest first (at most 64 tried); the mean of the region's vertices. `Oracle` provides
 /// `is_inside(p)`, `inside_point_near(p, q)` and `inside_point_from_vertex(v, q)` (Inside_oracle.h).
 template <class Oracle>
 std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
@@ -329,7 +329,7 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
       for(int v : region)
         by_distance.emplace_back((points.row(v) - p).squaredNorm(), v);
       std::sort(by_distance.begin(), by_distance.end());
-      for(std::size_t c = 0; c < by_distance.size() && c < 16 && !found; ++c)
+      for(std::size_t c = 0; c < by_distance.size() && c < 64 && !found; ++c)
         found = oracle.inside_point_from_vertex(by_distance[c].second, q) && oracle.is_inside(q);
     }
     if(!found && !region.empty())
