@@ -45,6 +45,7 @@ namespace Mesh_contraction_internal {
 struct Index_skeleton
 {
   Positions positions;                      // m x 3
+  Positions anchors;                        // m x 3: the node's contracted position (surgery's output)
   std::vector<std::vector<int> > regions;   // Pi_k, increasing vertex indices
   std::vector<std::pair<int, int> > edges;  // (a < b), sorted, no duplicates
   std::vector<double> radii;                // r_k; empty until computed
@@ -68,6 +69,7 @@ inline Index_skeleton skeleton_from_surgery(const Surgery_result& surgery, const
   for(std::size_t i = 0; i < surgery.node_of_vertex.size(); ++i)
     skeleton.regions[static_cast<std::size_t>(node_of_survivor[static_cast<std::size_t>(surgery.node_of_vertex[i])])]
       .push_back(static_cast<int>(i));
+  skeleton.anchors = skeleton.positions;
   for(const auto& e : surgery.edges)
   {
     const int a = node_of_survivor[static_cast<std::size_t>(e.first)];
@@ -257,6 +259,7 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
       // the merged node keeps index k (so this sweep re-examines it) and takes the neighbour's position
       const std::size_t b = static_cast<std::size_t>(best);
       skeleton.positions.row(static_cast<Eigen::Index>(k)) = skeleton.positions.row(best);
+      skeleton.anchors.row(static_cast<Eigen::Index>(k)) = skeleton.anchors.row(best);
       std::vector<int>& region = skeleton.regions[k];
       region.insert(region.end(), skeleton.regions[b].begin(), skeleton.regions[b].end());
       std::sort(region.begin(), region.end());
@@ -288,11 +291,13 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
       new_index[k] = next++;
   Index_skeleton compact;
   compact.positions.resize(next, 3);
+  compact.anchors.resize(next, 3);
   compact.regions.resize(static_cast<std::size_t>(next));
   for(std::size_t k = 0; k < m; ++k)
     if(alive[k])
     {
       compact.positions.row(new_index[k]) = skeleton.positions.row(static_cast<Eigen::Index>(k));
+      compact.anchors.row(new_index[k]) = skeleton.anchors.row(static_cast<Eigen::Index>(k));
       compact.regions[static_cast<std::size_t>(new_index[k])] = std::move(skeleton.regions[k]);
       for(int x : adjacency[k])
         if(static_cast<int>(k) < x)
@@ -307,10 +312,13 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
 }
 
 /// Moves every node that `oracle` reports outside the input surface (or on it) to a point inside and
-/// returns how many were moved. Candidates, first one inside wins: the middle of the inward chord at
-/// the surface point closest to the node; the middle of the inward chords at the region's vertices,
-/// nearest first (at most 64 tried); the mean of the region's vertices. `Oracle` provides
-/// `is_inside(p)`, `inside_point_near(p, q)` and `inside_point_from_vertex(v, q)` (Inside_oracle.h).
+/// returns how many were moved. Candidates: the middle of the inward chord at the surface point
+/// closest to the node; the middles of the inward chords at the region's vertices (the 64 nearest);
+/// the mean of the region's vertices; the node's contracted position. The inside candidate nearest to
+/// the node wins: a chord from the tip of a long limb runs along the limb, and its middle can be far
+/// from the tip (a capsule's pole terminal landed at its centre before this rule), while the
+/// contracted position of such a terminal is just inside the tip. `Oracle` provides `is_inside(p)`,
+/// `inside_point_near(p, q)` and `inside_point_from_vertex(v, q)` (Inside_oracle.h).
 template <class Oracle>
 std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
 {
@@ -321,28 +329,40 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
     if(oracle.is_inside(p))
       continue;
     const std::vector<int>& region = skeleton.regions[static_cast<std::size_t>(k)];
+    bool found = false;
+    Eigen::RowVector3d best;
+    double best_distance = 0.;
+    const auto consider = [&](const Eigen::RowVector3d& q) {
+      const double d = (q - p).squaredNorm();
+      if((!found || d < best_distance) && oracle.is_inside(q))
+      {
+        found = true;
+        best = q;
+        best_distance = d;
+      }
+    };
     Eigen::RowVector3d q;
-    bool found = oracle.inside_point_near(p, q) && oracle.is_inside(q);
-    if(!found)
-    {
-      std::vector<std::pair<double, int> > by_distance;
-      for(int v : region)
-        by_distance.emplace_back((points.row(v) - p).squaredNorm(), v);
-      std::sort(by_distance.begin(), by_distance.end());
-      for(std::size_t c = 0; c < by_distance.size() && c < 64 && !found; ++c)
-        found = oracle.inside_point_from_vertex(by_distance[c].second, q) && oracle.is_inside(q);
-    }
-    if(!found && !region.empty())
+    if(oracle.inside_point_near(p, q))
+      consider(q);
+    std::vector<std::pair<double, int> > by_distance;
+    for(int v : region)
+      by_distance.emplace_back((points.row(v) - p).squaredNorm(), v);
+    std::sort(by_distance.begin(), by_distance.end());
+    for(std::size_t c = 0; c < by_distance.size() && c < 64; ++c)
+      if(oracle.inside_point_from_vertex(by_distance[c].second, q))
+        consider(q);
+    if(!region.empty())
     {
       q = Eigen::RowVector3d::Zero();
       for(int v : region)
         q += points.row(v);
-      q /= static_cast<double>(region.size());
-      found = oracle.is_inside(q);
+      consider(q / static_cast<double>(region.size()));
     }
+    if(skeleton.anchors.rows() > k)
+      consider(skeleton.anchors.row(k));
     if(found)
     {
-      skeleton.positions.row(k) = q;
+      skeleton.positions.row(k) = best;
       ++moved;
     }
   }
