@@ -222,6 +222,8 @@ private:
   // skeleton, and the cycle may be a tunnel: that collapse is refused. Measured on CGAL's data set:
   // cycles = genus for eight (2), knot (1), elk (1), elephant (3), bones (26 components, 0), with no
   // forced collapse.
+  // Known exception: femur.off (genus 2) ends with one cycle: a short handle loop whose edges still
+  // carried faces was closed, so this rule is not yet a guarantee.
   bool closes_tunnel(int i, int j)
   {
     common_.clear();
