@@ -26,6 +26,21 @@
 namespace CGAL {
 namespace Mesh_contraction_internal {
 
+/// Order of a collapse queue (`std::priority_queue` is a max-heap): smallest cost first, ties broken
+/// by (source, target) so that the order never depends on addresses or insertion order.
+struct Collapse_entry_greater
+{
+  template <class Entry>
+  bool operator()(const Entry& a, const Entry& b) const
+  {
+    if(a.cost != b.cost)
+      return a.cost > b.cost;
+    if(a.source != b.source)
+      return a.source > b.source;
+    return a.target > b.target;
+  }
+};
+
 class Collapsible_complex
 {
 public:

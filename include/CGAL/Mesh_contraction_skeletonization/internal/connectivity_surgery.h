@@ -159,17 +159,6 @@ private:
     int source, target;
     unsigned eager_version, source_version, target_version;
   };
-  struct Entry_greater // min-heap on (cost, source, target)
-  {
-    bool operator()(const Entry& a, const Entry& b) const
-    {
-      if(a.cost != b.cost)
-        return a.cost > b.cost;
-      if(a.source != b.source)
-        return a.source > b.source;
-      return a.target > b.target;
-    }
-  };
 
   // === Equation (8) = w_a (6) + w_b (7)
   double cost(int i, int j) const
@@ -330,7 +319,7 @@ private:
   unsigned stamp_ = 0;
   std::vector<int> touched_;
   std::vector<int> common_;
-  std::priority_queue<Entry, std::vector<Entry>, Entry_greater> queue_;
+  std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> queue_;
   std::vector<std::pair<int, int> > collapses_;
   std::size_t forced_collapses_ = 0;
 };

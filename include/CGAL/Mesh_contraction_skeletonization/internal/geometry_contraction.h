@@ -287,9 +287,6 @@ public:
   double volume_ratio() const { return volume_ratio_; }
   double original_volume() const { return original_volume_; }
   double initial_contraction_weight() const { return initial_contraction_weight_; }
-  double current_contraction_weight() const { return contraction_weight_; }
-  const std::vector<double>& attraction_weights() const { return attraction_; }
-  const Cotangent_laplacian& laplacian() const { return laplacian_; }
 
 private:
   const Indexed_mesh& mesh_;

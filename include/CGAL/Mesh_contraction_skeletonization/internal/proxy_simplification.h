@@ -112,17 +112,6 @@ private:
     double cost;
     int source, target;
   };
-  struct Entry_greater
-  {
-    bool operator()(const Entry& a, const Entry& b) const
-    {
-      if(a.cost != b.cost)
-        return a.cost > b.cost;
-      if(a.source != b.source)
-        return a.source > b.source;
-      return a.target > b.target;
-    }
-  };
 
   // an edge's length never changes (vertices keep their positions): entries never go stale
   void push(int i, int j)
@@ -221,7 +210,7 @@ private:
   std::vector<int> component_;
   std::vector<std::size_t> component_size_;
   std::vector<int> common_;
-  std::priority_queue<Entry, std::vector<Entry>, Entry_greater> queue_;
+  std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> queue_;
   std::vector<std::pair<int, int> > collapses_;
 };
 
