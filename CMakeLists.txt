@@ -21,13 +21,15 @@ option(MCS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
+# the refinement's search tree is built on a second thread while the contraction runs
+find_package(Threads REQUIRED)
 
 add_library(Mesh_contraction_skeletonization INTERFACE)
 add_library(CGAL::Mesh_contraction_skeletonization ALIAS Mesh_contraction_skeletonization)
 target_include_directories(Mesh_contraction_skeletonization INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(Mesh_contraction_skeletonization INTERFACE CGAL::CGAL Eigen3::Eigen)
+target_link_libraries(Mesh_contraction_skeletonization INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
 target_compile_features(Mesh_contraction_skeletonization INTERFACE cxx_std_17)
 
 if(MCS_SANITIZE)
@@ -85,6 +87,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/Mesh_contraction_skeletonizationConfig.c
 include(CMakeFindDependencyMacro)
 find_dependency(CGAL)
 find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(Threads)
 include("${CMAKE_CURRENT_LIST_DIR}/Mesh_contraction_skeletonizationTargets.cmake")
 ]=])
 configure_package_config_file("${CMAKE_CURRENT_BINARY_DIR}/Mesh_contraction_skeletonizationConfig.cmake.in"

@@ -34,8 +34,10 @@
 #include <boost/functional/hash.hpp>
 
 #include <cstddef>
+#include <future>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
@@ -419,7 +421,8 @@ public:
     Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions());
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
     if(!oracle_)
-      oracle_ = std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
+      oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
+                                        : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
     number_moved_inside_ = Mesh_contraction_internal::move_nodes_inside(refined, *oracle_, mesh_.points);
     Mesh_contraction_internal::compute_radii(refined, mesh_.points);
     to_skeleton(refined, skeleton);
@@ -497,6 +500,7 @@ private:
   {
     if(contraction_)
       return;
+    start_building_inside_oracle();
     if(uses_proxy() && !proxy_)
     {
       Mesh_contraction_internal::Proxy_simplification simplification(mesh_, proxy_vertex_count_);
@@ -505,6 +509,25 @@ private:
     contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(work_mesh(), parameters_);
     if(proxy_)
       prolongate_contracted_positions();
+  }
+
+  // The refinement's inside test needs a search tree over the input's faces (1 s at 832k faces). It
+  // depends on the input alone, so a second thread builds it while the contraction runs; the result
+  // is the same with one thread or two. The thread works on its own copy of the mesh (the object
+  // may be moved meanwhile). If no thread can be started, refine_embedding() builds it.
+  void start_building_inside_oracle()
+  {
+    if(oracle_ || pending_oracle_.valid())
+      return;
+    try
+    {
+      pending_oracle_ = std::async(std::launch::async, [mesh = mesh_]() {
+        return std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh);
+      });
+    }
+    catch(const std::system_error&)
+    {
+    }
   }
 
   const Mesh_contraction_internal::Indexed_mesh& work_mesh() const { return proxy_ ? proxy_->mesh : mesh_; }
@@ -572,6 +595,7 @@ private:
   Mesh_contraction_internal::Index_skeleton unrefined_;
   bool has_surgery_ = false;
   std::unique_ptr<Mesh_contraction_internal::Inside_oracle> oracle_;
+  std::future<std::unique_ptr<Mesh_contraction_internal::Inside_oracle> > pending_oracle_;
   std::size_t proxy_vertex_count_ = 20000;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;

@@ -55,6 +55,17 @@ def stl_binary(path, vertices, faces):
             f.write(struct.pack("<H", 0))
 
 
+def off_binary(path, vertices, faces, truncate=0):
+    """Binary OFF: 'OFF BINARY', then big-endian int32 counts, float32 coordinates, faces."""
+    data = b"OFF BINARY\n" + struct.pack(">3i", len(vertices), len(faces), 0)
+    for v in vertices:
+        data += struct.pack(">3f", *v)
+    for face in faces:
+        data += struct.pack(">%di" % (len(face) + 2), len(face), *face, 0)
+    with open(path, "wb") as f:
+        f.write(data[:len(data) - truncate])
+
+
 def ellipsoid(rings=12, segments=24, radii=(3.0, 1.0, 1.0)):
     """A closed UV ellipsoid, long along x: its skeleton is a path."""
     v = [(radii[0], 0.0, 0.0)]
@@ -88,6 +99,8 @@ def main():
     obj(p("tetrahedron.obj"), TETRA_V, TETRA_F)
     ply(p("tetrahedron.ply"), TETRA_V, TETRA_F)
     stl_binary(p("tetrahedron.stl"), TETRA_V, TETRA_F)
+    off_binary(p("tetrahedron_binary.off"), TETRA_V, TETRA_F)
+    off_binary(p("truncated_binary.off"), TETRA_V, TETRA_F, truncate=6)
     off(p("cube_quads.off"), CUBE_V, CUBE_Q)
     off(p("octahedron.off"), OCTA_V, OCTA_F)
     ev, ef = ellipsoid()

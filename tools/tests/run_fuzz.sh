@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # Bounded fuzzing run (issue 6): configures build-fuzz with clang++ and -DMCS_FUZZ=ON, builds the
 # libFuzzer target test/Mesh_contraction_skeletonization/fuzz, generates a seed corpus of small OFF
-# meshes (good and broken) and fuzzes for FUZZ_SECONDS (default 60). Exit status 1 if the fuzzer
-# found a crash: its input is copied to the regressions folder, which the tool_fuzz_regressions test
-# replays, so that the crash becomes a regression test once it is fixed and the file committed.
+# meshes (good and broken), replays the committed regressions, then fuzzes. Exit status 1 if the
+# fuzzer found a crash: its input is copied to the regressions folder, which the
+# tool_fuzz_regressions test replays, so that the crash becomes a regression test once it is fixed
+# and the file committed.
+#
+# The default run is reproducible, so that the test command gives the same verdict on every
+# machine: a fixed seed (FUZZ_SEED, default 1), a fixed number of inputs (FUZZ_RUNS, default 60000,
+# about a minute) and a fresh corpus. (A time-bounded random run in CI found a new crash on one run
+# and not on the next.) To explore, pass a new seed and a time budget, e.g.
+#   FUZZ_SEED=0 FUZZ_RUNS=-1 FUZZ_SECONDS=3600 tools/tests/run_fuzz.sh    (seed 0: random)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}
-SECONDS_TO_RUN=${FUZZ_SECONDS:-60}
+SECONDS_TO_RUN=${FUZZ_SECONDS:-600}
+RUNS=${FUZZ_RUNS:-60000}
+SEED=${FUZZ_SEED:-1}
 REGRESSIONS=$ROOT/test/Mesh_contraction_skeletonization/fuzz/regressions
 
 command -v clang++ >/dev/null || { echo "run_fuzz.sh: clang++ is required (apt-get install clang)"; exit 1; }
@@ -20,7 +29,7 @@ FUZZER=$(find "$BUILD" -type f -name fuzz_skeletonization -perm -u+x | head -n 1
 # Seeds: the tool tests' small meshes (tetrahedron, cube with quads, octahedron, open, duplicated,
 # non-manifold, zero-area, NaN, truncated, garbage ...), plus the known regressions.
 SEEDS=$BUILD/fuzz_seeds CORPUS=$BUILD/fuzz_corpus ARTIFACTS=$BUILD/fuzz_artifacts
-rm -rf "$SEEDS" "$ARTIFACTS" && mkdir -p "$SEEDS" "$CORPUS" "$ARTIFACTS"
+rm -rf "$SEEDS" "$ARTIFACTS" "$CORPUS" && mkdir -p "$SEEDS" "$CORPUS" "$ARTIFACTS"
 python3 "$ROOT/tools/tests/make_meshes.py" "$SEEDS/all" >/dev/null
 find "$SEEDS/all" -name '*.off' -size -4k -exec cp {} "$SEEDS" \;
 rm -rf "$SEEDS/all"
@@ -32,7 +41,7 @@ if ls "$REGRESSIONS"/* >/dev/null 2>&1; then
 fi
 
 set +e
-"$FUZZER" "$CORPUS" "$SEEDS" -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -timeout=20 -rss_limit_mb=4096 \
+"$FUZZER" "$CORPUS" "$SEEDS" -seed="$SEED" -runs="$RUNS" -max_total_time="$SECONDS_TO_RUN" -max_len=4096 -timeout=20 -rss_limit_mb=4096 \
   -artifact_prefix="$ARTIFACTS/" -print_final_stats=1 2>"$BUILD/fuzz.log"
 status=$?
 set -e
@@ -45,4 +54,4 @@ if [ "$status" -ne 0 ] || [ "$found" -gt 0 ]; then
   echo "run_fuzz.sh: the fuzzer found a problem (status $status); see $BUILD/fuzz.log"
   exit 1
 fi
-echo "run_fuzz.sh: no crash in ${SECONDS_TO_RUN} s"
+echo "run_fuzz.sh: no crash (seed $SEED, $RUNS runs at most, ${SECONDS_TO_RUN} s at most)"

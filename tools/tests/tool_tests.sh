@@ -56,6 +56,7 @@ missing_empty_garbage)
   run 3 m/bad_index.off; stderr_has "m/bad_index.off: .*face 3 .*9"
   run 3 m/no_faces.off; stderr_has "no faces"
   run 3 m; stderr_has "m: is a folder"
+  run 3 m/truncated_binary.off; stderr_has "m/truncated_binary.off: truncated binary OFF"; one_line
   ;;
 unknown_extension)
   run 3 m/tetrahedron.xyz; stderr_has "m/tetrahedron.xyz.*unknown file extension"; one_line
@@ -83,7 +84,7 @@ output_is_input)
   ;;
 tetrahedron)
   # A tiny mesh in every supported format: a valid skeleton (a node or a short path).
-  for f in tetrahedron.off tetrahedron.obj tetrahedron.ply tetrahedron.stl; do
+  for f in tetrahedron.off tetrahedron_binary.off tetrahedron.obj tetrahedron.ply tetrahedron.stl; do
     run 0 m/$f --json t.json --correspondence t.csv --obj t.obj --polylines t.txt --contracted c.off --svg t.svg
     stderr_has "contraction iteration 1, volume ratio"
     check t.json 4 --components 1 --cycles 0 --csv t.csv --obj t.obj --polylines t.txt --contracted c.off 4 --svg t.svg

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -29,13 +30,18 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 typedef CGAL::Mesh_contraction_skeletonization<Mesh> Skeletonization;
 
-void require(bool condition)
-{
-  if(!condition)
-    std::abort();
-}
-
 } // namespace
+
+// Says which invariant broke before aborting, so that a crash report is readable without a debugger.
+#define MCS_FUZZ_REQUIRE(condition)                                                                 \
+  do                                                                                                \
+  {                                                                                                 \
+    if(!(condition))                                                                                \
+    {                                                                                               \
+      std::fprintf(stderr, "fuzz_skeletonization.cpp:%d: invariant broken: %s\n", __LINE__, #condition); \
+      std::abort();                                                                                 \
+    }                                                                                               \
+  } while(false)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -58,10 +64,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     return 0;
   }
-  require(report.input_to_mesh.size() == points.size());
-  require(report.mesh_to_input.size() == mesh.number_of_vertices());
+  MCS_FUZZ_REQUIRE(report.input_to_mesh.size() == points.size());
+  MCS_FUZZ_REQUIRE(report.mesh_to_input.size() == mesh.number_of_vertices());
   for(std::size_t m : report.input_to_mesh)
-    require(m == CGAL::Triangle_mesh_repair_report::npos || m < mesh.number_of_vertices());
+    MCS_FUZZ_REQUIRE(m == CGAL::Triangle_mesh_repair_report::npos || m < mesh.number_of_vertices());
 
   try
   {
@@ -73,15 +79,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for(std::size_t k = 0; k < boost::num_vertices(skeleton); ++k)
     {
       const Point& p = skeleton[k].point;
-      require(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
-      require(std::isfinite(skeleton[k].radius) && skeleton[k].radius >= 0.);
+      MCS_FUZZ_REQUIRE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+      MCS_FUZZ_REQUIRE(std::isfinite(skeleton[k].radius) && skeleton[k].radius >= 0.);
       for(Mesh::Vertex_index v : skeleton[k].vertices)
         ++count[static_cast<std::size_t>(v)];
     }
     for(int c : count)
-      require(c == 1);
+      MCS_FUZZ_REQUIRE(c == 1);
     for(auto e : CGAL::make_range(boost::edges(skeleton)))
-      require(boost::source(e, skeleton) != boost::target(e, skeleton));
+      MCS_FUZZ_REQUIRE(boost::source(e, skeleton) != boost::target(e, skeleton));
   }
   catch(const CGAL::Mesh_contraction_skeletonization_error&)
   {

@@ -21,6 +21,10 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/property_map.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -33,6 +37,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -47,6 +52,11 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <system_error>
+#include <tuple>
+#include <type_traits>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -330,33 +340,69 @@ template <class PointRange, class PolygonRange>
 void parse_ascii_OFF(const std::string& text, const std::string& name, PointRange& points, PolygonRange& polygons)
 {
   typedef typename PointRange::value_type Point;
-  std::istringstream in(text);
-  std::string line;
+  // Tokens are views into `text`, numbers go through std::from_chars; std::strtod/strtoll only see
+  // what from_chars refuses (a leading '+', hexadecimal floats), so the accepted syntax is strtod's.
+  // (The first version, with getline and a std::istringstream per line, took 1.5 s on 43 MB.)
+  const char* cursor = text.data();
+  const char* const text_end = text.data() + text.size();
   std::size_t line_number = 0;
-  auto next_tokens = [&](std::vector<std::string>& t) {
+  // std::isspace of the "C" locale, inlined (the library call was 10% of the parse)
+  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; };
+  auto next_tokens = [&](std::vector<std::string_view>& t) {
     t.clear();
-    while(t.empty() && std::getline(in, line))
+    while(t.empty() && cursor < text_end)
     {
+      const char* eol = static_cast<const char*>(std::memchr(cursor, '\n', static_cast<std::size_t>(text_end - cursor)));
+      const char* line_end = eol ? eol : text_end;
       ++line_number;
-      std::istringstream s(line.substr(0, line.find('#')));
-      std::string w;
-      while(s >> w)
-        t.push_back(w);
+      const char* comment = static_cast<const char*>(std::memchr(cursor, '#', static_cast<std::size_t>(line_end - cursor)));
+      const char* stop = comment ? comment : line_end;
+      for(const char* c = cursor; c < stop;)
+      {
+        while(c < stop && is_space(*c))
+          ++c;
+        const char* begin = c;
+        while(c < stop && !is_space(*c))
+          ++c;
+        if(c > begin)
+          t.emplace_back(begin, static_cast<std::size_t>(c - begin));
+      }
+      cursor = eol ? eol + 1 : text_end;
     }
     return !t.empty();
   };
   auto where = [&]() { return name + ": line " + std::to_string(line_number) + ": "; };
-  auto integer = [&](const std::string& token, long long lo, long long hi, const std::string& what) {
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(token.c_str(), &end, 10);
-    if(end == token.c_str() || end != token.c_str() + token.size() || errno != 0 || v < lo || v > hi)
-      throw Error(Error::EMPTY_MESH, where() + what + " '" + printable(token) + "' is not an integer in [" + std::to_string(lo)
-                                       + ", " + std::to_string(hi) + "]");
+  // `what` and `number` name the value in the message (composed only on failure: this runs per index)
+  auto integer = [&](std::string_view token, long long lo, long long hi, const char* what,
+                     std::size_t number = std::size_t(-1)) {
+    long long v = 0;
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+    bool ok = r.ec == std::errc() && r.ptr == token.data() + token.size();
+    if(!ok)
+    {
+      const std::string copy(token);
+      char* end = nullptr;
+      errno = 0;
+      v = std::strtoll(copy.c_str(), &end, 10);
+      ok = end != copy.c_str() && end == copy.c_str() + copy.size() && errno == 0;
+    }
+    if(!ok || v < lo || v > hi)
+      throw Error(Error::EMPTY_MESH, where() + what + (number != std::size_t(-1) ? std::to_string(number) : std::string())
+                                       + " '" + printable(std::string(token)) + "' is not an integer in ["
+                                       + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return static_cast<std::size_t>(v);
   };
+  auto real = [](std::string_view token, double& x) {
+    const auto r = std::from_chars(token.data(), token.data() + token.size(), x);
+    if(r.ec == std::errc() && r.ptr == token.data() + token.size())
+      return true;
+    const std::string copy(token);
+    char* end = nullptr;
+    x = std::strtod(copy.c_str(), &end);
+    return end != copy.c_str() && end == copy.c_str() + copy.size();
+  };
 
-  std::vector<std::string> t;
+  std::vector<std::string_view> t;
   if(!next_tokens(t))
     throw Error(Error::EMPTY_MESH, name + ": the input is empty");
   std::size_t first = 0;
@@ -372,7 +418,7 @@ void parse_ascii_OFF(const std::string& text, const std::string& name, PointRang
     }
   }
   else if(!std::isdigit(static_cast<unsigned char>(t[0][0])))
-    throw Error(Error::EMPTY_MESH, name + ": not an OFF file (it starts with '" + printable(t[0]) + "')");
+    throw Error(Error::EMPTY_MESH, name + ": not an OFF file (it starts with '" + printable(std::string(t[0])) + "')");
   if(t.size() < first + 2)
     throw Error(Error::EMPTY_MESH, where() + "expected the numbers of vertices and faces");
   // Each vertex and face takes at least 2 characters of the file: larger counts are lies that would
@@ -394,10 +440,8 @@ void parse_ascii_OFF(const std::string& text, const std::string& name, PointRang
     double c[3];
     for(int i = 0; i < 3; ++i)
     {
-      char* end = nullptr;
-      c[i] = std::strtod(t[i].c_str(), &end);
-      if(end == t[i].c_str() || end != t[i].c_str() + t[i].size())
-        throw Error(Error::EMPTY_MESH, where() + "vertex " + std::to_string(v) + ": '" + printable(t[i])
+      if(!real(t[i], c[i]))
+        throw Error(Error::EMPTY_MESH, where() + "vertex " + std::to_string(v) + ": '" + printable(std::string(t[i]))
                                          + "' is not a number");
       if(!std::isfinite(c[i]))
         throw Error(Error::NON_FINITE_POINT,
@@ -411,17 +455,92 @@ void parse_ascii_OFF(const std::string& text, const std::string& name, PointRang
       throw Error(Error::EMPTY_MESH, name + ": truncated: " + std::to_string(nf) + " faces announced, "
                                        + std::to_string(f) + " found");
     const std::size_t degree = integer(t[0], 1, static_cast<long long>(std::max<std::size_t>(nv, 1)),
-                                       "the vertex count of face " + std::to_string(f));
+                                       "the vertex count of face ", f);
     if(t.size() < degree + 1)
       throw Error(Error::EMPTY_MESH, where() + "face " + std::to_string(f) + " announces " + std::to_string(degree)
                                        + " vertices but lists " + std::to_string(t.size() - 1));
-    typename PolygonRange::value_type polygon;
+    polygons.emplace_back();
+    auto& polygon = polygons.back();
+    polygon.reserve(degree);
     for(std::size_t i = 1; i <= degree; ++i)
+      polygon.push_back(integer(t[i], 0, static_cast<long long>(nv) - 1, "a vertex index of face ", f));
+  }
+}
+
+
+// Binary OFF ("OFF BINARY" on the first line, then 32-bit big-endian integers and floats: the counts
+// of vertices, faces and edges, 3 coordinates per vertex, per face its degree, the indices and a
+// colour count followed by that many floats). Our own reader for the same reason as the ASCII one:
+// CGAL's has undefined behaviour on huge counts (signed overflow, found by our fuzzer). Headers with
+// colours, normals or texture coordinates per vertex (COFF, NOFF, STOFF ...) are refused.
+template <class PointRange, class PolygonRange>
+void parse_binary_OFF(const std::string& text, const std::string& name, PointRange& points, PolygonRange& polygons)
+{
+  typedef typename PointRange::value_type Point;
+  const std::size_t eol = text.find('\n');
+  std::istringstream first_line(text.substr(0, eol));
+  std::string keyword, binary;
+  first_line >> keyword >> binary;
+  if(keyword != "OFF" || binary != "BINARY")
+    throw Error(Error::EMPTY_MESH, name + ": binary OFF must start with 'OFF BINARY' (per-vertex colours, normals or "
+                                          "texture coordinates are not supported in binary OFF: convert the file to ASCII)");
+  std::size_t at = eol + 1;
+  auto next_word = [&](const char* what) {
+    if(at + 4 > text.size())
+      throw Error(Error::EMPTY_MESH, name + ": truncated binary OFF (reading " + what + ")");
+    std::uint32_t w = 0;
+    for(int k = 0; k < 4; ++k)
+      w = (w << 8) | static_cast<unsigned char>(text[at + static_cast<std::size_t>(k)]);
+    at += 4;
+    return w;
+  };
+  // every vertex and face takes at least 4 bytes: larger counts are lies that would only allocate
+  const std::uint32_t limit = static_cast<std::uint32_t>(std::min<std::size_t>(text.size() / 4, 0x7fffffff));
+  const std::uint32_t nv = next_word("the number of vertices"), nf = next_word("the number of faces");
+  next_word("the number of edges");
+  if(nv > limit || nf > limit)
+    throw Error(Error::EMPTY_MESH, name + ": binary OFF announces " + std::to_string(nv) + " vertices and "
+                                     + std::to_string(nf) + " faces, more than the file can hold");
+  points.clear();
+  polygons.clear();
+  points.reserve(nv);
+  polygons.reserve(nf);
+  for(std::uint32_t v = 0; v < nv; ++v)
+  {
+    float c[3];
+    for(float& x : c)
     {
-      const std::size_t index = integer(t[i], 0, static_cast<long long>(nv) - 1, "a vertex index of face " + std::to_string(f));
+      const std::uint32_t w = next_word("the vertices");
+      std::memcpy(&x, &w, sizeof x);
+    }
+    if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      throw Error(Error::NON_FINITE_POINT,
+                  name + ": vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
+    points.push_back(Point(c[0], c[1], c[2]));
+  }
+  for(std::uint32_t f = 0; f < nf; ++f)
+  {
+    const std::uint32_t degree = next_word("the faces");
+    if(degree < 1 || degree > nv)
+      throw Error(Error::EMPTY_MESH, name + ": face " + std::to_string(f) + " has " + std::to_string(degree)
+                                       + " vertices (binary OFF)");
+    polygons.emplace_back();
+    auto& polygon = polygons.back();
+    polygon.reserve(degree);
+    for(std::uint32_t k = 0; k < degree; ++k)
+    {
+      const std::uint32_t index = next_word("the faces");
+      if(index >= nv)
+        throw Error(Error::EMPTY_MESH, name + ": face " + std::to_string(f) + " uses vertex " + std::to_string(index)
+                                         + " but there are only " + std::to_string(nv) + " vertices");
       polygon.push_back(index);
     }
-    polygons.push_back(polygon);
+    const std::uint32_t colours = next_word("the faces");
+    if(colours > 4)
+      throw Error(Error::EMPTY_MESH, name + ": face " + std::to_string(f) + " has " + std::to_string(colours)
+                                       + " colour components (binary OFF allows at most 4)");
+    for(std::uint32_t k = 0; k < colours; ++k)
+      next_word("the face colours");
   }
 }
 
@@ -444,15 +563,32 @@ void read_OFF_polygon_soup_for_skeletonization(std::istream& in, const std::stri
   typedef Mesh_contraction_skeletonization_error Error;
   points.clear();
   polygons.clear();
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One read of the right size where the stream can tell it (a file); a growing copy otherwise.
+  std::string text;
+  const std::istream::pos_type start = in.tellg();
+  if(start != std::istream::pos_type(-1) && in.seekg(0, std::ios::end))
+  {
+    const std::istream::pos_type end = in.tellg();
+    in.seekg(start);
+    if(end != std::istream::pos_type(-1) && end >= start)
+    {
+      text.resize(static_cast<std::size_t>(end - start));
+      in.read(&text[0], static_cast<std::streamsize>(text.size()));
+      text.resize(static_cast<std::size_t>(in.gcount()));
+    }
+  }
+  else
+  {
+    in.clear();
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    text = buffer.str();
+  }
   if(text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Error(Error::EMPTY_MESH, name + ": the input is empty");
   if(text.find("BINARY") != std::string::npos && text.find("BINARY") < text.find('\n'))
   {
-    // Binary OFF is rare; CGAL's reader handles it, then the soup is checked.
-    std::istringstream is(text);
-    if(!CGAL::IO::read_OFF(is, points, polygons))
-      throw Error(Error::EMPTY_MESH, name + ": not a valid binary OFF mesh (truncated or malformed)");
+    Mesh_contraction_internal::parse_binary_OFF(text, name, points, polygons);
   }
   else
     Mesh_contraction_internal::parse_ascii_OFF(text, name, points, polygons);
@@ -577,26 +713,42 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   };
 
   // --- 1. merge duplicates. representative[i]: the first input vertex with the coordinates of i.
+  // Sorting indices (stable, lexicographic on x, y, z) instead of a std::map: same answer, ~10x faster.
   const std::size_t n = points.size();
   std::vector<std::size_t> representative(n);
+  for(std::size_t i = 0; i < n; ++i)
+    representative[i] = i;
+  if(repair)
   {
-    std::map<Point, std::size_t> first_at;
-    for(std::size_t i = 0; i < n; ++i)
-    {
-      const auto it = first_at.emplace(points[i], i).first;
-      representative[i] = repair ? it->second : i;
-      if(it->second != i && repair)
+    // With double coordinates, plain comparisons: the kernel's filtered predicates cost 10x more.
+    typedef typename Kernel_traits<Point>::Kernel::FT FT;
+    auto less = [&points](std::size_t a, std::size_t b) {
+      if constexpr(std::is_floating_point<FT>::value)
+        return std::make_tuple(points[a].x(), points[a].y(), points[a].z()) < std::make_tuple(points[b].x(), points[b].y(), points[b].z());
+      else
+        return points[a] < points[b];
+    };
+    std::vector<std::size_t> order(representative);
+    std::stable_sort(order.begin(), order.end(), less);
+    for(std::size_t k = 1; k < n; ++k)
+      if(!less(order[k - 1], order[k]))
+      {
+        representative[order[k]] = representative[order[k - 1]];
         ++report.merged_duplicate_vertices;
-    }
+      }
   }
   std::vector<Point> soup_points(points.begin(), points.end());
   std::vector<std::vector<std::size_t> > soup;
   soup.reserve(polygons.size());
   {
-    std::set<std::vector<std::size_t> > seen; // sorted vertex lists of the polygons kept
+    // Each polygon (vertices replaced by their representatives, repeats removed) and its sorted
+    // vertex list, flat. Duplicates: sort the polygons by a hash of the sorted list, compare the
+    // lists within runs of equal hashes, keep the first polygon of each set of equal ones.
+    std::vector<std::size_t> cleaned, keys, begin_of{0};
+    std::vector<std::size_t> p;
     for(const auto& polygon : polygons)
     {
-      std::vector<std::size_t> p;
+      p.clear();
       for(std::size_t v : polygon)
       {
         const std::size_t r = representative[v];
@@ -605,22 +757,61 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       }
       while(p.size() > 1 && p.front() == p.back())
         p.pop_back();
-      std::vector<std::size_t> key = p;
-      std::sort(key.begin(), key.end());
-      if(std::adjacent_find(key.begin(), key.end()) != key.end() || p.size() < 3)
+      const std::size_t key_start = keys.size();
+      keys.insert(keys.end(), p.begin(), p.end());
+      std::sort(keys.begin() + static_cast<std::ptrdiff_t>(key_start), keys.end());
+      if(std::adjacent_find(keys.begin() + static_cast<std::ptrdiff_t>(key_start), keys.end()) != keys.end() || p.size() < 3)
       {
         if(!repair)
-          throw Error(Error::NON_MANIFOLD, name + ": face " + std::to_string(soup.size()) + " uses a vertex twice");
+          throw Error(Error::NON_MANIFOLD, name + ": face " + std::to_string(begin_of.size() - 1) + " uses a vertex twice");
+        keys.resize(key_start);
         ++report.dropped_degenerate_polygons;
         continue;
       }
-      if(repair && !seen.insert(key).second)
-      {
-        ++report.dropped_duplicate_polygons;
-        continue;
-      }
-      soup.push_back(p);
+      cleaned.insert(cleaned.end(), p.begin(), p.end());
+      begin_of.push_back(keys.size());
     }
+    const std::size_t kept = begin_of.size() - 1;
+    auto key_of = [&](std::size_t f) {
+      return std::make_pair(keys.begin() + static_cast<std::ptrdiff_t>(begin_of[f]),
+                            keys.begin() + static_cast<std::ptrdiff_t>(begin_of[f + 1]));
+    };
+    std::vector<char> duplicate(kept, 0);
+    if(repair)
+    {
+      std::vector<std::pair<std::uint64_t, std::size_t> > by_hash(kept);
+      for(std::size_t f = 0; f < kept; ++f)
+      {
+        std::uint64_t h = 0x9e3779b97f4a7c15ull;
+        const auto k = key_of(f);
+        for(auto it = k.first; it != k.second; ++it)
+          h = (h ^ static_cast<std::uint64_t>(*it)) * 0x100000001b3ull + (h >> 29);
+        by_hash[f] = std::make_pair(h, f);
+      }
+      std::sort(by_hash.begin(), by_hash.end());
+      for(std::size_t r = 0; r < kept;)
+      {
+        std::size_t end = r + 1;
+        while(end < kept && by_hash[end].first == by_hash[r].first)
+          ++end;
+        for(std::size_t x = r + 1; x < end; ++x) // in increasing polygon order within the run
+          for(std::size_t y = r; y < x; ++y)
+          {
+            const auto kx = key_of(by_hash[x].second), ky = key_of(by_hash[y].second);
+            if(!duplicate[by_hash[y].second] && std::equal(kx.first, kx.second, ky.first, ky.second))
+            {
+              duplicate[by_hash[x].second] = 1;
+              ++report.dropped_duplicate_polygons;
+              break;
+            }
+          }
+        r = end;
+      }
+    }
+    for(std::size_t f = 0; f < kept; ++f)
+      if(!duplicate[f])
+        soup.emplace_back(cleaned.begin() + static_cast<std::ptrdiff_t>(begin_of[f]),
+                          cleaned.begin() + static_cast<std::ptrdiff_t>(begin_of[f + 1]));
   }
   notice(report.merged_duplicate_vertices, "duplicate vertices merged into the earlier vertex at the same position");
   notice(report.dropped_degenerate_polygons, "degenerate faces (fewer than 3 distinct vertices) dropped");
@@ -628,55 +819,77 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   if(soup.empty())
     throw Error(Error::EMPTY_MESH, name + ": no face is left after removing degenerate faces");
 
-  // --- 2. orientation and non-manifold vertices. Copies made by the orienter are appended to the
-  // points; copy_of[j] is the input vertex that point j stands for.
-  std::vector<std::size_t> copy_of(n);
+  // --- 2. build the mesh from the referenced points, in soup order. Usually the soup already is an
+  // oriented 2-manifold: every face is accepted and no vertex is pinched. Otherwise the soup goes
+  // through PMP's orienter (which reverses faces and splits non-manifold vertices) and the mesh is
+  // built again. (Checking the soup with PMP first, as the first version did, took 1.4 s at 832k
+  // faces; the orienter alone another 1.4 s.)
+  std::vector<std::size_t> copy_of(n); // the input vertex that point j of the soup stands for
   for(std::size_t i = 0; i < n; ++i)
     copy_of[i] = i;
-  if(repair)
-  {
-    struct Visitor : public PMP::Default_orientation_visitor
-    {
-      std::vector<std::size_t>* copy_of;
-      std::size_t* reversed;
-      void duplicated_vertex(std::size_t original, std::size_t copy)
+  std::vector<std::size_t> mesh_of_point;
+  auto build_mesh = [&]() {
+    tm.clear();
+    report.mesh_to_input.clear();
+    std::size_t corners = 0;
+    for(const auto& p : soup)
+      corners += p.size();
+    tm.reserve(static_cast<typename Mesh::size_type>(soup_points.size()), static_cast<typename Mesh::size_type>(corners / 2),
+               static_cast<typename Mesh::size_type>(soup.size()));
+    mesh_of_point.assign(soup_points.size(), npos);
+    for(const auto& p : soup)
+      for(std::size_t v : p)
+        mesh_of_point[v] = 0;
+    for(std::size_t j = 0; j < soup_points.size(); ++j)
+      if(mesh_of_point[j] == 0)
       {
-        if(copy_of->size() <= copy)
-          copy_of->resize(copy + 1, Triangle_mesh_repair_report::npos);
-        (*copy_of)[copy] = (*copy_of)[original];
+        mesh_of_point[j] = static_cast<std::size_t>(tm.add_vertex(soup_points[j]));
+        report.mesh_to_input.push_back(copy_of[j]);
       }
-      void polygon_orientation_reversed(std::size_t) { ++*reversed; }
-    } visitor;
-    visitor.copy_of = &copy_of;
-    visitor.reversed = &report.reoriented_polygons;
-    PMP::orient_polygon_soup(soup_points, soup, parameters::visitor(visitor));
-    report.split_non_manifold_vertices = soup_points.size() - n;
-    copy_of.resize(soup_points.size(), npos);
-    notice(report.split_non_manifold_vertices, "non-manifold vertices split into separate copies");
-    notice(report.reoriented_polygons, "faces reversed for a consistent orientation");
-  }
-  if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
-    throw Error(Error::NON_MANIFOLD, name + (repair ? ": non-manifold or non-orientable surface that cannot be repaired"
-                                                    : ": non-manifold or inconsistently oriented surface"));
-
-  // --- 3. build the mesh from the referenced points, in soup order.
-  tm.clear();
-  std::vector<std::size_t> mesh_of_point(soup_points.size(), npos);
-  for(const auto& p : soup)
-    for(std::size_t v : p)
-      mesh_of_point[v] = 0;
-  for(std::size_t j = 0; j < soup_points.size(); ++j)
-    if(mesh_of_point[j] == 0)
-    {
-      mesh_of_point[j] = static_cast<std::size_t>(tm.add_vertex(soup_points[j]));
-      report.mesh_to_input.push_back(copy_of[j]);
-    }
-  for(const auto& p : soup)
-  {
     std::vector<Vertex_index> f;
-    for(std::size_t v : p)
-      f.push_back(Vertex_index(static_cast<typename Mesh::size_type>(mesh_of_point[v])));
-    if(tm.add_face(f) == Mesh::null_face())
+    for(const auto& p : soup)
+    {
+      f.clear();
+      for(std::size_t v : p)
+        f.push_back(Vertex_index(static_cast<typename Mesh::size_type>(mesh_of_point[v])));
+      if(tm.add_face(f) == Mesh::null_face())
+        return false;
+    }
+    return true;
+  };
+  auto has_pinched_vertex = [&tm]() {
+    std::vector<Halfedge_index> pinched;
+    PMP::non_manifold_vertices(tm, std::back_inserter(pinched));
+    return !pinched.empty();
+  };
+  if(!build_mesh() || has_pinched_vertex())
+  {
+    if(repair)
+    {
+      struct Visitor : public PMP::Default_orientation_visitor
+      {
+        std::vector<std::size_t>* copy_of;
+        std::size_t* reversed;
+        void duplicated_vertex(std::size_t original, std::size_t copy)
+        {
+          if(copy_of->size() <= copy)
+            copy_of->resize(copy + 1, Triangle_mesh_repair_report::npos);
+          (*copy_of)[copy] = (*copy_of)[original];
+        }
+        void polygon_orientation_reversed(std::size_t) { ++*reversed; }
+      } visitor;
+      visitor.copy_of = &copy_of;
+      visitor.reversed = &report.reoriented_polygons;
+      PMP::orient_polygon_soup(soup_points, soup, parameters::visitor(visitor));
+      report.split_non_manifold_vertices = soup_points.size() - n;
+      copy_of.resize(soup_points.size(), npos);
+      notice(report.split_non_manifold_vertices, "non-manifold vertices split into separate copies");
+      notice(report.reoriented_polygons, "faces reversed for a consistent orientation");
+    }
+    if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
+      throw Error(Error::NON_MANIFOLD, name + (repair ? ": non-manifold or non-orientable surface that cannot be repaired"
+                                                      : ": non-manifold or inconsistently oriented surface"));
+    if(!build_mesh())
       throw Error(Error::NON_MANIFOLD, name + ": the faces do not form a 2-manifold surface");
   }
   report.input_to_mesh.assign(n, npos);
@@ -758,7 +971,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     bool ok = false;
     try
     {
-      ok = PMP::remove_degenerate_faces(repaired) && repaired.is_valid(false) && !repaired.is_empty();
+      ok = PMP::remove_degenerate_faces(repaired) && repaired.is_valid(false) && repaired.number_of_faces() > 0;
       for(Halfedge_index h : repaired.halfedges())
         ok = ok && !repaired.is_border(h);
       for(Face_index f : repaired.faces())
@@ -771,33 +984,48 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     if(ok)
     {
       // The removal collapses edges: vertices disappear, the others keep their indices until the
-      // garbage is collected. A removed vertex maps to the nearest surviving one.
+      // garbage is collected. It can also leave a vertex without faces (found by our fuzzer: such a
+      // vertex belonged to no skeleton node). A removed or isolated vertex maps to the nearest
+      // vertex that keeps faces (a k-d tree: the removed ones can be many on a scan).
+      // (the faces are what counts: the removal can leave a vertex unremoved with a stale halfedge)
+      std::vector<char> on_a_face(repaired.number_of_vertices() + repaired.number_of_removed_vertices(), 0);
+      for(Face_index f : repaired.faces())
+        for(Vertex_index v : vertices_around_face(repaired.halfedge(f), repaired))
+          on_a_face[v] = 1;
+      auto keeps_faces = [&on_a_face](Vertex_index v) { return on_a_face[v] != 0; };
       std::vector<std::size_t> survivor(tm.number_of_vertices(), npos);
-      std::vector<Vertex_index> alive;
+      std::vector<Point> kept_points;
+      std::vector<Vertex_index> kept;
       for(Vertex_index v : repaired.vertices())
-        alive.push_back(v);
+        if(keeps_faces(v))
+        {
+          kept.push_back(v);
+          kept_points.push_back(repaired.point(v));
+        }
+      typedef typename Kernel_traits<Point>::Kernel Kernel;
+      typedef typename Pointer_property_map<Point>::const_type Kept_point_map;
+      typedef Search_traits_adapter<std::size_t, Kept_point_map, Search_traits_3<Kernel> > Search_traits;
+      typedef Orthogonal_k_neighbor_search<Search_traits> Neighbor_search;
+      typedef typename Neighbor_search::Tree Tree;
+      const Kept_point_map kept_point_map(kept_points.data());
+      std::vector<std::size_t> kept_indices(kept.size());
+      for(std::size_t k = 0; k < kept.size(); ++k)
+        kept_indices[k] = k;
+      Tree tree(kept_indices.begin(), kept_indices.end(), typename Tree::Splitter(), Search_traits(kept_point_map));
       for(Vertex_index v : tm.vertices())
       {
-        if(!repaired.is_removed(v))
+        if(keeps_faces(v))
         {
           survivor[v] = v;
           continue;
         }
-        double best = std::numeric_limits<double>::infinity();
-        for(Vertex_index w : alive)
-        {
-          const double d = CGAL::to_double(CGAL::squared_distance(tm.point(v), repaired.point(w)));
-          if(d < best)
-          {
-            best = d;
-            survivor[v] = w;
-          }
-        }
+        Neighbor_search search(tree, tm.point(v), 1, 0, true, typename Neighbor_search::Distance(kept_point_map));
+        survivor[v] = kept[search.begin()->first];
       }
       std::vector<std::size_t> compact(tm.number_of_vertices(), npos);
       Mesh result;
       std::vector<std::size_t> mesh_to_input;
-      for(Vertex_index v : repaired.vertices())
+      for(Vertex_index v : kept)
       {
         compact[v] = static_cast<std::size_t>(result.add_vertex(repaired.point(v)));
         mesh_to_input.push_back(report.mesh_to_input[v]);
@@ -807,20 +1035,25 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
         std::vector<Vertex_index> fv;
         for(Vertex_index v : vertices_around_face(repaired.halfedge(f), repaired))
           fv.push_back(Vertex_index(static_cast<typename Mesh::size_type>(compact[v])));
-        result.add_face(fv);
+        // a halfedge structure can hold what add_face() refuses (a vertex pinched by the removal)
+        if(result.add_face(fv) == Mesh::null_face())
+          ok = false;
       }
-      for(std::size_t& m : report.input_to_mesh)
-        if(m != npos)
-          m = compact[survivor[m]];
-      report.mesh_to_input = mesh_to_input;
-      const std::size_t removed_vertices = tm.number_of_vertices() - result.number_of_vertices();
-      report.removed_zero_area_faces = zero_area;
-      tm = result;
-      report.notices.push_back(std::to_string(zero_area) + " zero-area faces repaired by edge flips or collapses ("
-                               + std::to_string(removed_vertices)
-                               + " vertices removed, each mapped to the nearest kept vertex)");
+      if(ok)
+      {
+        for(std::size_t& m : report.input_to_mesh)
+          if(m != npos)
+            m = compact[survivor[m]];
+        report.mesh_to_input = mesh_to_input;
+        const std::size_t removed_vertices = tm.number_of_vertices() - result.number_of_vertices();
+        report.removed_zero_area_faces = zero_area;
+        tm = result;
+        report.notices.push_back(std::to_string(zero_area) + " zero-area faces repaired by edge flips or collapses ("
+                                 + std::to_string(removed_vertices)
+                                 + " vertices removed, each mapped to the nearest kept vertex)");
+      }
     }
-    else
+    if(!ok)
     {
       report.kept_zero_area_faces = zero_area;
       notice(zero_area, "zero-area faces kept (removing them would break the surface)");
@@ -881,10 +1114,16 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   }
 
   // Validate what the contraction needs; each check names the first offender.
-  for(Vertex_index v : tm.vertices())
-    if(PMP::is_non_manifold_vertex(v, tm))
-      throw Error(Error::NON_MANIFOLD, name + ": vertex " + std::to_string(report.mesh_to_input[v])
-                                         + " is not manifold and could not be repaired");
+  // One linear pass: PMP::is_non_manifold_vertex() walks all halfedges for each vertex, which made
+  // this check quadratic (hours at 416k vertices).
+  std::vector<Halfedge_index> non_manifold;
+  PMP::non_manifold_vertices(tm, std::back_inserter(non_manifold));
+  if(!non_manifold.empty())
+  {
+    const Vertex_index v = target(non_manifold.front(), tm);
+    throw Error(Error::NON_MANIFOLD, name + ": vertex " + std::to_string(report.mesh_to_input[v])
+                                       + " is not manifold and could not be repaired");
+  }
 }
 
 /// \ingroup PkgMeshContractionSkeletonizationRef

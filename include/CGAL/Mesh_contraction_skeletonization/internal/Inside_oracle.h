@@ -49,8 +49,20 @@ public:
                      vertices[static_cast<std::size_t>(t[2])]);
     // a face that Surface_mesh refuses (non-manifold input) only weakens the inside test; the
     // validation in front of the pipeline rejects such meshes before we get here
-    tree_ = std::make_unique<Tree>(faces(mesh_).first, faces(mesh_).second, mesh_);
-    tree_->accelerate_distance_queries();
+    // Zero-area faces (a repaired scan may keep some) stay out of the tree: they bound no volume, so
+    // the parity does not need them, and CGAL's ray-triangle test requires a non-degenerate triangle.
+    std::vector<Mesh::Face_index> proper_faces;
+    for(Mesh::Face_index f : faces(mesh_))
+    {
+      const Mesh::Halfedge_index h = halfedge(f, mesh_);
+      if(!CGAL::collinear(mesh_.point(source(h, mesh_)), mesh_.point(target(h, mesh_)),
+                          mesh_.point(target(next(h, mesh_), mesh_))))
+        proper_faces.push_back(f);
+    }
+    tree_ = std::make_unique<Tree>(proper_faces.begin(), proper_faces.end(), mesh_);
+    // Closest-point queries are few (only for nodes found outside): the k-d tree that would speed
+    // them up costs more to build (0.4 s at 832k faces) than it saves.
+    tree_->do_not_accelerate_distance_queries();
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
   }
@@ -68,6 +80,8 @@ public:
                                             {0.1961, -0.9806, 0.0123}, {0.3015, 0.3015, -0.9045},
                                             {-0.4082, -0.8165, -0.4082}, {0.9487, 0.0012, -0.3162},
                                             {-0.2357, 0.9428, -0.2357}};
+    if(tree_->empty())
+      return false;
     std::vector<Mesh::Face_index> hits;
     int inside_votes = 0, outside_votes = 0;
     for(const auto& dir : directions)
@@ -103,6 +117,8 @@ public:
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.
   bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
   {
+    if(tree_->empty())
+      return false;
     const auto closest = tree_->closest_point_and_primitive(Point(p(0), p(1), p(2)));
     K::Vector_3 n;
     if(!inward_normal(closest.second, n))
@@ -180,6 +196,8 @@ private:
   template <class Skip>
   bool chord_midpoint(const Point& c, const K::Vector_3& n, const Skip& skip, Eigen::RowVector3d& q) const
   {
+    if(tree_->empty())
+      return false;
     const K::Ray_3 ray(c + n * tolerance_, n);
     const auto hit = tree_->first_intersection(ray, skip);
     if(!hit)

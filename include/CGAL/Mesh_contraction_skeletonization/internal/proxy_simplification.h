@@ -23,7 +23,7 @@
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 
-#include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h> // Collapse_entry_greater
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 
 #include <algorithm>
@@ -46,13 +46,25 @@ struct Proxy_mesh
 
 constexpr std::size_t minimum_component_size = 8;
 
+// The proxy's input is a validated closed 2-manifold and every collapse keeps it one, so the
+// simplification keeps its own light connectivity (per-vertex face lists, no hash tables): the
+// general Collapsible_complex, which the surgery needs for the non-manifold complexes it creates,
+// made this step 6 s of the 8 s contraction at 416k vertices. Same queue, same rules and hence the
+// same proxy as with the general complex.
 class Proxy_simplification
 {
 public:
   Proxy_simplification(const Indexed_mesh& mesh, std::size_t target)
-    : mesh_(mesh), target_(target), complex_(mesh.faces, mesh.number_of_vertices())
+    : mesh_(mesh), target_(target), faces_(mesh.faces), face_alive_(mesh.faces.size(), 1),
+      vertex_faces_(mesh.number_of_vertices()), alive_(mesh.number_of_vertices(), 1),
+      parent_(mesh.number_of_vertices()), mark_(mesh.number_of_vertices(), 0)
   {
     const std::size_t n = mesh.number_of_vertices();
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      for(int v : faces_[f])
+        vertex_faces_[static_cast<std::size_t>(v)].push_back(static_cast<int>(f));
+    for(std::size_t i = 0; i < n; ++i)
+      parent_[i] = static_cast<int>(i);
     const double diagonal = bounding_box_diagonal(mesh.points);
     const Eigen::RowVector3d centroid = n > 0 ? Eigen::RowVector3d(mesh.points.colwise().mean()) : Eigen::RowVector3d::Zero();
     points_.resize(mesh.points.rows(), 3);
@@ -61,7 +73,7 @@ public:
 
     // component sizes, so that no component is simplified below a tetrahedron-like remnant
     component_.assign(n, -1);
-    std::vector<int> stack;
+    std::vector<int> stack, ring;
     for(std::size_t s = 0; s < n; ++s)
     {
       if(component_[s] >= 0)
@@ -75,7 +87,8 @@ public:
         const int v = stack.back();
         stack.pop_back();
         ++component_size_[static_cast<std::size_t>(id)];
-        for(int w : complex_.neighbors(v))
+        neighbors(v, ring);
+        for(int w : ring)
           if(component_[static_cast<std::size_t>(w)] < 0)
           {
             component_[static_cast<std::size_t>(w)] = id;
@@ -88,15 +101,31 @@ public:
   Proxy_mesh run()
   {
     std::size_t alive = mesh_.number_of_vertices();
+    std::vector<Entry> initial;
+    std::vector<int> ring;
     for(std::size_t i = 0; i < alive; ++i)
-      for(int j : complex_.neighbors(static_cast<int>(i)))
-        push(static_cast<int>(i), j);
-
-    while(alive > target_ && !queue_.empty())
     {
-      const Entry e = queue_.top();
-      queue_.pop();
-      if(!complex_.is_alive(e.source) || !complex_.is_alive(e.target))
+      neighbors(static_cast<int>(i), ring);
+      for(int j : ring)
+        initial.push_back(entry(static_cast<int>(i), j));
+    }
+    // Costs never change, so the initial edges are sorted once and only the edges that collapses
+    // create go through a heap; taking the smaller of the two heads gives the order of a single
+    // priority queue (a heap of all 2.5M entries at 416k vertices spent 0.7 s in cache misses).
+    const Collapse_entry_greater greater;
+    std::sort(initial.begin(), initial.end(), [&greater](const Entry& a, const Entry& b) { return greater(b, a); });
+    std::size_t next_initial = 0;
+    while(alive > target_ && (next_initial < initial.size() || !queue_.empty()))
+    {
+      Entry e;
+      if(queue_.empty() || (next_initial < initial.size() && !greater(initial[next_initial], queue_.top())))
+        e = initial[next_initial++];
+      else
+      {
+        e = queue_.top();
+        queue_.pop();
+      }
+      if(!alive_[static_cast<std::size_t>(e.source)] || !alive_[static_cast<std::size_t>(e.target)])
         continue;
       if(!is_valid_collapse(e.source, e.target))
         continue;
@@ -112,11 +141,25 @@ private:
     double cost;
     int source, target;
   };
+  typedef std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> Queue;
 
   // an edge's length never changes (vertices keep their positions): entries never go stale
-  void push(int i, int j)
+  Entry entry(int i, int j) const { return Entry{(points_.row(i) - points_.row(j)).squaredNorm(), i, j}; }
+
+  static bool contains(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+  // the neighbours of v (each once), from its faces: on a closed manifold every edge bounds a face
+  void neighbors(int v, std::vector<int>& out)
   {
-    queue_.push(Entry{(points_.row(i) - points_.row(j)).squaredNorm(), i, j});
+    out.clear();
+    ++stamp_;
+    for(int f : vertex_faces_[static_cast<std::size_t>(v)])
+      for(int w : faces_[static_cast<std::size_t>(f)])
+        if(w != v && mark_[static_cast<std::size_t>(w)] != stamp_)
+        {
+          mark_[static_cast<std::size_t>(w)] = stamp_;
+          out.push_back(w);
+        }
   }
 
   bool is_valid_collapse(int i, int j)
@@ -125,21 +168,36 @@ private:
       return false;
     // link condition on a closed manifold: the edge bounds two faces, and the common neighbours are
     // exactly their two opposite vertices
-    if(complex_.faces_on_edge(i, j) != 2)
+    int on_edge = 0;
+    for(int f : vertex_faces_[static_cast<std::size_t>(i)])
+      if(contains(faces_[static_cast<std::size_t>(f)], j))
+        ++on_edge;
+    if(on_edge != 2)
       return false;
-    common_.clear();
-    complex_.common_neighbors(i, j, common_);
-    if(common_.size() != 2)
+    neighbors(j, ring_j_);
+    neighbors(i, ring_i_);
+    ++stamp_;
+    for(int k : ring_j_)
+      mark_[static_cast<std::size_t>(k)] = stamp_;
+    int common = 0;
+    for(int k : ring_i_)
+      if(k != j && mark_[static_cast<std::size_t>(k)] == stamp_)
+      {
+        ++common;
+        bool spans_a_face = false;
+        for(int f : vertex_faces_[static_cast<std::size_t>(i)])
+          spans_a_face = spans_a_face || (contains(faces_[static_cast<std::size_t>(f)], j) && contains(faces_[static_cast<std::size_t>(f)], k));
+        if(!spans_a_face)
+          return false;
+      }
+    if(common != 2)
       return false;
-    for(int k : common_)
-      if(!complex_.has_triangle(i, j, k))
-        return false;
     // no face of i may flip or degenerate when i moves to v_j
     const Eigen::RowVector3d vj = mesh_.points.row(j);
-    for(int f : complex_.incident_faces(i))
+    for(int f : vertex_faces_[static_cast<std::size_t>(i)])
     {
-      const Triangle& t = complex_.face(f);
-      if(t[0] == j || t[1] == j || t[2] == j)
+      const Triangle& t = faces_[static_cast<std::size_t>(f)];
+      if(contains(t, j))
         continue;
       Eigen::RowVector3d p[3], q[3];
       for(int k = 0; k < 3; ++k)
@@ -157,20 +215,67 @@ private:
     return true;
   }
 
+  // Half-edge collapse i -> j: the two faces on edge (i, j) disappear, i's other faces get j.
   void collapse(int i, int j)
   {
-    std::vector<int> old_j_neighbors = complex_.neighbors(j);
-    std::sort(old_j_neighbors.begin(), old_j_neighbors.end());
-    const std::vector<int> old_neighbors = complex_.collapse(i, j);
+    // ring_i_ and ring_j_ still hold the rings computed by is_valid_collapse(i, j)
+    ++stamp_;
+    for(int k : ring_j_)
+      mark_[static_cast<std::size_t>(k)] = stamp_;
+    std::vector<int>& faces_of_j = vertex_faces_[static_cast<std::size_t>(j)];
+    for(int f : vertex_faces_[static_cast<std::size_t>(i)])
+    {
+      Triangle& t = faces_[static_cast<std::size_t>(f)];
+      if(contains(t, j))
+      {
+        face_alive_[static_cast<std::size_t>(f)] = 0;
+        for(int v : t)
+          if(v != i)
+            erase_value(vertex_faces_[static_cast<std::size_t>(v)], f);
+        continue;
+      }
+      for(int& v : t)
+        if(v == i)
+          v = j;
+      faces_of_j.push_back(f);
+    }
+    vertex_faces_[static_cast<std::size_t>(i)].clear();
+    vertex_faces_[static_cast<std::size_t>(i)].shrink_to_fit();
+    alive_[static_cast<std::size_t>(i)] = 0;
+    parent_[static_cast<std::size_t>(i)] = j;
     collapses_.emplace_back(i, j);
     --component_size_[static_cast<std::size_t>(component_[static_cast<std::size_t>(j)])];
     // the edges (j, k) new to j need entries
-    for(int k : old_neighbors)
-      if(!std::binary_search(old_j_neighbors.begin(), old_j_neighbors.end(), k))
+    for(int k : ring_i_)
+      if(k != j && mark_[static_cast<std::size_t>(k)] != stamp_)
       {
-        push(j, k);
-        push(k, j);
+        queue_.push(entry(j, k));
+        queue_.push(entry(k, j));
       }
+  }
+
+  static void erase_value(std::vector<int>& list, int value)
+  {
+    const auto it = std::find(list.begin(), list.end(), value);
+    if(it != list.end())
+    {
+      *it = list.back();
+      list.pop_back();
+    }
+  }
+
+  int representative(int v)
+  {
+    int root = v;
+    while(parent_[static_cast<std::size_t>(root)] != root)
+      root = parent_[static_cast<std::size_t>(root)];
+    while(parent_[static_cast<std::size_t>(v)] != root)
+    {
+      const int next = parent_[static_cast<std::size_t>(v)];
+      parent_[static_cast<std::size_t>(v)] = root;
+      v = next;
+    }
+    return root;
   }
 
   Proxy_mesh make_result()
@@ -179,7 +284,7 @@ private:
     const std::size_t n = mesh_.number_of_vertices();
     std::vector<int> index(n, -1);
     for(std::size_t i = 0; i < n; ++i)
-      if(complex_.is_alive(static_cast<int>(i)))
+      if(alive_[i])
       {
         index[i] = static_cast<int>(proxy.input_of_proxy.size());
         proxy.input_of_proxy.push_back(static_cast<int>(i));
@@ -187,10 +292,10 @@ private:
     proxy.mesh.points.resize(static_cast<Eigen::Index>(proxy.input_of_proxy.size()), 3);
     for(std::size_t p = 0; p < proxy.input_of_proxy.size(); ++p)
       proxy.mesh.points.row(static_cast<Eigen::Index>(p)) = mesh_.points.row(proxy.input_of_proxy[p]);
-    for(std::size_t f = 0; f < complex_.face_capacity(); ++f)
-      if(complex_.is_face_alive(static_cast<int>(f)))
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      if(face_alive_[f])
       {
-        const Triangle& t = complex_.face(static_cast<int>(f));
+        const Triangle& t = faces_[f];
         proxy.mesh.faces.push_back({index[static_cast<std::size_t>(t[0])], index[static_cast<std::size_t>(t[1])],
                                     index[static_cast<std::size_t>(t[2])]});
       }
@@ -198,19 +303,25 @@ private:
     std::sort(proxy.mesh.faces.begin(), proxy.mesh.faces.end());
     proxy.proxy_of_vertex.resize(n);
     for(std::size_t i = 0; i < n; ++i)
-      proxy.proxy_of_vertex[i] = index[static_cast<std::size_t>(complex_.representative(static_cast<int>(i)))];
+      proxy.proxy_of_vertex[i] = index[static_cast<std::size_t>(representative(static_cast<int>(i)))];
     proxy.collapses = std::move(collapses_);
     return proxy;
   }
 
   const Indexed_mesh& mesh_;
   std::size_t target_;
-  Collapsible_complex complex_;
+  std::vector<Triangle> faces_;
+  std::vector<char> face_alive_;
+  std::vector<std::vector<int> > vertex_faces_;
+  std::vector<char> alive_;
+  std::vector<int> parent_;
+  std::vector<unsigned> mark_;
+  unsigned stamp_ = 0;
   Positions points_;
   std::vector<int> component_;
   std::vector<std::size_t> component_size_;
-  std::vector<int> common_;
-  std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> queue_;
+  std::vector<int> ring_i_, ring_j_;
+  Queue queue_;
   std::vector<std::pair<int, int> > collapses_;
 };
 
