@@ -29,6 +29,8 @@
 //   --csv FILE             also write one CSV row per mesh and method
 //   --unrefined            evaluate our skeleton as the surgery leaves it, before the embedding
 //                          refinement (to see which step a difference comes from)
+//   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
+//                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
 // Exit status: 0 when every mesh was read and our pipeline ran on it, 1 otherwise, 2 on bad usage.
 // Targets that are missed are reported, not turned into a failure: this is a measurement.
 
@@ -286,13 +288,15 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Run run_ours(const Mesh& mesh, bool unrefined)
+Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count)
 {
   Run r;
   try
   {
     const auto start = std::chrono::steady_clock::now();
     Mcs skeletonization(mesh);
+    if(proxy_vertex_count != std::size_t(-1))
+      skeletonization.set_proxy_vertex_count(proxy_vertex_count);
     Mcs::Skeleton skeleton;
     skeletonization(skeleton);
     r.seconds = seconds_since(start);
@@ -477,6 +481,7 @@ struct Options
 {
   bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false;
   std::size_t per_edge = 20;
+  std::size_t proxy_vertex_count = std::size_t(-1); // the package's default; 0: no proxy
   unsigned seed = 1;
   std::string csv;
   std::vector<std::string> meshes;
@@ -546,7 +551,7 @@ Mesh_result evaluate(const std::string& path, const Options& options)
   tree.accelerate_distance_queries();
 
   std::cerr << result.name << " (" << result.vertices << " vertices): ours" << std::flush;
-  const auto ours = [&options](const Mesh& m) { return run_ours(m, options.unrefined); };
+  const auto ours = [&options](const Mesh& m) { return run_ours(m, options.unrefined, options.proxy_vertex_count); };
   result.ours.run = ours(mesh);
   if(!result.ours.run.ok)
   {
@@ -783,7 +788,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--csv FILE]"
-               " [--unrefined]"
+               " [--unrefined] [--proxy-vertex-count N]"
                " mesh.off [mesh.off ...]\n";
   return 2;
 }
@@ -804,6 +809,7 @@ int main(int argc, char** argv)
     else if(a == "--seed" && has_value) options.seed = static_cast<unsigned>(std::stoul(argv[++i]));
     else if(a == "--csv" && has_value) options.csv = argv[++i];
     else if(a == "--unrefined") options.unrefined = true;
+    else if(a == "--proxy-vertex-count" && has_value) options.proxy_vertex_count = std::stoul(argv[++i]);
     else if(!a.empty() && a[0] == '-') return usage(argv[0]);
     else options.meshes.push_back(a);
   }

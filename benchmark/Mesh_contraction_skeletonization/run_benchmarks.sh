@@ -186,8 +186,10 @@ $(section "$results/quality.md" "$results/quality.date")
 ## Scaling: whole pipeline on Loop-subdivided meshes (issue 5)
 
 Each run is a separate process (\`mcs_scaling_benchmark --run\`): read the OFF file, skeletonize,
-write the skeleton (polylines) and the vertex correspondence. Ours: contraction includes input
-validation and setup; MCF: contraction is \`contract_until_convergence()\` (with its remeshing),
+write the skeleton (polylines) and the vertex correspondence. Ours: "read" is the package's checked
+reader and repair (\`read_and_repair_triangle_mesh()\`, what the command-line tool runs), contraction
+includes input validation, setup and the proxy simplification; MCF: "read" is CGAL's
+\`read_polygon_mesh()\`, contraction is \`contract_until_convergence()\` (with its remeshing),
 "surgery" is \`convert_to_skeleton()\`. Peak memory: \`ru_maxrss\` of the run's own process
 (\`wait4\`). Series: elephant at Loop levels 0-4, armadillo at levels 0-2 (level 3 has 1.66M
 vertices: \`--max-vertices 1700000\`), man at level 3 (1.12M); default up to 104k vertices, \`--full\`

@@ -26,6 +26,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
+#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -103,7 +104,24 @@ int run_one(const std::string& method, const std::string& path, const std::strin
   Stopwatch clock;
   std::map<std::string, std::string> out;
   Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(path, mesh) || is_empty(mesh))
+  // Each method reads the way its users would: ours through the package's checked reader and
+  // repair (what the command-line tool does), MCF through CGAL's reader.
+  try
+  {
+    if(method == "ours")
+    {
+      CGAL::Triangle_mesh_repair_report report;
+      CGAL::read_and_repair_triangle_mesh(path, mesh, report);
+    }
+    else if(!CGAL::IO::read_polygon_mesh(path, mesh))
+      mesh.clear();
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << e.what() << std::endl;
+    mesh.clear();
+  }
+  if(is_empty(mesh))
   {
     std::cerr << "cannot read " << path << std::endl;
     return 1;
