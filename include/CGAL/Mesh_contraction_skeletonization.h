@@ -262,6 +262,13 @@ public:
     reset_contraction();
   }
 
+  /// Whether a second thread builds the refinement's inside test (a search tree over the input's
+  /// faces) while the contraction runs. The result is the same either way, bit for bit; only the time
+  /// differs (about 1 s saved at 832k faces). Default: true.
+  bool is_parallel() const { return parallel_; }
+  /// Sets whether a second thread may be used (see `is_parallel()`).
+  void set_parallel(bool parallel) { parallel_ = parallel; }
+
   /// Whether the contraction runs on a simplified proxy (see `proxy_vertex_count()`).
   bool uses_proxy() const { return proxy_vertex_count_ > 0 && mesh_.number_of_vertices() > 2 * proxy_vertex_count_; }
 
@@ -517,7 +524,7 @@ private:
   // may be moved meanwhile). If no thread can be started, refine_embedding() builds it.
   void start_building_inside_oracle()
   {
-    if(oracle_ || pending_oracle_.valid())
+    if(!parallel_ || oracle_ || pending_oracle_.valid())
       return;
     try
     {
@@ -597,6 +604,7 @@ private:
   std::unique_ptr<Mesh_contraction_internal::Inside_oracle> oracle_;
   std::future<std::unique_ptr<Mesh_contraction_internal::Inside_oracle> > pending_oracle_;
   std::size_t proxy_vertex_count_ = 20000;
+  bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0;

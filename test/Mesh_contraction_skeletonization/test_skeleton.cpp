@@ -582,6 +582,48 @@ BOOST_AUTO_TEST_CASE(named_parameters_match_setters)
 
 // connectivity_surgery() on a fresh object contracts first; the node positions of the surgery are
 // contracted positions of vertices.
+// Issue 5: large meshes are contracted on a simplified proxy. Forced here on CGAL's elephant (2775
+// vertices) and eight (766) with a proxy of a third of their vertices: the proxy must keep the
+// topology (cycles = genus, one component), every input vertex must land in exactly one node, and
+// the nodes must be inside the mesh. The geometry is not the direct solve's: a proxy this coarse
+// changes the contraction's sampling (the Hausdorff distance to the direct skeleton is printed; the
+// quality at real sizes, 20k-vertex proxies of 44k-416k meshes, is compared in benchmark/RESULTS.md).
+BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping, bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
+{
+  const Pipeline& direct = pipeline(name);
+  Skeletonization skeletonization(*direct.mesh);
+  skeletonization.set_proxy_vertex_count(std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3));
+  BOOST_TEST(skeletonization.uses_proxy());
+  Skeleton skeleton;
+  skeletonization(skeleton);
+  const Skeleton_invariants s = invariants(skeleton), d = invariants(direct.refined);
+  BOOST_TEST(s.components == 1u, name << ": " << s.str());
+  BOOST_TEST(s.cycles == long(total_genus(*direct.mesh)), name << ": " << s.str());
+  BOOST_TEST(check_partition(skeleton, *direct.mesh) == "", name);
+  const CGAL::Side_of_triangle_mesh<Mesh, K> side(*direct.mesh);
+  std::size_t outside_nodes = 0;
+  for(auto n : CGAL::make_range(boost::vertices(skeleton)))
+    if(side(skeleton[n].point) == CGAL::ON_UNBOUNDED_SIDE)
+      ++outside_nodes;
+  BOOST_TEST(outside_nodes == 0u, name << ": " << outside_nodes << " nodes outside");
+  const double diagonal = bbox_diagonal(*direct.mesh);
+  const Hausdorff_result h = skeleton_hausdorff(skeleton, direct.refined, 0.005 * diagonal);
+  BOOST_TEST_MESSAGE(name << ": proxy " << s.str() << ", direct " << d.str() << ", Hausdorff "
+                          << h.distance / diagonal * 100. << "% of the diagonal");
+}
+
+// Issue 5: the second thread (inside-test tree built during the contraction) changes nothing.
+BOOST_AUTO_TEST_CASE(same_result_with_one_or_two_threads)
+{
+  const Pipeline& two = pipeline("elephant.off");
+  BOOST_TEST(two.skeletonization->is_parallel());
+  Skeletonization sequential(*two.mesh);
+  sequential.set_parallel(false);
+  Skeleton skeleton;
+  sequential(skeleton);
+  BOOST_TEST(identical(two.refined, skeleton) == "");
+}
+
 BOOST_AUTO_TEST_CASE(surgery_contracts_first)
 {
   const Pipeline& p = pipeline("eight.off");
