@@ -102,6 +102,26 @@ if [ "$run_scaling" = 1 ]; then
   fi
   mv "$results/scaling.md.partial" "$results/scaling.md"
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/scaling.date"
+
+  # Fast path vs direct solve (issue 5): the quality evaluation of our pipeline on the series' meshes
+  # that are large enough for the proxy (above 40k vertices) and small enough for a direct solve,
+  # once with the default proxy and once without (--proxy-vertex-count 0).
+  proxy_meshes=()
+  for m in elephant_loop2 armadillo_loop1; do
+    [ -f "$build/benchmark_cache/$m.off" ] && proxy_meshes+=("$build/benchmark_cache/$m.off")
+  done
+  if [ ${#proxy_meshes[@]} -gt 0 ]; then
+    echo "== proxy vs direct solve on ${#proxy_meshes[@]} meshes" >&2
+    load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+    {
+      echo "#### With the proxy (default: contraction and surgery on a 20000-vertex proxy)"
+      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      echo "#### Direct solve (--proxy-vertex-count 0)"
+      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --proxy-vertex-count 0 "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+    } > "$results/proxy.md.partial" || true
+    mv "$results/proxy.md.partial" "$results/proxy.md"
+    echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/proxy.date"
+  fi
 fi
 
 # === Report.
@@ -196,6 +216,13 @@ vertices: \`--max-vertices 1700000\`), man at level 3 (1.12M); default up to 104
 for all up to 1.12M.
 
 $(section "$results/scaling.md" "$results/scaling.date")
+
+## Fast path vs direct solve (issue 5)
+
+Our pipeline on the scaling series' meshes above the proxy threshold (40000 vertices), evaluated as
+in the quality section, with the default proxy and with the direct solve on the full mesh.
+
+$(section "$results/proxy.md" "$results/proxy.date")
 EOF
 } > "$tmp"
 mv "$tmp" "$output"

@@ -41,6 +41,33 @@ struct Collapse_entry_greater
   }
 };
 
+/// The vertex that `v` was collapsed into, following `parent` (parent[v] == v for a survivor), with
+/// path compression.
+inline int collapse_root(std::vector<int>& parent, int v)
+{
+  int root = v;
+  while(parent[static_cast<std::size_t>(root)] != root)
+    root = parent[static_cast<std::size_t>(root)];
+  while(parent[static_cast<std::size_t>(v)] != root)
+  {
+    const int next = parent[static_cast<std::size_t>(v)];
+    parent[static_cast<std::size_t>(v)] = root;
+    v = next;
+  }
+  return root;
+}
+
+/// Removes one occurrence of `value` from an unordered list (swap with the last element).
+inline void erase_value(std::vector<int>& list, int value)
+{
+  const auto it = std::find(list.begin(), list.end(), value);
+  if(it != list.end())
+  {
+    *it = list.back();
+    list.pop_back();
+  }
+}
+
 class Collapsible_complex
 {
 public:
@@ -165,19 +192,7 @@ public:
   }
 
   /// The surviving vertex that `v` was collapsed into.
-  int representative(int v)
-  {
-    int root = v;
-    while(parent_[static_cast<std::size_t>(root)] != root)
-      root = parent_[static_cast<std::size_t>(root)];
-    while(parent_[static_cast<std::size_t>(v)] != root)
-    {
-      const int next = parent_[static_cast<std::size_t>(v)];
-      parent_[static_cast<std::size_t>(v)] = root;
-      v = next;
-    }
-    return root;
-  }
+  int representative(int v) { return collapse_root(parent_, v); }
 
   std::size_t number_of_vertices() const { return alive_.size(); }
 
@@ -209,16 +224,6 @@ private:
       std::swap(a, b);
     return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
   }
-  static void erase_value(std::vector<int>& list, int value)
-  {
-    const auto it = std::find(list.begin(), list.end(), value);
-    if(it != list.end())
-    {
-      *it = list.back();
-      list.pop_back();
-    }
-  }
-
   // removes f from the face set and the edge counts (not from the vertex lists)
   void forget_face(int f)
   {

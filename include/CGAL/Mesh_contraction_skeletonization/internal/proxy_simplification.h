@@ -23,7 +23,7 @@
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 
-#include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h> // Collapse_entry_greater
+#include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h> // queue order, collapse_root, erase_value
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 
 #include <algorithm>
@@ -254,30 +254,6 @@ private:
       }
   }
 
-  static void erase_value(std::vector<int>& list, int value)
-  {
-    const auto it = std::find(list.begin(), list.end(), value);
-    if(it != list.end())
-    {
-      *it = list.back();
-      list.pop_back();
-    }
-  }
-
-  int representative(int v)
-  {
-    int root = v;
-    while(parent_[static_cast<std::size_t>(root)] != root)
-      root = parent_[static_cast<std::size_t>(root)];
-    while(parent_[static_cast<std::size_t>(v)] != root)
-    {
-      const int next = parent_[static_cast<std::size_t>(v)];
-      parent_[static_cast<std::size_t>(v)] = root;
-      v = next;
-    }
-    return root;
-  }
-
   Proxy_mesh make_result()
   {
     Proxy_mesh proxy;
@@ -303,7 +279,7 @@ private:
     std::sort(proxy.mesh.faces.begin(), proxy.mesh.faces.end());
     proxy.proxy_of_vertex.resize(n);
     for(std::size_t i = 0; i < n; ++i)
-      proxy.proxy_of_vertex[i] = index[static_cast<std::size_t>(representative(static_cast<int>(i)))];
+      proxy.proxy_of_vertex[i] = index[static_cast<std::size_t>(collapse_root(parent_, static_cast<int>(i)))];
     proxy.collapses = std::move(collapses_);
     return proxy;
   }
