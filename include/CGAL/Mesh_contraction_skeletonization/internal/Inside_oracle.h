@@ -60,9 +60,8 @@ public:
         proper_faces.push_back(f);
     }
     tree_ = std::make_unique<Tree>(proper_faces.begin(), proper_faces.end(), mesh_);
-    // Closest-point queries are few (only for nodes found outside): the k-d tree that would speed
-    // them up costs more to build (0.4 s at 832k faces) than it saves.
-    tree_->do_not_accelerate_distance_queries();
+    if(!tree_->empty())
+      tree_->accelerate_distance_queries();
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
   }
