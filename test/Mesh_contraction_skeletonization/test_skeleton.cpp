@@ -374,9 +374,10 @@ BOOST_DATA_TEST_CASE(same_output_twice, bdata::make(std::vector<std::string>{"el
 
 // Issue 3: a shuffled vertex and face order gives the identical skeleton up to relabelling: node
 // positions equal bit for bit, edges equal through their end positions, regions through the input
-// positions of their vertices.
+// positions of their vertices. CGAL's cow.off has two vertices at the same position: their order
+// must not come from the file either.
 BOOST_DATA_TEST_CASE(identical_skeleton_for_shuffled_order,
-                     bdata::make(std::vector<std::string>{"elephant.off", "bones.off", "gen:torus"})
+                     bdata::make(std::vector<std::string>{"elephant.off", "bones.off", "gen:torus", "cow.off"})
                        * bdata::make(std::vector<unsigned>{1u, 2u}),
                      name, seed)
 {

@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -46,10 +47,10 @@ struct Indexed_mesh
 /// `input_faces` index into `xyz`. Vertices that no face references are left out (they have no
 /// Laplacian row); `input_index` tells which input vertex each kept vertex is.
 ///
-/// Canonical order: vertices sorted lexicographically by (x, y, z), ties by input index (only
-/// coincident duplicate vertices tie, and those are rejected by validation before we get here);
-/// each face rotated so that its smallest canonical index comes first (orientation unchanged),
-/// then faces sorted lexicographically.
+/// Canonical order: vertices sorted lexicographically by (x, y, z); coincident vertices (CGAL's
+/// cow.off has a pair) by the sorted positions of their neighbours, then by input index (only if
+/// those are equal too); each face rotated so that its smallest canonical index comes first
+/// (orientation unchanged), then faces sorted lexicographically.
 inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<double, 3> >& xyz,
                                                 const std::vector<Triangle>& input_faces)
 {
@@ -69,6 +70,45 @@ inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<dou
       return xyz[a] < xyz[b];
     return a < b;
   });
+  // Coincident vertices: the input index alone would make the order (and the skeleton) depend on
+  // the file's vertex order, so they are ordered by their one-rings' positions first.
+  std::vector<char> tied(n_in, 0);
+  for(std::size_t c = 1; c < order.size(); ++c)
+    if(xyz[order[c]] == xyz[order[c - 1]])
+      tied[order[c]] = tied[order[c - 1]] = 1;
+  if(std::find(tied.begin(), tied.end(), 1) != tied.end())
+  {
+    std::map<std::size_t, std::vector<std::array<double, 3> > > ring;
+    for(const Triangle& f : input_faces)
+      for(int k = 0; k < 3; ++k)
+      {
+        const std::size_t v = static_cast<std::size_t>(f[static_cast<std::size_t>(k)]);
+        if(tied[v])
+          for(int l = 1; l < 3; ++l)
+            ring[v].push_back(xyz[static_cast<std::size_t>(f[static_cast<std::size_t>((k + l) % 3)])]);
+      }
+    for(auto& entry : ring)
+    {
+      std::sort(entry.second.begin(), entry.second.end());
+      entry.second.erase(std::unique(entry.second.begin(), entry.second.end()), entry.second.end());
+    }
+    for(std::size_t first = 0; first < order.size();)
+    {
+      std::size_t last = first + 1;
+      while(last < order.size() && xyz[order[last]] == xyz[order[first]])
+        ++last;
+      if(last - first > 1)
+        std::sort(order.begin() + static_cast<std::ptrdiff_t>(first), order.begin() + static_cast<std::ptrdiff_t>(last),
+                  [&ring](std::size_t a, std::size_t b) {
+                    const auto& ra = ring[a];
+                    const auto& rb = ring[b];
+                    if(ra != rb)
+                      return ra < rb;
+                    return a < b;
+                  });
+      first = last;
+    }
+  }
 
   std::vector<int> canonical_of_input(n_in, -1);
   Indexed_mesh mesh;
