@@ -77,7 +77,8 @@ void usage(std::ostream& out)
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
       << "Input repair (on by default):\n"
-      << "  vertices with identical coordinates are merged, degenerate and duplicate faces dropped,\n"
+      << "  vertices with identical coordinates on boundary edges are merged (a closed surface that\n"
+      << "  touches itself keeps its vertices apart), degenerate and duplicate faces dropped,\n"
       << "  orientation made consistent, non-manifold vertices split, polygons triangulated, zero-area\n"
       << "  faces removed where that keeps the surface closed. Each repair prints a notice.\n"
       << "  --fill-holes              close the holes of an open mesh (otherwise an open mesh is an error);\n"
@@ -302,6 +303,7 @@ struct Result
   double volume_ratio = 1.;
   bool converged = false;
   double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
+  std::size_t tunnels = 0, cycles = 0;
   std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
   std::vector<long long> node_of_input;                       // per input vertex
 };
@@ -369,6 +371,15 @@ int run(const Options& o)
     skeletonization.refine_embedding(skeleton);
     r.refinement_seconds = seconds_since(step_start);
   }
+
+  // --- Topology: the surgery can close a tunnel (see the user manual); never let that pass silently.
+  r.tunnels = skeletonization.number_of_tunnels();
+  r.cycles = CGAL::number_of_independent_cycles(skeleton);
+  if(r.cycles != r.tunnels)
+    std::cerr << program << ": warning: " << o.input << ": the skeleton has " << r.cycles
+              << " independent cycle(s) but the mesh has " << r.tunnels
+              << " tunnel(s) (its genus): the skeleton is not homotopic to the shape (known to happen on "
+                 "CAD parts with holes through thin walls; see the user manual, \"Topology\")\n";
 
   // --- Map the skeleton back to the input file's vertices.
   const std::size_t number_of_nodes = boost::num_vertices(skeleton);
@@ -504,6 +515,8 @@ int run(const Options& o)
         out << (j ? ", " : "") << '[' << edges[j].first << ", " << edges[j].second << ']';
       out << "]\n  },\n  \"surgery\": {\"seconds\": " << json_number(r.surgery_seconds) << "},\n"
           << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds) << "},\n"
+          << "  \"topology\": {\"tunnels\": " << r.tunnels << ", \"cycles\": " << r.cycles
+          << ", \"homotopic\": " << (r.cycles == r.tunnels ? "true" : "false") << "},\n"
           << "  \"total_seconds\": " << json_number(seconds_since(start)) << "\n}\n";
     });
 

@@ -51,7 +51,7 @@ done
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
 fi
-cmake --build "$build" --target mcs_quality_evaluation mcs_scaling_benchmark -j "$(nproc)"
+cmake --build "$build" --target mcs_quality_evaluation mcs_scaling_benchmark skeletonize -j "$(nproc)"
 
 cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt" | head -n 1; }
 mesh_dir="$(cache_value MCS_DATA_DIR)/meshes"
@@ -87,6 +87,13 @@ if [ "$run_quality" = 1 ]; then
   fi
   mv "$results/quality.md.partial" "$results/quality.md"
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/quality.date"
+
+  # Topology survey (issue 3): every closed manifold triangle mesh of the data set, through the tool.
+  echo "== topology survey" >&2
+  load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+  python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" > "$results/topology.md.partial"
+  mv "$results/topology.md.partial" "$results/topology.md"
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology.date"
 fi
 
 # === Scaling (issue 5).
@@ -202,6 +209,15 @@ Definitions:
   input, so its robustness numbers vary between runs of the script.
 
 $(section "$results/quality.md" "$results/quality.date")
+
+## Topology: skeleton cycles against the genus (issue 3)
+
+\`topology_survey.py\` runs the command-line tool on every closed, 2-manifold, triangulated OFF mesh
+of CGAL's data set and compares, per component, the skeleton's independent cycles with the genus it
+computes from the file (Euler characteristic). Listed: the meshes where they differ, and whether the
+tool warned (it must: "homotopic": false in the JSON and a warning on stderr).
+
+$(section "$results/topology.md" "$results/topology.date")
 
 ## Scaling: whole pipeline on Loop-subdivided meshes (issue 5)
 

@@ -22,6 +22,7 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/proxy_simplification.h>
 
 #include <CGAL/Default.h>
+#include <CGAL/Iterator_range.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -406,6 +407,16 @@ public:
     return result;
   }
 
+  /// Number of tunnels of the input: the sum over its connected components of their genus. A skeleton
+  /// homotopic to the solid has exactly this many independent cycles. The surgery's tunnel rule does
+  /// not guarantee it on every mesh (see the user manual's section on topology: it closes tunnels on
+  /// CAD parts with holes through thin walls), so compare it with
+  /// `CGAL::number_of_independent_cycles(skeleton)` to detect a skeleton that lost a tunnel.
+  std::size_t number_of_tunnels() const
+  {
+    return Mesh_contraction_internal::total_genus(mesh_.faces, mesh_.number_of_vertices());
+  }
+
   /// Number of collapses of the last surgery that had to break the tunnel rule because no allowed
   /// collapse was left (0 on every mesh we know of; then the skeleton's cycles equal the genus).
   std::size_t number_of_forced_collapses() const { return surgery_.forced_collapses; }
@@ -610,6 +621,41 @@ private:
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0;
   std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
 };
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Number of independent cycles of an undirected graph without self-loops: edges - vertices +
+/// connected components. For a skeleton homotopic to its mesh it equals
+/// `Mesh_contraction_skeletonization::number_of_tunnels()`.
+///
+/// \tparam Graph a `boost::adjacency_list` with `vecS` vertex storage, such as
+///         `Mesh_contraction_skeletonization::Skeleton` or CGAL MCF's `Skeleton`
+template <class Graph>
+std::size_t number_of_independent_cycles(const Graph& graph)
+{
+  const std::size_t n = boost::num_vertices(graph);
+  std::vector<std::size_t> parent(n);
+  for(std::size_t i = 0; i < n; ++i)
+    parent[i] = i;
+  const auto root = [&parent](std::size_t v) {
+    while(parent[v] != v)
+      v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::size_t components = n, edges = 0;
+  for(auto e : CGAL::make_range(boost::edges(graph)))
+  {
+    ++edges;
+    const std::size_t a = root(static_cast<std::size_t>(boost::source(e, graph)));
+    const std::size_t b = root(static_cast<std::size_t>(boost::target(e, graph)));
+    if(a != b)
+    {
+      parent[a] = b;
+      --components;
+    }
+  }
+  return edges + components - n;
+}
 
 // === Named parameters of extract_mesh_contraction_skeleton()
 //

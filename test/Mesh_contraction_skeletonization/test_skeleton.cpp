@@ -161,6 +161,24 @@ BOOST_DATA_TEST_CASE(cycles_equal_genus, bdata::make(all_meshes()), name)
   BOOST_TEST(invariants(p.unrefined).cycles == long(genus), name << ": unrefined " << invariants(p.unrefined).str());
   BOOST_TEST(invariants(p.refined).cycles == long(genus), name << ": refined " << invariants(p.refined).str());
   BOOST_TEST(p.skeletonization->number_of_forced_collapses() == 0u);
+  // the class's own genus count and cycle count, which the command-line tool's warning relies on
+  BOOST_TEST(p.skeletonization->number_of_tunnels() == genus, name);
+  BOOST_TEST(CGAL::number_of_independent_cycles(p.refined) == std::size_t(invariants(p.refined).cycles), name);
+  BOOST_TEST(CGAL::number_of_independent_cycles(p.unrefined) == std::size_t(invariants(p.unrefined).cycles), name);
+}
+
+// CAD parts with holes through thin walls are where the tunnel rule is known to fail (user manual,
+// "Topology"; CGAL's joint.off, genus 2, gives 1 cycle). What must hold there: the genus is counted
+// right, so that the failure is reported, and the surgery never invents a cycle.
+BOOST_DATA_TEST_CASE(lost_tunnels_are_detected, bdata::make(std::vector<std::string>{"joint.off", "helmet.off"}), name)
+{
+  const Pipeline& p = pipeline(name);
+  const std::size_t genus = total_genus(*p.mesh);
+  BOOST_TEST(genus == (name == "joint.off" ? 2u : 3u));
+  BOOST_TEST(p.skeletonization->number_of_tunnels() == genus);
+  BOOST_TEST(CGAL::number_of_independent_cycles(p.unrefined) <= genus, name << ": " << invariants(p.unrefined).str());
+  BOOST_TEST(CGAL::number_of_independent_cycles(p.refined) <= genus, name << ": " << invariants(p.refined).str());
+  BOOST_TEST(check_partition(p.refined, *p.mesh) == "", name);
 }
 
 BOOST_DATA_TEST_CASE(no_self_loops_or_parallel_edges, bdata::make(all_meshes()), name)

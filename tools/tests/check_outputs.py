@@ -2,19 +2,20 @@
 # Checks the outputs of one `skeletonize` run; exits non-zero with a reason when a property fails.
 # Usage: check_outputs.py JSON INPUT_VERTICES [--components C] [--cycles L] [--converged true|false]
 #          [--csv FILE] [--obj FILE] [--polylines FILE] [--contracted FILE INPUT_FACES] [--svg FILE]
-#          [--same-node A B]... [--refined true|false]
+#          [--same-node A B]... [--refined true|false] [--tunnels T] [--homotopic true|false]
 import json
 import math
 import sys
 import xml.etree.ElementTree as ET
 
-TOP_KEYS = {"input", "contraction", "skeleton", "surgery", "refinement", "total_seconds"}
+TOP_KEYS = {"input", "contraction", "skeleton", "surgery", "refinement", "topology", "total_seconds"}
 KEYS = {
     "input": {"path", "vertices", "faces"},
     "contraction": {"iterations", "volume_ratio", "converged", "seconds"},
     "skeleton": {"nodes", "edges"},
     "surgery": {"seconds"},
     "refinement": {"seconds"},
+    "topology": {"tunnels", "cycles", "homotopic"},
 }
 NODE_KEYS = {"id", "position", "vertices", "radius"}
 
@@ -92,6 +93,9 @@ def main(argv):
             fail("parallel edge %s" % e)
         pairs.add(key)
     comps, cycles = components_and_cycles(len(nodes), edges)
+    t = doc["topology"]
+    if t["cycles"] != cycles or t["homotopic"] != (t["cycles"] == t["tunnels"]) or t["tunnels"] < 0:
+        fail("topology block %s, but the edges have %d independent cycles" % (t, cycles))
 
     i = 0
     while i < len(opts):
@@ -103,6 +107,14 @@ def main(argv):
         elif o == "--cycles":
             if cycles != int(opts[i + 1]):
                 fail("%d independent cycles, expected %s" % (cycles, opts[i + 1]))
+            i += 2
+        elif o == "--tunnels":
+            if t["tunnels"] != int(opts[i + 1]):
+                fail("topology.tunnels = %s, expected %s" % (t["tunnels"], opts[i + 1]))
+            i += 2
+        elif o == "--homotopic":
+            if t["homotopic"] != (opts[i + 1] == "true"):
+                fail("topology.homotopic = %s, expected %s" % (t["homotopic"], opts[i + 1]))
             i += 2
         elif o == "--converged":
             if c["converged"] != (opts[i + 1] == "true"):

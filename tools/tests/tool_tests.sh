@@ -117,6 +117,12 @@ duplicates)
     --same-node 0 8 --same-node 0 16 --same-node 1 12
   run 0 m/octahedron_duplicate.off --json d2.json --correspondence d2.csv
   check d2.json 7 --components 1 --csv d2.csv --same-node 4 6
+  # CGAL's diplodocus.off is closed and manifold, with two pairs of distinct vertices at one position
+  # (the surface touches itself): they are not merged (merging opened the surface: "not closed").
+  [ -f "$MESHES/diplodocus.off" ] || fail "CGAL's data set is missing ($MESHES/diplodocus.off)"
+  run 0 "$MESHES/diplodocus.off" --json d3.json
+  grep -q "duplicate vertices merged" err.txt && fail "diplodocus: coincident vertices of a closed surface merged"
+  check d3.json "$(vertices_of "$MESHES/diplodocus.off")" --components 1 --cycles 0 --tunnels 0
   ;;
 unreferenced)
   run 0 m/tetrahedron_unreferenced.off --json u.json --correspondence u.csv --contracted u.off
@@ -199,7 +205,22 @@ default_mesh)
   stderr_has "contraction iteration"
   stderr_has "elephant.off"
   check e.json "$(vertices_of "$MESHES/elephant.off")" --components 1 --cycles 3 --converged true --csv e.csv \
-    --obj e.obj --polylines e.txt --contracted e.off "$(faces_of "$MESHES/elephant.off")" --svg e.svg
+    --obj e.obj --polylines e.txt --contracted e.off "$(faces_of "$MESHES/elephant.off")" --svg e.svg \
+    --tunnels 3 --homotopic true
+  grep -q "not homotopic" err.txt && fail "warning about topology on the elephant"
+  ;;
+lost_tunnel_warning)
+  # CGAL's joint.off (a CAD part, genus 2: one large and one small hole) is a known case where the
+  # surgery closes tunnels (user manual, "Topology"). The result must say so: a warning on stderr
+  # and "homotopic": false in the JSON, never a silently wrong skeleton.
+  [ -f "$MESHES/joint.off" ] || fail "CGAL's data set is missing ($MESHES/joint.off)"
+  run 0 "$MESHES/joint.off" --json j.json --quiet
+  check j.json "$(vertices_of "$MESHES/joint.off")" --components 1 --tunnels 2
+  if "$PY" -c "import json,sys; sys.exit(0 if json.load(open('j.json'))['topology']['homotopic'] else 1)"; then
+    grep -q "not homotopic" err.txt && fail "warning, but the JSON says homotopic"
+  else
+    stderr_has "warning: .*joint.off: the skeleton has [0-9]+ independent cycle\(s\) but the mesh has 2 tunnel"
+  fi
   ;;
 atomic_outputs)
   # Outputs replace existing files in one step; no temporary file is left behind, also when a

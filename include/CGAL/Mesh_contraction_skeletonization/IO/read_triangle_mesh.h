@@ -90,8 +90,10 @@ fill_holes(bool value, const Named_function_parameters<T, Tag, Base>& rest = Nam
 /// Mesh vertex indices are the indices of the `Surface_mesh` returned (it has no garbage, so
 /// vertex `m` is `Surface_mesh::Vertex_index(m)`). What an input vertex maps to:
 /// - a vertex kept as it is: its own mesh vertex;
-/// - a duplicate (same coordinates as an earlier vertex of the file): the mesh vertex of that
-///   earlier vertex (both are the same point of the surface);
+/// - a duplicate (same coordinates as an earlier vertex of the file, both on boundary edges of the
+///   file's polygons): the mesh vertex of that earlier vertex (both are the same point of the
+///   surface). Vertices at the same position that are not on a boundary edge are distinct vertices
+///   of a closed surface that touches itself, and are kept apart;
 /// - a vertex that the removal of zero-area faces collapsed away: the nearest remaining mesh vertex;
 /// - an unreferenced vertex (no face uses it): `npos` (it is not part of the surface; a caller that
 ///   needs a skeleton node for it can take the node nearest to its position, as the tool does);
@@ -298,6 +300,36 @@ bool is_finite_point(const Point& p)
 {
   return std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))
          && std::isfinite(CGAL::to_double(p.z()));
+}
+
+// For each of the n vertices of a polygon soup: is it on an edge that exactly one polygon uses?
+template <class PolygonRange>
+std::vector<char> vertices_on_boundary_edges(const PolygonRange& polygons, std::size_t n)
+{
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  std::vector<std::size_t> p;
+  for(const auto& polygon : polygons)
+  {
+    p.assign(polygon.begin(), polygon.end());
+    for(std::size_t k = 0; k < p.size(); ++k)
+    {
+      const std::size_t a = p[k], b = p[(k + 1) % p.size()];
+      if(a != b)
+        edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<char> on_boundary(n, 0);
+  for(std::size_t k = 0; k < edges.size();)
+  {
+    std::size_t end = k + 1;
+    while(end < edges.size() && edges[end] == edges[k])
+      ++end;
+    if(end - k == 1)
+      on_boundary[edges[k].first] = on_boundary[edges[k].second] = 1;
+    k = end;
+  }
+  return on_boundary;
 }
 
 // Checks that a soup just read is usable at all: not empty, finite, indices in range.
@@ -661,7 +693,8 @@ void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange&
 ///
 /// Turns a checked polygon soup into a closed 2-manifold triangle mesh ready for
 /// `Mesh_contraction_skeletonization`, repairing what can be repaired safely, in this order:
-/// 1. merge vertices with identical coordinates; drop polygons left with fewer than 3 distinct
+/// 1. merge vertices with identical coordinates that are on boundary edges (edges of one polygon
+///    only: a triangle soup, a seam); drop polygons left with fewer than 3 distinct
 ///    vertices and polygons that repeat an earlier one;
 /// 2. orient the soup consistently and split non-manifold vertices
 ///    (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`);
@@ -730,12 +763,34 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     };
     std::vector<std::size_t> order(representative);
     std::stable_sort(order.begin(), order.end(), less);
-    for(std::size_t k = 1; k < n; ++k)
-      if(!less(order[k - 1], order[k]))
+    bool has_duplicates = false;
+    for(std::size_t k = 1; k < n && !has_duplicates; ++k)
+      has_duplicates = !less(order[k - 1], order[k]);
+    if(has_duplicates)
+    {
+      // Only vertices on a boundary edge of the file's polygons are merged: a triangle soup (STL) or
+      // a seam needs the merge to become closed, but two distinct vertices of a closed surface may
+      // share a position (CGAL's diplodocus.off has two such pairs, where the surface touches
+      // itself); merging those would make edges with four faces, and the repair would then open
+      // the surface it had to keep.
+      const std::vector<char> on_boundary = Mesh_contraction_internal::vertices_on_boundary_edges(polygons, n);
+      std::size_t group_representative = npos;
+      for(std::size_t k = 0; k < n; ++k)
       {
-        representative[order[k]] = representative[order[k - 1]];
-        ++report.merged_duplicate_vertices;
+        if(k == 0 || less(order[k - 1], order[k]))
+          group_representative = npos; // a new position starts
+        const std::size_t v = order[k];
+        if(!on_boundary[v])
+          continue;
+        if(group_representative == npos)
+          group_representative = v;
+        else
+        {
+          representative[v] = group_representative;
+          ++report.merged_duplicate_vertices;
+        }
       }
+    }
   }
   std::vector<Point> soup_points(points.begin(), points.end());
   std::vector<std::vector<std::size_t> > soup;

@@ -168,6 +168,40 @@ inline std::vector<std::pair<int, int> > unique_edges(const std::vector<Triangle
   return edges;
 }
 
+/// Sum over the connected components of a closed orientable triangle mesh of their genus
+/// (2 - V + E - F) / 2: the number of tunnels, i.e. of independent cycles of a skeleton homotopic to
+/// the solid. Vertices on no face are ignored.
+inline std::size_t total_genus(const std::vector<Triangle>& faces, std::size_t number_of_vertices)
+{
+  std::vector<int> parent(number_of_vertices);
+  for(std::size_t i = 0; i < number_of_vertices; ++i)
+    parent[i] = static_cast<int>(i);
+  const auto root = [&parent](int v) {
+    while(parent[static_cast<std::size_t>(v)] != v)
+      v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    return v;
+  };
+  const std::vector<std::pair<int, int> > edges = unique_edges(faces);
+  for(const auto& e : edges)
+    parent[static_cast<std::size_t>(root(e.first))] = root(e.second);
+  std::vector<char> on_face(number_of_vertices, 0);
+  for(const Triangle& f : faces)
+    for(int v : f)
+      on_face[static_cast<std::size_t>(v)] = 1;
+  // sum of (2 - chi) over the components = 2 C - V + E - F
+  long long components = 0, vertices = 0;
+  for(std::size_t i = 0; i < number_of_vertices; ++i)
+    if(on_face[i])
+    {
+      ++vertices;
+      if(root(static_cast<int>(i)) == static_cast<int>(i))
+        ++components;
+    }
+  const long long twice_genus = 2 * components - vertices + static_cast<long long>(edges.size())
+                              - static_cast<long long>(faces.size());
+  return twice_genus > 0 ? static_cast<std::size_t>(twice_genus / 2) : 0;
+}
+
 /// Length of the bounding-box diagonal of `p`: the length unit of every tolerance in the package.
 inline double bounding_box_diagonal(const Positions& p)
 {

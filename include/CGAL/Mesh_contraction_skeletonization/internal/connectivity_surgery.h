@@ -9,7 +9,8 @@
 // - Topology: a collapse (i -> j) is refused when i and j have a common neighbour k with no face
 //   (i, j, k) and an edge (i, k) or (j, k) without faces: such a collapse would close a tunnel (see
 //   `closes_tunnel()` for how and why this refines the paper's rule). The result keeps one connected
-//   graph per mesh component, with as many independent cycles as the component's genus.
+//   graph per mesh component; its independent cycles equal the component's genus on organic shapes,
+//   but not on every mesh (see `closes_tunnel()`).
 // - Cost (8): F(i, j) = w_a F_a(i, j) + w_b F_b(i, j)
 //     shape (4-6): each edge (i, j) has K_ij, with p^T K_ij^T K_ij p the squared distance from p to the
 //       edge's line; Q_i = sum over edges of K_ij^T K_ij, accumulated Q_j <- Q_i + Q_j on collapse.
@@ -211,8 +212,11 @@ private:
   // skeleton, and the cycle may be a tunnel: that collapse is refused. Measured on CGAL's data set:
   // cycles = genus for eight (2), knot (1), elk (1), elephant (3), bones (26 components, 0), with no
   // forced collapse.
-  // Known exception: femur.off (genus 2) ends with one cycle: a short handle loop whose edges still
-  // carried faces was closed, so this rule is not yet a guarantee.
+  // Not a guarantee: no local rule can tell a loop around a handle (which must die) from a loop
+  // through it (which must stay) without the geometry, and this one relies on the contraction having
+  // made the former short. It fails on CAD parts with holes through thin walls (6 of the 70 closed
+  // meshes of CGAL's data set, e.g. joint.off: 1 cycle, genus 2); the class reports the genus
+  // (`number_of_tunnels()`) so that callers can detect it (user manual, "Topology").
   bool closes_tunnel(int i, int j)
   {
     common_.clear();
