@@ -61,7 +61,13 @@ public:
     }
     tree_ = std::make_unique<Tree>(proper_faces.begin(), proper_faces.end(), mesh_);
     if(!tree_->empty())
+    {
+      // CGAL builds the hierarchy lazily, at the first query; build it here, so that it is built on
+      // the thread that constructs the oracle (the second one, during the contraction) and not in
+      // the refinement (0.9 s at 416k vertices)
+      tree_->build();
       tree_->accelerate_distance_queries();
+    }
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
   }

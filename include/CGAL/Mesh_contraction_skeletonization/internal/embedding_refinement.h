@@ -32,9 +32,9 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/connectivity_surgery.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
-#include <map>
 #include <utility>
 #include <vector>
 
@@ -109,35 +109,57 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
   const std::vector<std::pair<int, int> > mesh_edges = unique_edges(mesh.faces);
   const Positions displacement = contracted - mesh.points; // v~_i - v_i
 
-  // boundary loop S_j of node k towards neighbour node m: key (k, m); value: its vertices
-  std::map<std::pair<int, int>, std::vector<int> > loops;
+  // boundary loop S_j of node k towards neighbour node m: (k, m, vertex) triples, sorted, so that
+  // each loop is a run of equal (k, m) with its vertices increasing (flat arrays: at 416k vertices
+  // a map of vectors and per-vertex edge lists took half of the refinement's time)
+  std::vector<std::array<int, 3> > loop_vertices;
   for(const auto& e : mesh_edges)
   {
     const int ka = node[static_cast<std::size_t>(e.first)], kb = node[static_cast<std::size_t>(e.second)];
     if(ka == kb)
       continue;
-    loops[{ka, kb}].push_back(e.first);
-    loops[{kb, ka}].push_back(e.second);
+    loop_vertices.push_back({ka, kb, e.first});
+    loop_vertices.push_back({kb, ka, e.second});
   }
-  std::vector<int> in_loop(mesh.number_of_vertices(), -1);
-  std::vector<std::vector<std::pair<int, double> > > loop_edges(mesh.number_of_vertices());
+  std::sort(loop_vertices.begin(), loop_vertices.end());
+  loop_vertices.erase(std::unique(loop_vertices.begin(), loop_vertices.end()), loop_vertices.end());
+
+  // the mesh's edges at each vertex (compressed rows), for the lengths l_{j,i} of the loop edges
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<std::size_t> first_edge(n + 1, 0);
   for(const auto& e : mesh_edges)
   {
-    const double length = (mesh.points.row(e.first) - mesh.points.row(e.second)).norm();
-    loop_edges[static_cast<std::size_t>(e.first)].emplace_back(e.second, length);
-    loop_edges[static_cast<std::size_t>(e.second)].emplace_back(e.first, length);
+    ++first_edge[static_cast<std::size_t>(e.first) + 1];
+    ++first_edge[static_cast<std::size_t>(e.second) + 1];
   }
+  for(std::size_t i = 0; i < n; ++i)
+    first_edge[i + 1] += first_edge[i];
+  std::vector<int> edge_end(first_edge[n]);
+  {
+    std::vector<std::size_t> slot(first_edge.begin(), first_edge.end() - 1);
+    for(const auto& e : mesh_edges)
+    {
+      edge_end[slot[static_cast<std::size_t>(e.first)]++] = e.second;
+      edge_end[slot[static_cast<std::size_t>(e.second)]++] = e.first;
+    }
+  }
+  std::vector<int> in_loop(n, -1);
 
   // per node: sum of d_j, sum of L_j d_j, sum of L_j, number of loops
   std::vector<Eigen::RowVector3d> plain_sum(m, Eigen::RowVector3d::Zero()), weighted_sum(m, Eigen::RowVector3d::Zero());
   std::vector<double> weight(m, 0.);
   std::vector<int> loop_count(m, 0);
   int loop_id = 0;
-  for(auto& entry : loops)
+  std::vector<int> s;
+  for(std::size_t begin = 0; begin < loop_vertices.size(); ++loop_id)
   {
-    std::vector<int>& s = entry.second;
-    std::sort(s.begin(), s.end());
-    s.erase(std::unique(s.begin(), s.end()), s.end());
+    std::size_t end = begin;
+    s.clear();
+    while(end < loop_vertices.size() && loop_vertices[end][0] == loop_vertices[begin][0]
+          && loop_vertices[end][1] == loop_vertices[begin][1])
+      s.push_back(loop_vertices[end++][2]);
+    const std::size_t k = static_cast<std::size_t>(loop_vertices[begin][0]);
+    begin = end;
     for(int v : s)
       in_loop[static_cast<std::size_t>(v)] = loop_id;
     Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
@@ -145,9 +167,9 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
     for(int v : s)
     {
       double l = 0.; // l_{j,i}: lengths of the loop edges at v
-      for(const auto& ve : loop_edges[static_cast<std::size_t>(v)])
-        if(in_loop[static_cast<std::size_t>(ve.first)] == loop_id)
-          l += ve.second;
+      for(std::size_t q = first_edge[static_cast<std::size_t>(v)]; q < first_edge[static_cast<std::size_t>(v) + 1]; ++q)
+        if(in_loop[static_cast<std::size_t>(edge_end[q])] == loop_id)
+          l += (mesh.points.row(v) - mesh.points.row(edge_end[q])).norm();
       sum += l * displacement.row(v);
       total += l;
     }
@@ -162,12 +184,10 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
       d /= static_cast<double>(s.size());
     }
     const double loop_length = total > 0. ? 0.5 * total : 1.; // each loop edge counted at both ends
-    const std::size_t k = static_cast<std::size_t>(entry.first.first);
     ++loop_count[k];
     plain_sum[k] += d;
     weighted_sum[k] += loop_length * d;
     weight[k] += loop_length;
-    ++loop_id;
   }
 
   for(std::size_t k = 0; k < m; ++k)
