@@ -101,19 +101,39 @@ public:
   Proxy_mesh run()
   {
     std::size_t alive = mesh_.number_of_vertices();
-    std::vector<Entry> initial;
-    std::vector<int> ring;
-    for(std::size_t i = 0; i < alive; ++i)
-    {
-      neighbors(static_cast<int>(i), ring);
-      for(int j : ring)
-        initial.push_back(entry(static_cast<int>(i), j));
-    }
     // Costs never change, so the initial edges are sorted once and only the edges that collapses
     // create go through a heap; taking the smaller of the two heads gives the order of a single
     // priority queue (a heap of all 2.5M entries at 416k vertices spent 0.7 s in cache misses).
+    // Both directions of an edge have the same cost: each edge is sorted once, taken from the face
+    // in which it runs from the smaller index to the larger (on a closed surface from a halfedge
+    // graph there is exactly one such face), then both directions are listed and each run of equal
+    // costs is put in (source, target) order, the order of sorting all directed entries (half the
+    // sorting work: 0.6 s -> 0.3 s at 416k vertices).
     const Collapse_entry_greater greater;
-    std::sort(initial.begin(), initial.end(), [&greater](const Entry& a, const Entry& b) { return greater(b, a); });
+    const auto before = [&greater](const Entry& a, const Entry& b) { return greater(b, a); };
+    std::vector<Entry> initial;
+    initial.reserve(faces_.size() * 3);
+    for(const Triangle& t : faces_)
+      for(std::size_t k = 0; k < 3; ++k)
+        if(t[k] < t[(k + 1) % 3])
+          initial.push_back(entry(t[k], t[(k + 1) % 3]));
+    std::sort(initial.begin(), initial.end(), before);
+    const std::size_t edges = initial.size();
+    initial.resize(2 * edges);
+    for(std::size_t e = edges; e-- > 0;)
+    {
+      initial[2 * e] = initial[e];
+      initial[2 * e + 1] = Entry{initial[e].cost, initial[e].target, initial[e].source};
+    }
+    for(std::size_t begin = 0; begin < initial.size();)
+    {
+      std::size_t end = begin + 1;
+      while(end < initial.size() && initial[end].cost == initial[begin].cost)
+        ++end;
+      if(end - begin > 1)
+        std::sort(initial.begin() + static_cast<std::ptrdiff_t>(begin), initial.begin() + static_cast<std::ptrdiff_t>(end), before);
+      begin = end;
+    }
     std::size_t next_initial = 0;
     while(alive > target_ && (next_initial < initial.size() || !queue_.empty()))
     {
