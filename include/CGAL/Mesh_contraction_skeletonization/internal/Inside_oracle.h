@@ -64,9 +64,11 @@ public:
     {
       // CGAL builds the hierarchy lazily, at the first query; build it here, so that it is built on
       // the thread that constructs the oracle (the second one, during the contraction) and not in
-      // the refinement (0.9 s at 416k vertices)
-      tree_->build();
+      // the refinement (0.9 s at 416k vertices). The k-d tree first: it takes the primitives in their
+      // current order, which build() then permutes, and that order breaks ties between equally
+      // close points (the other order moved femur.off's skeleton: 93.58% -> 94.05% samples inside).
       tree_->accelerate_distance_queries();
+      tree_->build();
     }
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
