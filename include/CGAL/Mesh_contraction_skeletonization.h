@@ -634,23 +634,18 @@ template <class Graph>
 std::size_t number_of_independent_cycles(const Graph& graph)
 {
   const std::size_t n = boost::num_vertices(graph);
-  std::vector<std::size_t> parent(n);
+  std::vector<int> parent(n);
   for(std::size_t i = 0; i < n; ++i)
-    parent[i] = i;
-  const auto root = [&parent](std::size_t v) {
-    while(parent[v] != v)
-      v = parent[v] = parent[parent[v]];
-    return v;
-  };
+    parent[i] = static_cast<int>(i);
   std::size_t components = n, edges = 0;
   for(auto e : CGAL::make_range(boost::edges(graph)))
   {
     ++edges;
-    const std::size_t a = root(static_cast<std::size_t>(boost::source(e, graph)));
-    const std::size_t b = root(static_cast<std::size_t>(boost::target(e, graph)));
+    const int a = Mesh_contraction_internal::collapse_root(parent, static_cast<int>(boost::source(e, graph)));
+    const int b = Mesh_contraction_internal::collapse_root(parent, static_cast<int>(boost::target(e, graph)));
     if(a != b)
     {
-      parent[a] = b;
+      parent[static_cast<std::size_t>(a)] = b;
       --components;
     }
   }

@@ -41,22 +41,6 @@ struct Collapse_entry_greater
   }
 };
 
-/// The vertex that `v` was collapsed into, following `parent` (parent[v] == v for a survivor), with
-/// path compression.
-inline int collapse_root(std::vector<int>& parent, int v)
-{
-  int root = v;
-  while(parent[static_cast<std::size_t>(root)] != root)
-    root = parent[static_cast<std::size_t>(root)];
-  while(parent[static_cast<std::size_t>(v)] != root)
-  {
-    const int next = parent[static_cast<std::size_t>(v)];
-    parent[static_cast<std::size_t>(v)] = root;
-    v = next;
-  }
-  return root;
-}
-
 /// Removes one occurrence of `value` from an unordered list (swap with the last element).
 inline void erase_value(std::vector<int>& list, int value)
 {

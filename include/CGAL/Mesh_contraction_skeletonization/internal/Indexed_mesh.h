@@ -168,6 +168,22 @@ inline std::vector<std::pair<int, int> > unique_edges(const std::vector<Triangle
   return edges;
 }
 
+/// Union-find root of `v`, following `parent` (parent[v] == v for a root), with path compression:
+/// the vertex that `v` was collapsed into (the surgery, the proxy), or its component's representative.
+inline int collapse_root(std::vector<int>& parent, int v)
+{
+  int root = v;
+  while(parent[static_cast<std::size_t>(root)] != root)
+    root = parent[static_cast<std::size_t>(root)];
+  while(parent[static_cast<std::size_t>(v)] != root)
+  {
+    const int next = parent[static_cast<std::size_t>(v)];
+    parent[static_cast<std::size_t>(v)] = root;
+    v = next;
+  }
+  return root;
+}
+
 /// Sum over the connected components of a closed orientable triangle mesh of their genus
 /// (2 - V + E - F) / 2: the number of tunnels, i.e. of independent cycles of a skeleton homotopic to
 /// the solid. Vertices on no face are ignored.
@@ -176,11 +192,7 @@ inline std::size_t total_genus(const std::vector<Triangle>& faces, std::size_t n
   std::vector<int> parent(number_of_vertices);
   for(std::size_t i = 0; i < number_of_vertices; ++i)
     parent[i] = static_cast<int>(i);
-  const auto root = [&parent](int v) {
-    while(parent[static_cast<std::size_t>(v)] != v)
-      v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
-    return v;
-  };
+  const auto root = [&parent](int v) { return collapse_root(parent, v); };
   const std::vector<std::pair<int, int> > edges = unique_edges(faces);
   for(const auto& e : edges)
     parent[static_cast<std::size_t>(root(e.first))] = root(e.second);
