@@ -407,18 +407,27 @@ public:
     return result;
   }
 
-  /// Number of tunnels of the input: the sum over its connected components of their genus. A skeleton
-  /// homotopic to the solid has exactly this many independent cycles. The surgery's tunnel rule does
-  /// not guarantee it on every mesh (see the user manual's section on topology: it closes tunnels on
-  /// CAD parts with holes through thin walls), so compare it with
-  /// `CGAL::number_of_independent_cycles(skeleton)` to detect a skeleton that lost a tunnel.
+  /// Number of tunnels of the input: the sum over its connected components of their genus. The
+  /// skeleton of the last `connectivity_surgery()` has exactly this many independent cycles (compare
+  /// with `CGAL::number_of_independent_cycles(skeleton)`), unless `number_of_forced_collapses()` is
+  /// not 0: see the user manual's section on topology.
   std::size_t number_of_tunnels() const
   {
     return Mesh_contraction_internal::total_genus(mesh_.faces, mesh_.number_of_vertices());
   }
 
-  /// Number of collapses of the last surgery that had to break the tunnel rule because no allowed
-  /// collapse was left (0 on every mesh we know of; then the skeleton's cycles equal the genus).
+  /// Number of collapses of the last surgery that the paper's local tunnel rule allowed but that were
+  /// refused because they would have left a component with fewer cycles than its genus (0 on organic
+  /// shapes; CAD parts with holes through thick walls need it).
+  std::size_t number_of_collapses_refused_to_keep_tunnels() const { return surgery_.count_refusals; }
+
+  /// Number of faces the last surgery removed without a collapse, because every collapse left would
+  /// have closed a tunnel (each such removal keeps the cycles: see `Connectivity_surgery::peel_one_face()`).
+  std::size_t number_of_peeled_faces() const { return surgery_.peeled_faces; }
+
+  /// Number of collapses of the last surgery that had to break the tunnel rule because neither an
+  /// allowed collapse nor a face that can be removed safely was left (0 on every mesh we know of,
+  /// including random vertex positions; then the skeleton's cycles equal the genus).
   std::size_t number_of_forced_collapses() const { return surgery_.forced_collapses; }
 
   /// @}

@@ -38,21 +38,6 @@ namespace {
 
 // === Helpers
 
-/// The package's Indexed_mesh (canonical order) of a Surface_mesh.
-internal::Indexed_mesh indexed(const Mesh& mesh)
-{
-  std::vector<Point> points;
-  std::vector<Index_triangle> triangles;
-  mesh_to_arrays(mesh, points, triangles);
-  std::vector<std::array<double, 3> > xyz;
-  for(const Point& p : points)
-    xyz.push_back({p.x(), p.y(), p.z()});
-  std::vector<internal::Triangle> faces;
-  for(const Index_triangle& t : triangles)
-    faces.push_back({int(t[0]), int(t[1]), int(t[2])});
-  return internal::make_canonical_indexed_mesh(xyz, faces);
-}
-
 /// Dense copy of the Laplacian in *input* vertex order (undoing the canonical permutation).
 std::vector<std::vector<double> > dense_input_order(const internal::Indexed_mesh& m, const internal::Sparse_matrix& L)
 {
@@ -206,7 +191,7 @@ BOOST_AUTO_TEST_SUITE(laplacian)
 BOOST_DATA_TEST_CASE(corner_tetrahedron_values, bdata::make(std::vector<double>{1., 1e8, 1e-8}), scale)
 {
   const Mesh mesh = right_corner_tetrahedron(scale);
-  const internal::Indexed_mesh m = indexed(mesh);
+  const internal::Indexed_mesh m = indexed_mesh(mesh);
   internal::Cotangent_laplacian laplacian(m);
   laplacian.assemble(m.points);
   const auto L = dense_input_order(m, laplacian.matrix());
@@ -230,7 +215,7 @@ BOOST_AUTO_TEST_CASE(regular_tetrahedron_values_after_similarity)
   const Similarity t = random_rotation(11);
   Mesh mesh = mesh_from_arrays(p, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
   mesh = transformed(mesh, [&t](const Point& q) { return t(q) + Vector(5., -7., 3.); });
-  const internal::Indexed_mesh m = indexed(mesh);
+  const internal::Indexed_mesh m = indexed_mesh(mesh);
   internal::Cotangent_laplacian laplacian(m);
   laplacian.assemble(m.points);
   const auto L = dense_input_order(m, laplacian.matrix());
@@ -246,7 +231,7 @@ BOOST_DATA_TEST_CASE(rows_sum_to_zero_and_symmetric,
                      name, scale)
 {
   const Mesh mesh = transformed(cached_mesh(name), [scale](const Point& p) { return CGAL::ORIGIN + scale * (p - CGAL::ORIGIN); });
-  const internal::Indexed_mesh m = indexed(mesh);
+  const internal::Indexed_mesh m = indexed_mesh(mesh);
   internal::Cotangent_laplacian laplacian(m);
   laplacian.assemble(m.points);
   check_rows_sum_to_zero_and_symmetric(laplacian.matrix(), name + " at scale " + std::to_string(scale));
@@ -254,7 +239,7 @@ BOOST_DATA_TEST_CASE(rows_sum_to_zero_and_symmetric,
   BOOST_TEST(std::size_t(laplacian.matrix().nonZeros()) == mesh.number_of_vertices() + 2 * mesh.number_of_edges());
 
   // scale invariance of the values themselves (cotangents are dimensionless)
-  const internal::Indexed_mesh m1 = indexed(cached_mesh(name));
+  const internal::Indexed_mesh m1 = indexed_mesh(cached_mesh(name));
   internal::Cotangent_laplacian unit(m1);
   unit.assemble(m1.points);
   const internal::Sparse_matrix difference = laplacian.matrix() - unit.matrix();
@@ -271,7 +256,7 @@ BOOST_DATA_TEST_CASE(rows_sum_to_zero_and_symmetric,
 BOOST_AUTO_TEST_CASE(laplacian_points_inward_on_a_sphere)
 {
   const Mesh sphere = make_sphere(2., 24, 12);
-  const internal::Indexed_mesh m = indexed(sphere);
+  const internal::Indexed_mesh m = indexed_mesh(sphere);
   internal::Cotangent_laplacian laplacian(m);
   laplacian.assemble(m.points);
   const internal::Positions LV = laplacian.matrix() * m.points;
@@ -287,7 +272,7 @@ BOOST_AUTO_TEST_CASE(laplacian_points_inward_on_a_sphere)
 BOOST_AUTO_TEST_CASE(finite_on_degenerate_triangles)
 {
   const Mesh mesh = with_degenerate_triangles(cached_mesh("elephant.off"), 40);
-  const internal::Indexed_mesh m = indexed(mesh);
+  const internal::Indexed_mesh m = indexed_mesh(mesh);
   internal::Cotangent_laplacian laplacian(m);
   laplacian.assemble(m.points);
   check_rows_sum_to_zero_and_symmetric(laplacian.matrix(), "elephant with degenerate triangles");

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -167,18 +168,71 @@ BOOST_DATA_TEST_CASE(cycles_equal_genus, bdata::make(all_meshes()), name)
   BOOST_TEST(CGAL::number_of_independent_cycles(p.unrefined) == std::size_t(invariants(p.unrefined).cycles), name);
 }
 
-// CAD parts with holes through thin walls are where the tunnel rule is known to fail (user manual,
-// "Topology"; CGAL's joint.off, genus 2, gives 1 cycle). What must hold there: the genus is counted
-// right, so that the failure is reported, and the surgery never invents a cycle.
-BOOST_DATA_TEST_CASE(lost_tunnels_are_detected, bdata::make(std::vector<std::string>{"joint.off", "helmet.off"}), name)
+// CAD parts with holes through thick walls are where the local tunnel rule alone closes tunnels
+// (CGAL's joint.off, genus 2, gave 1 cycle; cheese.off 41 of 133): the exact count of
+// Tunnel_cocycles.h must step in there, and the whole pipeline must keep cycles = genus.
+const std::vector<std::string> cad_parts = {"joint.off", "helmet.off", "couplingdown.off", "turbine.off", "cheese.off", "femur.off"};
+
+BOOST_DATA_TEST_CASE(cad_parts_keep_their_tunnels, bdata::make(cad_parts), name)
 {
   const Pipeline& p = pipeline(name);
   const std::size_t genus = total_genus(*p.mesh);
-  BOOST_TEST(genus == (name == "joint.off" ? 2u : 3u));
+  const std::map<std::string, std::size_t> expected = {{"joint.off", 2}, {"helmet.off", 3}, {"couplingdown.off", 9},
+                                                       {"turbine.off", 11}, {"cheese.off", 133}, {"femur.off", 2}};
+  BOOST_TEST(genus == expected.at(name));
   BOOST_TEST(p.skeletonization->number_of_tunnels() == genus);
-  BOOST_TEST(CGAL::number_of_independent_cycles(p.unrefined) <= genus, name << ": " << invariants(p.unrefined).str());
-  BOOST_TEST(CGAL::number_of_independent_cycles(p.refined) <= genus, name << ": " << invariants(p.refined).str());
+  BOOST_TEST(invariants(p.unrefined).cycles == long(genus), name << ": unrefined " << invariants(p.unrefined).str());
+  BOOST_TEST(invariants(p.refined).cycles == long(genus), name << ": refined " << invariants(p.refined).str());
+  BOOST_TEST(invariants(p.refined).components == 1u, name);
+  BOOST_TEST(p.skeletonization->number_of_forced_collapses() == 0u, name);
+  // the count did the work: the local rule alone would have closed tunnels on these meshes
+  BOOST_TEST(p.skeletonization->number_of_collapses_refused_to_keep_tunnels() > 0u, name);
   BOOST_TEST(check_partition(p.refined, *p.mesh) == "", name);
+}
+
+// The surgery keeps cycles = genus whatever the positions it is given, because the count of
+// Tunnel_cocycles.h does not rely on geometry: on the input positions (no contraction at all: the
+// local rule alone closed joint.off's two tunnels this way), on jittered ones, and on uniformly
+// random points, where nothing is short and the local rule has nothing to go on.
+BOOST_DATA_TEST_CASE(surgery_keeps_the_genus_for_any_positions,
+                     bdata::make(std::vector<std::string>{"gen:torus", "gen:double_torus", "eight.off", "knot.off",
+                                                          "elephant.off", "joint.off", "helmet.off", "bones.off"})
+                       * bdata::make(std::vector<int>{0, 1, 2}),
+                     name, positions)
+{
+  const Pipeline& p = pipeline(name);
+  const internal::Indexed_mesh m = indexed_mesh(*p.mesh);
+  internal::Positions points = m.points;
+  std::mt19937 random(7u);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  const double diagonal = internal::bounding_box_diagonal(points);
+  for(Eigen::Index i = 0; i < points.rows(); ++i)
+    for(Eigen::Index c = 0; c < 3; ++c)
+    {
+      if(positions == 1)
+        points(i, c) += 0.01 * diagonal * uniform(random);
+      else if(positions == 2)
+        points(i, c) = uniform(random);
+    }
+  internal::Connectivity_surgery surgery(m.faces, points, internal::Surgery_parameters());
+  const internal::Surgery_result r = surgery.run();
+
+  std::vector<int> parent(points.rows());
+  for(std::size_t v = 0; v < parent.size(); ++v)
+    parent[v] = int(v);
+  for(const auto& e : r.edges)
+    parent[std::size_t(internal::collapse_root(parent, e.first))] = internal::collapse_root(parent, e.second);
+  long components = 0;
+  for(int v : r.survivors)
+    components += internal::collapse_root(parent, v) == v ? 1 : 0;
+  const long cycles = long(r.edges.size()) - long(r.survivors.size()) + components;
+  BOOST_TEST(cycles == long(total_genus(*p.mesh)), name << " positions " << positions << ": " << r.survivors.size()
+                                                         << " nodes, " << r.edges.size() << " edges");
+  BOOST_TEST(components == long(number_of_components(*p.mesh)), name << " positions " << positions);
+  BOOST_TEST(r.forced_collapses == 0u, name << " positions " << positions);
+  BOOST_TEST(r.killed_cycles == total_genus(*p.mesh), name << " positions " << positions);
+  for(int v : r.node_of_vertex)
+    BOOST_TEST(std::binary_search(r.survivors.begin(), r.survivors.end(), v));
 }
 
 BOOST_DATA_TEST_CASE(no_self_loops_or_parallel_edges, bdata::make(all_meshes()), name)

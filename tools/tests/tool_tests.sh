@@ -209,18 +209,14 @@ default_mesh)
     --tunnels 3 --homotopic true
   grep -q "not homotopic" err.txt && fail "warning about topology on the elephant"
   ;;
-lost_tunnel_warning)
-  # CGAL's joint.off (a CAD part, genus 2: one large and one small hole) is a known case where the
-  # surgery closes tunnels (user manual, "Topology"). The result must say so: a warning on stderr
-  # and "homotopic": false in the JSON, never a silently wrong skeleton.
+cad_part_tunnels)
+  # CGAL's joint.off (a CAD part, genus 2: one large and one small hole through thick walls) is
+  # where the paper's local tunnel rule closed tunnels; the exact count keeps both (user manual,
+  # "Topology"): "homotopic": true, and no warning.
   [ -f "$MESHES/joint.off" ] || fail "CGAL's data set is missing ($MESHES/joint.off)"
-  run 0 "$MESHES/joint.off" --json j.json --quiet
-  check j.json "$(vertices_of "$MESHES/joint.off")" --components 1 --tunnels 2
-  if "$PY" -c "import json,sys; sys.exit(0 if json.load(open('j.json'))['topology']['homotopic'] else 1)"; then
-    grep -q "not homotopic" err.txt && fail "warning, but the JSON says homotopic"
-  else
-    stderr_has "warning: .*joint.off: the skeleton has [0-9]+ independent cycle\(s\) but the mesh has 2 tunnel"
-  fi
+  run 0 "$MESHES/joint.off" --json j.json
+  check j.json "$(vertices_of "$MESHES/joint.off")" --components 1 --cycles 2 --tunnels 2 --homotopic true
+  grep -q "not homotopic" err.txt && fail "warning about topology on joint.off"
   ;;
 atomic_outputs)
   # Outputs replace existing files in one step; no temporary file is left behind, also when a

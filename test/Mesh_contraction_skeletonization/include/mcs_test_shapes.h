@@ -16,6 +16,7 @@
 #define MCS_TEST_SHAPES_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -222,6 +223,21 @@ inline std::size_t number_of_components(const Mesh& mesh)
 {
   std::map<Face, std::size_t> component;
   return CGAL::Polygon_mesh_processing::connected_components(mesh, boost::make_assoc_property_map(component));
+}
+
+/// The package's Indexed_mesh (canonical order) of a Surface_mesh.
+inline CGAL::Mesh_contraction_internal::Indexed_mesh indexed_mesh(const Mesh& mesh)
+{
+  std::vector<Point> points;
+  std::vector<Index_triangle> triangles;
+  mesh_to_arrays(mesh, points, triangles);
+  std::vector<std::array<double, 3> > xyz;
+  for(const Point& p : points)
+    xyz.push_back({p.x(), p.y(), p.z()});
+  std::vector<CGAL::Mesh_contraction_internal::Triangle> faces;
+  for(const Index_triangle& t : triangles)
+    faces.push_back({int(t[0]), int(t[1]), int(t[2])});
+  return CGAL::Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces);
 }
 
 /// Total genus of a closed orientable mesh: sum over its C components of g_c, from the Euler

@@ -175,6 +175,19 @@ public:
     return old_neighbors;
   }
 
+  /// Removes face `f` and its edge (a, b), which must bound no other face: an elementary collapse,
+  /// which keeps the homotopy type.
+  void remove_face_and_free_edge(int f, int a, int b)
+  {
+    remove_face(f);
+    erase_value(neighbors_[static_cast<std::size_t>(a)], b);
+    erase_value(neighbors_[static_cast<std::size_t>(b)], a);
+    edge_faces_.erase(edge_key(a, b));
+  }
+
+  /// Removes face `f` only (its edges stay).
+  void remove_face_only(int f) { remove_face(f); }
+
   /// The surviving vertex that `v` was collapsed into.
   int representative(int v) { return collapse_root(parent_, v); }
 
