@@ -246,6 +246,13 @@ public:
     merge_ratio_ = r;
   }
 
+  /// Whether `refine_embedding()` splits an edge that leaves the mesh at a point inside (our addition
+  /// to Section 6, see the user manual, "Edges outside the mesh"). Default: true. With false, the
+  /// refined skeleton has the unrefined one's nodes less the junction merges, as in the paper.
+  bool splits_edges_leaving_the_mesh() const { return split_edges_; }
+  /// Sets whether edges that leave the mesh are split.
+  void set_split_edges_leaving_the_mesh(bool split) { split_edges_ = split; }
+
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
   /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
@@ -451,6 +458,7 @@ public:
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
     number_moved_inside_ = Mesh_contraction_internal::move_nodes_inside(refined, *oracle_, mesh_.points);
+    number_of_edge_splits_ = split_edges_ ? Mesh_contraction_internal::split_edges_leaving_the_mesh(refined, *oracle_, mesh_.points) : 0;
     Mesh_contraction_internal::compute_radii(refined, mesh_.points);
     to_skeleton(refined, skeleton);
   }
@@ -459,6 +467,9 @@ public:
   std::size_t number_of_junction_merges() const { return number_of_merges_; }
   /// Nodes that the last `refine_embedding()` found outside the mesh and moved inside.
   std::size_t number_of_nodes_moved_inside() const { return number_moved_inside_; }
+  /// Edges that the last `refine_embedding()` found leaving the mesh and split at a point inside (a
+  /// new node of degree 2 each; see the user manual, "Nodes outside the mesh").
+  std::size_t number_of_edge_splits() const { return number_of_edge_splits_; }
 
   /// The skeleton as the last `connectivity_surgery()` left it (before refinement).
   void unrefined_skeleton(Skeleton& skeleton) const { to_skeleton(unrefined_, skeleton); }
@@ -616,6 +627,7 @@ private:
   Mesh_contraction_internal::Contraction_parameters parameters_;
   Mesh_contraction_internal::Surgery_parameters surgery_parameters_;
   double merge_ratio_ = 0.9;
+  bool split_edges_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
   Mesh_contraction_internal::Surgery_result surgery_;
@@ -627,7 +639,7 @@ private:
   bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
-  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0;
+  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0;
   std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
 };
 

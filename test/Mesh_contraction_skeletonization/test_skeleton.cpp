@@ -86,7 +86,7 @@ const Pipeline& pipeline(const std::string& name)
   return *cache.emplace(name, run_pipeline(mesh)).first->second;
 }
 
-const std::vector<std::string> real_meshes = {"elephant.off", "eight.off", "knot.off", "elk.off", "bones.off",
+const std::vector<std::string> real_meshes = {"elephant.off", "eight.off", "knot.off", "elk.off", "bones.off", "femur.off", "homer.off",
                                               "hand.off", "dino.off", "camel.off", "man.off", "armadillo.off"};
 const std::vector<std::string> generated = {"gen:torus", "gen:double_torus", "gen:star3", "gen:star5", "gen:capsule",
                                             "gen:c_shape"};
@@ -298,32 +298,47 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
   BOOST_TEST(survivor_node.size() >= num_vertices(p.unrefined));
 }
 
-// Junction merging (Section 6) only unites whole regions: each refined node's vertices are the union
-// of some unrefined nodes' vertices, and the node count drops by the number of merges.
+// Junction merging (Section 6) only unites whole regions: with the edge splits off, each refined
+// node's vertices are the union of some unrefined nodes' vertices, and the node count drops by the
+// number of merges. With them on (the default), each split adds one node.
 BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshes()), name)
 {
   const Pipeline& p = pipeline(name);
+  Skeletonization& s = *p.skeletonization;
+  const std::size_t splits = s.number_of_edge_splits();
+  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() == num_vertices(p.unrefined) + splits, name);
+  s.set_split_edges_leaving_the_mesh(false);
+  Skeleton merged_only;
+  s.refine_embedding(merged_only);
+  s.set_split_edges_leaving_the_mesh(true);
   std::map<Vertex, std::size_t> unrefined_node;
   for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
     for(Vertex v : p.unrefined[k].vertices)
       unrefined_node[v] = k;
   std::map<std::size_t, std::size_t> refined_of_unrefined;
   std::size_t split = 0;
-  for(std::size_t k = 0; k < num_vertices(p.refined); ++k)
-    for(Vertex v : p.refined[k].vertices)
+  for(std::size_t k = 0; k < num_vertices(merged_only); ++k)
+    for(Vertex v : merged_only[k].vertices)
     {
       const auto inserted = refined_of_unrefined.emplace(unrefined_node.at(v), k);
       if(!inserted.second && inserted.first->second != k)
         ++split;
     }
   BOOST_TEST(split == 0u, name << ": an unrefined region is split between refined nodes");
-  BOOST_TEST(num_vertices(p.refined) + p.skeletonization->number_of_junction_merges() == num_vertices(p.unrefined),
-             name << ": " << num_vertices(p.unrefined) << " nodes, " << p.skeletonization->number_of_junction_merges()
-                  << " merges, " << num_vertices(p.refined) << " refined nodes");
+  BOOST_TEST(s.number_of_edge_splits() == 0u);
+  BOOST_TEST(num_vertices(merged_only) + s.number_of_junction_merges() == num_vertices(p.unrefined),
+             name << ": " << num_vertices(p.unrefined) << " nodes, " << s.number_of_junction_merges()
+                  << " merges, " << num_vertices(merged_only) << " refined nodes");
+  // refining again with the splits gives the pipeline's skeleton back
+  Skeleton again;
+  s.refine_embedding(again);
+  BOOST_TEST(identical(again, p.refined) == "", name);
+  BOOST_TEST(s.number_of_edge_splits() == splits);
 }
 
 // Issue 4: the refined skeleton lies inside the shape: every node (CGAL::Side_of_triangle_mesh),
-// and >= 95% of points sampled along the edges on every mesh.
+// and >= 98% of points sampled along the edges on every mesh (edges that leave the mesh are split:
+// split_edges_leaving_the_mesh()).
 BOOST_DATA_TEST_CASE(refined_skeleton_inside_the_mesh, bdata::make(all_meshes()), name)
 {
   const Pipeline& p = pipeline(name);
@@ -339,7 +354,8 @@ BOOST_DATA_TEST_CASE(refined_skeleton_inside_the_mesh, bdata::make(all_meshes())
     if(side(q) != CGAL::ON_UNBOUNDED_SIDE)
       ++inside;
   const double fraction = double(inside) / double(samples.size());
-  BOOST_TEST(fraction >= 0.95, name << ": " << 100. * fraction << "% of " << samples.size() << " edge samples inside");
+  BOOST_TEST(fraction >= 0.98, name << ": " << 100. * fraction << "% of " << samples.size() << " edge samples inside");
+  BOOST_TEST_MESSAGE(name << ": " << 100. * fraction << "% of edge samples inside");
 }
 
 // Thickness r_k (Section 8.1) is positive and finite for every node.
@@ -525,16 +541,7 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
 {
   const double tube_radius = 0.3;
   const Mesh mesh = make_c_shape(tube_radius);
-  std::vector<Point> points;
-  std::vector<Index_triangle> triangles;
-  mesh_to_arrays(mesh, points, triangles);
-  std::vector<std::array<double, 3> > xyz;
-  for(const Point& q : points)
-    xyz.push_back({q.x(), q.y(), q.z()});
-  std::vector<internal::Triangle> faces;
-  for(const Index_triangle& t : triangles)
-    faces.push_back({int(t[0]), int(t[1]), int(t[2])});
-  const internal::Indexed_mesh indexed = internal::make_canonical_indexed_mesh(xyz, faces);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
 
   internal::Index_skeleton skeleton;
   skeleton.regions.resize(1);
@@ -568,6 +575,72 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
   BOOST_TEST(outside == 0u);
 }
 
+// Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
+// C shape, one node each (every vertex in the region of the nearer tip), joined straight across the
+// C's opening. split_edges_leaving_the_mesh() must turn that edge into a path that stays inside,
+// keep every vertex in exactly one node, and give every new node a vertex.
+BOOST_AUTO_TEST_CASE(edge_leaving_a_c_shape_is_split_inside)
+{
+  const Mesh mesh = make_c_shape(0.3);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const internal::Inside_oracle oracle(indexed);
+  const CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
+  const auto as_point = [](const Eigen::RowVector3d& q) { return Point(q(0), q(1), q(2)); };
+  const auto outside_samples = [&](const internal::Index_skeleton& s) {
+    std::size_t outside = 0;
+    for(const auto& e : s.edges)
+      for(int t = 0; t <= 20; ++t)
+        if(side(as_point(s.positions.row(e.first) + (s.positions.row(e.second) - s.positions.row(e.first)) * (t / 20.)))
+           == CGAL::ON_UNBOUNDED_SIDE)
+          ++outside;
+    return outside;
+  };
+
+  // the tips: the two vertices farthest apart, moved inside along their inward chords
+  const Eigen::Index n = indexed.points.rows();
+  Eigen::Index tip_a = 0, tip_b = 0;
+  double farthest = -1.;
+  for(Eigen::Index i = 0; i < n; ++i)
+    for(Eigen::Index j = i + 1; j < n; ++j)
+      if((indexed.points.row(i) - indexed.points.row(j)).squaredNorm() > farthest)
+      {
+        farthest = (indexed.points.row(i) - indexed.points.row(j)).squaredNorm();
+        tip_a = i;
+        tip_b = j;
+      }
+  internal::Index_skeleton skeleton;
+  skeleton.positions.resize(2, 3);
+  Eigen::RowVector3d q;
+  BOOST_TEST_REQUIRE(oracle.inside_point_from_vertex(int(tip_a), q));
+  skeleton.positions.row(0) = q;
+  BOOST_TEST_REQUIRE(oracle.inside_point_from_vertex(int(tip_b), q));
+  skeleton.positions.row(1) = q;
+  skeleton.anchors = skeleton.positions;
+  skeleton.regions.resize(2);
+  for(int v = 0; v < int(n); ++v)
+    skeleton.regions[(indexed.points.row(v) - skeleton.positions.row(0)).squaredNorm()
+                     <= (indexed.points.row(v) - skeleton.positions.row(1)).squaredNorm() ? 0 : 1].push_back(v);
+  skeleton.edges = {{0, 1}};
+  BOOST_TEST_REQUIRE(outside_samples(skeleton) > 0u); // the premise: the straight edge leaves the C
+
+  const std::size_t splits = internal::split_edges_leaving_the_mesh(skeleton, oracle, indexed.points);
+  BOOST_TEST(splits >= 1u);
+  BOOST_TEST(outside_samples(skeleton) == 0u);
+  BOOST_TEST(skeleton.number_of_nodes() == 2u + splits);
+  BOOST_TEST(skeleton.edges.size() == skeleton.number_of_nodes() - 1u); // still a path: a tree on the nodes
+  std::vector<int> owner(static_cast<std::size_t>(n), -1);
+  for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
+  {
+    BOOST_TEST(!skeleton.regions[k].empty(), "node " << k << " has no vertex");
+    for(int v : skeleton.regions[k])
+    {
+      BOOST_TEST(owner[static_cast<std::size_t>(v)] == -1);
+      owner[static_cast<std::size_t>(v)] = int(k);
+    }
+  }
+  BOOST_TEST(std::count(owner.begin(), owner.end(), -1) == 0);
+}
+
 // unrefined_skeleton() gives back the surgery's output, and refinement with merging disabled keeps
 // the graph (same nodes, same edges), only moving the nodes.
 BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
@@ -579,6 +652,7 @@ BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
 
   Skeletonization s(*p.mesh);
   s.set_junction_merge_ratio(0.);
+  s.set_split_edges_leaving_the_mesh(false);
   Skeleton unrefined, refined;
   s.connectivity_surgery(unrefined);
   s.refine_embedding(refined);

@@ -22,7 +22,8 @@
 // skeleton, i.e. change its topology.
 //
 // Finally (our addition, the paper leaves such nodes outside, Section 6 last paragraph) a node that is
-// outside the input mesh is moved inside: see `move_nodes_inside()`; and every node gets its local
+// outside the input mesh is moved inside: see `move_nodes_inside()`; an edge that leaves the mesh is
+// split at an inside point (`split_edges_leaving_the_mesh()`); and every node gets its local
 // thickness r_k, the mean distance from the node to the vertices of Pi_k.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
@@ -387,6 +388,110 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
     }
   }
   return moved;
+}
+
+/// Our addition, like `move_nodes_inside()`: two inside nodes can still be joined by an edge that
+/// leaves the shape, where a thin part bends between sparse nodes (femur.off: 5% of the edge samples
+/// were outside). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
+/// the surface point closest to the middle of the edge's outside stretch (or, if that is not inside,
+/// to the stretch's first or last outside sample). The new node takes the
+/// vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never gives away
+/// all its vertices; if none is closer, the one nearest to the new node), so every input vertex stays
+/// in exactly one node; the two new edges are checked again, to a depth of six splits. The topology is unchanged (an edge becomes
+/// a path). Edges are tested at 32 interior points. Returns the number of splits.
+template <class Oracle>
+std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
+{
+  const int samples = 32, max_depth = 6;
+  std::vector<std::pair<std::pair<int, int>, int> > work;
+  for(const auto& e : skeleton.edges)
+    work.emplace_back(e, 0);
+  std::vector<std::pair<int, int> > kept;
+  std::size_t splits = 0;
+  for(std::size_t w = 0; w < work.size(); ++w)
+  {
+    const std::pair<int, int> e = work[w].first;
+    const int depth = work[w].second;
+    const Eigen::RowVector3d pa = skeleton.positions.row(e.first), pb = skeleton.positions.row(e.second);
+    int first = -1, last = -1;
+    for(int s = 1; s <= samples && depth < max_depth; ++s)
+      if(!oracle.is_inside(pa + (pb - pa) * (double(s) / (samples + 1))))
+      {
+        if(first < 0)
+          first = s;
+        last = s;
+      }
+    // the split point: the middle of an inward chord at the surface point closest to the middle of
+    // the outside stretch, or else to its first or last sample
+    Eigen::RowVector3d q;
+    bool found = false;
+    for(const double s : {0.5 * (first + last), double(first), double(last)})
+      if(first >= 0 && !found && oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) && oracle.is_inside(q))
+        found = true;
+    if(!found)
+    {
+      kept.push_back(e);
+      continue;
+    }
+    std::vector<int> taken;
+    for(const int end : {e.first, e.second})
+    {
+      std::vector<int>& region = skeleton.regions[static_cast<std::size_t>(end)];
+      const Eigen::RowVector3d p = skeleton.positions.row(end);
+      std::vector<int> keep, take;
+      for(int v : region)
+        ((points.row(v) - q).squaredNorm() < (points.row(v) - p).squaredNorm() ? take : keep).push_back(v);
+      if(keep.empty())
+        continue;
+      region = std::move(keep);
+      taken.insert(taken.end(), take.begin(), take.end());
+    }
+    if(taken.empty())
+    {
+      // no vertex is closer to q than to its node: the new node takes the one nearest to q
+      int best_end = -1;
+      std::size_t best_index = 0;
+      double best = 0.;
+      for(const int end : {e.first, e.second})
+      {
+        const std::vector<int>& region = skeleton.regions[static_cast<std::size_t>(end)];
+        for(std::size_t x = 0; x < region.size() && region.size() > 1; ++x)
+        {
+          const double d = (points.row(region[x]) - q).squaredNorm();
+          if(best_end < 0 || d < best)
+          {
+            best_end = end;
+            best_index = x;
+            best = d;
+          }
+        }
+      }
+      if(best_end < 0)
+      {
+        kept.push_back(e);
+        continue;
+      }
+      std::vector<int>& region = skeleton.regions[static_cast<std::size_t>(best_end)];
+      taken.push_back(region[best_index]);
+      region.erase(region.begin() + static_cast<std::ptrdiff_t>(best_index));
+    }
+    std::sort(taken.begin(), taken.end());
+    const int c = static_cast<int>(skeleton.regions.size());
+    skeleton.regions.push_back(std::move(taken));
+    skeleton.positions.conservativeResize(c + 1, 3);
+    skeleton.positions.row(c) = q;
+    if(skeleton.anchors.rows() == c)
+    {
+      skeleton.anchors.conservativeResize(c + 1, 3);
+      skeleton.anchors.row(c) = q;
+    }
+    work.emplace_back(std::make_pair(e.first, c), depth + 1);
+    work.emplace_back(std::make_pair(e.second, c), depth + 1);
+    ++splits;
+  }
+  std::sort(kept.begin(), kept.end());
+  skeleton.edges = std::move(kept);
+  return splits;
 }
 
 /// r_k: mean distance from node k to the input positions of the vertices of Pi_k (Section 8.1).
