@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -119,6 +120,14 @@ public:
     // every usable ray votes: on a mesh with self-intersections (common in scans and in CGAL's man)
     // single rays disagree, and a majority is the robust answer
     return inside_votes > outside_votes;
+  }
+
+  /// Distance from `p` to the surface (infinite for an empty mesh).
+  double distance_to_surface(const Eigen::RowVector3d& p) const
+  {
+    if(tree_->empty())
+      return std::numeric_limits<double>::infinity();
+    return std::sqrt(tree_->squared_distance(Point(p(0), p(1), p(2))));
   }
 
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.

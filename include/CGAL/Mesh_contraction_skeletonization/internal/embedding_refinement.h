@@ -391,18 +391,29 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
 }
 
 /// Our addition, like `move_nodes_inside()`: two inside nodes can still be joined by an edge that
-/// leaves the shape, where a thin part bends between sparse nodes (femur.off: 5% of the edge samples
-/// were outside). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
-/// the surface point closest to the middle of the edge's outside stretch (or, if that is not inside,
-/// to the stretch's first or last outside sample). The new node takes the
-/// vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never gives away
-/// all its vertices; if none is closer, the one nearest to the new node), so every input vertex stays
-/// in exactly one node; the two new edges are checked again, to a depth of six splits. The topology is unchanged (an edge becomes
-/// a path). Edges are tested at 32 interior points. Returns the number of splits.
+/// leaves the shape, where a thin part bends between sparse nodes (femur.off: 6.4% of the edge samples
+/// were outside). An edge (a, b) whose deepest outside sample is farther from the surface than 5% of
+/// the thinner end node's thickness is split at an inside point: the centroid of the vertices of
+/// Pi_a U Pi_b that project onto the edge's outside stretch (a mean, so rounding moves it little), or
+/// else the middle of the inward chord at the surface point closest to that stretch. The new node
+/// takes the vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never
+/// gives away all its vertices; if none is closer, the one nearest to the new node), so every input
+/// vertex stays in exactly one node; the two new edges are checked again, to a depth of six splits.
+/// The topology is unchanged (an edge becomes a path). Edges are tested at 32 interior points.
+/// Returns the number of splits.
 template <class Oracle>
 std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
 {
   const int samples = 32, max_depth = 6;
+  const double exit_tolerance = 0.05;
+  // mean distance from node k to its region's vertices: the local thickness
+  const auto thickness = [&](int k) {
+    double sum = 0.;
+    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
+      sum += (points.row(v) - skeleton.positions.row(k)).norm();
+    return skeleton.regions[static_cast<std::size_t>(k)].empty()
+             ? 0. : sum / static_cast<double>(skeleton.regions[static_cast<std::size_t>(k)].size());
+  };
   std::vector<std::pair<std::pair<int, int>, int> > work;
   for(const auto& e : skeleton.edges)
     work.emplace_back(e, 0);
@@ -414,17 +425,51 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     const int depth = work[w].second;
     const Eigen::RowVector3d pa = skeleton.positions.row(e.first), pb = skeleton.positions.row(e.second);
     int first = -1, last = -1;
+    double deepest = 0.;
     for(int s = 1; s <= samples && depth < max_depth; ++s)
-      if(!oracle.is_inside(pa + (pb - pa) * (double(s) / (samples + 1))))
+    {
+      const Eigen::RowVector3d x = pa + (pb - pa) * (double(s) / (samples + 1));
+      if(!oracle.is_inside(x))
       {
         if(first < 0)
           first = s;
         last = s;
+        deepest = std::max(deepest, oracle.distance_to_surface(x));
       }
+    }
+    // an edge that only grazes the surface is left alone: whether it does is decided by rounding
+    // (a rotated copy of the mesh would split it differently), and it hardly leaves the shape
+    if(first >= 0 && deepest <= exit_tolerance * std::min(thickness(e.first), thickness(e.second)))
+      first = -1;
     // the split point: the middle of an inward chord at the surface point closest to the middle of
     // the outside stretch, or else to its first or last sample
     Eigen::RowVector3d q;
     bool found = false;
+    if(first >= 0)
+    {
+      // first choice, stable under rounding (a mean, not a closest-face pick): the centroid of the two
+      // regions' vertices whose projection onto the edge falls within the outside stretch
+      const double t0 = double(first - 1) / (samples + 1), t1 = double(last + 1) / (samples + 1);
+      const Eigen::RowVector3d d = pb - pa;
+      const double length2 = d.squaredNorm();
+      Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+      std::size_t count = 0;
+      for(const int end : {e.first, e.second})
+        for(int v : skeleton.regions[static_cast<std::size_t>(end)])
+        {
+          const double t = length2 > 0. ? (points.row(v) - pa).dot(d) / length2 : 0.5;
+          if(t >= t0 && t <= t1)
+          {
+            sum += points.row(v);
+            ++count;
+          }
+        }
+      if(count > 0)
+      {
+        q = sum / static_cast<double>(count);
+        found = oracle.is_inside(q);
+      }
+    }
     for(const double s : {0.5 * (first + last), double(first), double(last)})
       if(first >= 0 && !found && oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) && oracle.is_inside(q))
         found = true;
