@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <CGAL/Random.h>
+
 #include <functional>
 #include <stdexcept>
 #include <vector>
@@ -46,6 +48,9 @@ inline Mesh mesh_implicit(const std::function<double(const Point&)>& f, const Po
   Surface surface([&f](GT::Point_3 p) { return GT::FT(f(Point(p.x(), p.y(), p.z()))); },
                   GT::Sphere_3(GT::Point_3(centre.x(), centre.y(), centre.z()), radius * radius), 1e-6);
   CGAL::Surface_mesh_default_criteria_3<Tr> criteria(25., size, distance);
+  // the mesher draws its initial points from CGAL's default random generator, a global whose state
+  // depends on what ran before: reseed it, so that a shape is the same mesh in every test order
+  CGAL::get_default_random() = CGAL::Random(0);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag());
   Mesh mesh;
   CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, mesh);

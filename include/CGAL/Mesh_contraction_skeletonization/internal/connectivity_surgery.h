@@ -323,11 +323,18 @@ private:
   // Returns false if no face qualifies (then a collapse is forced).
   bool peel_one_face()
   {
-    std::vector<int> alive;
-    for(std::size_t f = 0; f < complex_.face_capacity(); ++f)
-      if(complex_.is_face_alive(static_cast<int>(f)))
-        alive.push_back(static_cast<int>(f));
-    for(int f : alive)
+    // the faces still alive (kept from one call to the next: a stuck surgery has few of them left)
+    if(!remnant_built_)
+    {
+      for(std::size_t f = 0; f < complex_.face_capacity(); ++f)
+        if(complex_.is_face_alive(static_cast<int>(f)))
+          remnant_.push_back(static_cast<int>(f));
+      remnant_built_ = true;
+    }
+    else
+      remnant_.erase(std::remove_if(remnant_.begin(), remnant_.end(), [this](int f) { return !complex_.is_face_alive(f); }),
+                     remnant_.end());
+    for(int f : remnant_)
     {
       const Triangle t = complex_.face(f);
       for(std::size_t s = 0; s < 3; ++s)
@@ -342,14 +349,21 @@ private:
         }
       }
     }
-    for(int f : alive)
-      if(lies_on_two_cycle(f))
+    // at most 8 eliminations per call, so that a large remnant without 2-cycles cannot stall the
+    // surgery (a collapse is then forced and counted)
+    std::size_t eliminations = 0;
+    for(int f : remnant_)
+    {
+      if(eliminations >= 8)
+        break;
+      if(lies_on_two_cycle(f, eliminations))
       {
         const Triangle t = complex_.face(f);
         complex_.remove_face_only(f);
         after_peeling(t);
         return true;
       }
+    }
     return false;
   }
 
@@ -372,8 +386,10 @@ private:
   std::vector<int> face_component(int f)
   {
     std::vector<int> component(1, f);
-    std::vector<char> seen(complex_.face_capacity(), 0);
-    seen[static_cast<std::size_t>(f)] = 1;
+    if(face_mark_.size() != complex_.face_capacity())
+      face_mark_.assign(complex_.face_capacity(), 0);
+    const unsigned stamp = ++face_stamp_;
+    face_mark_[static_cast<std::size_t>(f)] = stamp;
     for(std::size_t next = 0; next < component.size(); ++next)
     {
       const Triangle t = complex_.face(component[next]);
@@ -382,9 +398,9 @@ private:
         {
           const Triangle& u = complex_.face(g);
           const int b = t[(s + 1) % 3];
-          if(!seen[static_cast<std::size_t>(g)] && (u[0] == b || u[1] == b || u[2] == b))
+          if(face_mark_[static_cast<std::size_t>(g)] != stamp && (u[0] == b || u[1] == b || u[2] == b))
           {
-            seen[static_cast<std::size_t>(g)] = 1;
+            face_mark_[static_cast<std::size_t>(g)] = stamp;
             component.push_back(g);
           }
         }
@@ -394,8 +410,9 @@ private:
 
   // Whether face f lies on a closed 2-chain (mod 2): its boundary is a sum of boundaries of other
   // faces of its component. A component whose edges all bound exactly two faces is itself one; other
-  // components are decided by Gaussian elimination, up to a size that keeps it cheap.
-  bool lies_on_two_cycle(int f)
+  // components of up to 1000 faces are decided by Gaussian elimination (counted in `eliminations`);
+  // larger ones are not decided (false).
+  bool lies_on_two_cycle(int f, std::size_t& eliminations)
   {
     const std::vector<int> component = face_component(f);
     bool closed = true;
@@ -413,8 +430,9 @@ private:
     }
     if(closed)
       return true;
-    if(component.size() > 2000)
+    if(component.size() > 1000)
       return false;
+    ++eliminations;
     const std::size_t words = (edge_id.size() + 63) / 64;
     const auto boundary = [&](int g) {
       std::vector<std::uint64_t> bits(words, 0);
@@ -526,6 +544,10 @@ private:
   std::size_t forced_collapses_ = 0;
   bool exact_rule_only_ = false;
   std::size_t peeled_faces_ = 0, count_refusals_ = 0;
+  std::vector<int> remnant_;
+  bool remnant_built_ = false;
+  std::vector<unsigned> face_mark_;
+  unsigned face_stamp_ = 0;
   std::vector<std::pair<int, int> > refused_;
 };
 

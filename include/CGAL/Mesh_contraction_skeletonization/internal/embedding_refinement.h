@@ -391,20 +391,19 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
 }
 
 /// Our addition, like `move_nodes_inside()`: two inside nodes can still be joined by an edge that
-/// leaves the shape, where a thin part bends between sparse nodes (femur.off: 6.4% of the edge samples
-/// were outside). An edge (a, b) whose deepest outside sample is farther from the surface than 5% of
-/// the thinner end node's thickness is split at an inside point: the centroid of the vertices of
-/// Pi_a U Pi_b that project onto the edge's outside stretch (a mean, so rounding moves it little), or
-/// else the middle of the inward chord at the surface point closest to that stretch. The new node
-/// takes the vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never
-/// gives away all its vertices; if none is closer, the one nearest to the new node), so every input
-/// vertex stays in exactly one node; the two new edges are checked again, to a depth of six splits.
-/// The topology is unchanged (an edge becomes a path). Edges are tested at 32 interior points.
-/// Returns the number of splits.
+/// leaves the shape, where a thin part bends between sparse nodes (femur.off: 5% of the edge samples
+/// were outside). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
+/// the surface point closest to the middle of the edge's outside stretch (or, if that is not inside,
+/// to the stretch's first or last outside sample). The new node takes the
+/// vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never gives away
+/// all its vertices; if none is closer, the one nearest to the new node), so every input vertex stays
+/// in exactly one node; the two new edges are checked again, breadth first, up to 16 splits per edge of the input skeleton. The topology is unchanged (an edge becomes
+/// a path). Edges are tested at 32 interior points. Returns the number of splits.
 template <class Oracle>
 std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
 {
-  const int samples = 32, max_depth = 6;
+  const int samples = 32;
+  const std::size_t splits_per_edge = 16;
   const double exit_tolerance = 0.05;
   // mean distance from node k to its region's vertices: the local thickness
   const auto thickness = [&](int k) {
@@ -415,18 +414,20 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
              ? 0. : sum / static_cast<double>(skeleton.regions[static_cast<std::size_t>(k)].size());
   };
   std::vector<std::pair<std::pair<int, int>, int> > work;
-  for(const auto& e : skeleton.edges)
-    work.emplace_back(e, 0);
+  for(std::size_t k = 0; k < skeleton.edges.size(); ++k)
+    work.emplace_back(skeleton.edges[k], static_cast<int>(k));
+  // splits left to each edge of the input skeleton, shared by the edges it is split into
+  std::vector<std::size_t> splits_left(skeleton.edges.size(), splits_per_edge);
   std::vector<std::pair<int, int> > kept;
   std::size_t splits = 0;
   for(std::size_t w = 0; w < work.size(); ++w)
   {
     const std::pair<int, int> e = work[w].first;
-    const int depth = work[w].second;
+    const int origin = work[w].second;
     const Eigen::RowVector3d pa = skeleton.positions.row(e.first), pb = skeleton.positions.row(e.second);
     int first = -1, last = -1;
     double deepest = 0.;
-    for(int s = 1; s <= samples && depth < max_depth; ++s)
+    for(int s = 1; s <= samples && splits_left[static_cast<std::size_t>(origin)] > 0; ++s)
     {
       const Eigen::RowVector3d x = pa + (pb - pa) * (double(s) / (samples + 1));
       if(!oracle.is_inside(x))
@@ -445,31 +446,6 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     // the outside stretch, or else to its first or last sample
     Eigen::RowVector3d q;
     bool found = false;
-    if(first >= 0)
-    {
-      // first choice, stable under rounding (a mean, not a closest-face pick): the centroid of the two
-      // regions' vertices whose projection onto the edge falls within the outside stretch
-      const double t0 = double(first - 1) / (samples + 1), t1 = double(last + 1) / (samples + 1);
-      const Eigen::RowVector3d d = pb - pa;
-      const double length2 = d.squaredNorm();
-      Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
-      std::size_t count = 0;
-      for(const int end : {e.first, e.second})
-        for(int v : skeleton.regions[static_cast<std::size_t>(end)])
-        {
-          const double t = length2 > 0. ? (points.row(v) - pa).dot(d) / length2 : 0.5;
-          if(t >= t0 && t <= t1)
-          {
-            sum += points.row(v);
-            ++count;
-          }
-        }
-      if(count > 0)
-      {
-        q = sum / static_cast<double>(count);
-        found = oracle.is_inside(q);
-      }
-    }
     for(const double s : {0.5 * (first + last), double(first), double(last)})
       if(first >= 0 && !found && oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) && oracle.is_inside(q))
         found = true;
@@ -530,8 +506,9 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
       skeleton.anchors.conservativeResize(c + 1, 3);
       skeleton.anchors.row(c) = q;
     }
-    work.emplace_back(std::make_pair(e.first, c), depth + 1);
-    work.emplace_back(std::make_pair(e.second, c), depth + 1);
+    --splits_left[static_cast<std::size_t>(origin)];
+    work.emplace_back(std::make_pair(e.first, c), origin);
+    work.emplace_back(std::make_pair(e.second, c), origin);
     ++splits;
   }
   std::sort(kept.begin(), kept.end());
