@@ -215,12 +215,6 @@ private:
     std::sort(t.begin(), t.end());
     return Face_key{t[0], t[1], t[2]};
   }
-  static std::uint64_t edge_key(int a, int b)
-  {
-    if(a > b)
-      std::swap(a, b);
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-  }
   // removes f from the face set and the edge counts (not from the vertex lists)
   void forget_face(int f)
   {

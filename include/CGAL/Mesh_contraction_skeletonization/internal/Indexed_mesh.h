@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <utility>
@@ -166,6 +167,14 @@ inline std::vector<std::pair<int, int> > unique_edges(const std::vector<Triangle
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
+}
+
+/// Key of the undirected edge (a, b), the same for (b, a): the smaller index in the high half.
+inline std::uint64_t edge_key(int a, int b)
+{
+  if(a > b)
+    std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
 /// Union-find root of `v`, following `parent` (parent[v] == v for a root), with path compression:

@@ -46,10 +46,37 @@
 namespace CGAL {
 namespace Mesh_contraction_internal {
 
+/// Vectors over Z/2 as 64-bit words (bit i of the vector: bit i % 64 of word i / 64), for the cocycle
+/// labels here and the surgery's elimination of 2-chains.
+typedef std::vector<std::uint64_t> Z2_vector;
+inline bool test(const Z2_vector& l, std::size_t bit) { return ((l[bit / 64] >> (bit % 64)) & 1u) != 0; }
+inline void add_to(Z2_vector& l, const Z2_vector& r)
+{
+  for(std::size_t w = 0; w < l.size(); ++w)
+    l[w] ^= r[w];
+}
+inline bool is_zero(const Z2_vector& l)
+{
+  for(std::uint64_t w : l)
+    if(w != 0)
+      return false;
+  return true;
+}
+/// Index of the lowest set bit (0 for the zero vector).
+inline std::size_t lowest_bit(const Z2_vector& l)
+{
+  for(std::size_t w = 0; w < l.size(); ++w)
+    if(l[w] != 0)
+      for(std::size_t b = 0; b < 64; ++b)
+        if((l[w] >> b) & 1u)
+          return 64 * w + b;
+  return 0;
+}
+
 class Tunnel_cocycles
 {
 public:
-  typedef std::vector<std::uint64_t> Label; // bit c: value of basis cocycle c on the edge
+  typedef Z2_vector Label; // bit c: value of basis cocycle c on the edge
 
   Tunnel_cocycles(const std::vector<Triangle>& faces, std::size_t n) : component_(n, -1)
   {
@@ -245,63 +272,35 @@ public:
       ++kills_[static_cast<std::size_t>(component_[static_cast<std::size_t>(j)])];
     }
     // make every cocycle vanish on (i, j): add the coboundary of i to those odd on it
-    const auto ij = labels_.find(key(i, j));
+    const auto ij = labels_.find(edge_key(i, j));
     if(ij != labels_.end())
     {
       const Label s = ij->second;
       for(int k : complex.neighbors(i))
-        xor_label(key(i, k), s);
+        xor_label(edge_key(i, k), s);
     }
     // (i, k) becomes (j, k); for a common neighbour both now carry the same bits
     for(int k : complex.neighbors(i))
     {
-      const auto ik = labels_.find(key(i, k));
+      const auto ik = labels_.find(edge_key(i, k));
       if(ik == labels_.end())
         continue;
       const Label moved = ik->second;
       labels_.erase(ik);
       if(k != j && !is_common(k))
-        labels_[key(j, k)] = moved;
+        labels_[edge_key(j, k)] = moved;
     }
   }
 
   /// Edge (a, b) leaves the complex with the face it bounded (an elementary collapse): the cochains,
   /// restricted, stay a basis.
-  void forget_edge(int a, int b) { labels_.erase(key(a, b)); }
+  void forget_edge(int a, int b) { labels_.erase(edge_key(a, b)); }
 
 private:
-  static std::uint64_t key(int a, int b)
-  {
-    if(a > b)
-      std::swap(a, b);
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-  }
-  static bool test(const Label& l, std::size_t bit) { return ((l[bit / 64] >> (bit % 64)) & 1u) != 0; }
-  static void add_to(Label& l, const Label& r)
-  {
-    for(std::size_t w = 0; w < l.size(); ++w)
-      l[w] ^= r[w];
-  }
-  static bool is_zero(const Label& l)
-  {
-    for(std::uint64_t w : l)
-      if(w != 0)
-        return false;
-    return true;
-  }
-  static std::size_t lowest_bit(const Label& l)
-  {
-    for(std::size_t w = 0; w < l.size(); ++w)
-      if(l[w] != 0)
-        for(std::size_t b = 0; b < 64; ++b)
-          if((l[w] >> b) & 1u)
-            return 64 * w + b;
-    return 0;
-  }
 
   Label label(int a, int b) const
   {
-    const auto it = labels_.find(key(a, b));
+    const auto it = labels_.find(edge_key(a, b));
     return it == labels_.end() ? Label(words_, 0) : it->second;
   }
   // the basis' values on the 3-cycle i -> j -> k -> i
@@ -314,7 +313,7 @@ private:
   }
   void flip_bit(const std::pair<int, int>& edge, std::size_t bit)
   {
-    Label& l = labels_.emplace(key(edge.first, edge.second), Label(words_, 0)).first->second;
+    Label& l = labels_.emplace(edge_key(edge.first, edge.second), Label(words_, 0)).first->second;
     l[bit / 64] ^= std::uint64_t(1) << (bit % 64);
   }
   void xor_label(std::uint64_t edge, const Label& s)

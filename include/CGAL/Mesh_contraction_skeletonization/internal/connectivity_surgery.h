@@ -422,10 +422,9 @@ private:
       const Triangle& t = complex_.face(g);
       for(std::size_t s = 0; s < 3; ++s)
       {
-        const int a = std::min(t[s], t[(s + 1) % 3]), b = std::max(t[s], t[(s + 1) % 3]);
-        if(complex_.faces_on_edge(a, b) != 2)
+        if(complex_.faces_on_edge(t[s], t[(s + 1) % 3]) != 2)
           closed = false;
-        edge_id.emplace((static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b), edge_id.size());
+        edge_id.emplace(edge_key(t[s], t[(s + 1) % 3]), edge_id.size());
       }
     }
     if(closed)
@@ -435,40 +434,33 @@ private:
     ++eliminations;
     const std::size_t words = (edge_id.size() + 63) / 64;
     const auto boundary = [&](int g) {
-      std::vector<std::uint64_t> bits(words, 0);
+      Z2_vector bits(words, 0);
       const Triangle& t = complex_.face(g);
       for(std::size_t s = 0; s < 3; ++s)
       {
-        const int a = std::min(t[s], t[(s + 1) % 3]), b = std::max(t[s], t[(s + 1) % 3]);
-        const std::size_t e = edge_id[(static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b)];
+        const std::size_t e = edge_id[edge_key(t[s], t[(s + 1) % 3])];
         bits[e / 64] ^= std::uint64_t(1) << (e % 64);
       }
       return bits;
     };
-    std::vector<std::vector<std::uint64_t> > rows;
+    std::vector<Z2_vector> rows;
     std::vector<int> row_of_pivot(edge_id.size(), -1);
-    // reduces `v` by the rows; returns its pivot, or -1 if it is in their span
-    const auto reduce = [&](std::vector<std::uint64_t>& v) -> long {
-      for(std::size_t w = 0; w < words; ++w)
-        while(v[w] != 0)
-        {
-          std::size_t bit = 0;
-          while(((v[w] >> bit) & 1u) == 0)
-            ++bit;
-          const std::size_t p = 64 * w + bit;
-          if(row_of_pivot[p] < 0)
-            return static_cast<long>(p);
-          const std::vector<std::uint64_t>& r = rows[static_cast<std::size_t>(row_of_pivot[p])];
-          for(std::size_t x = 0; x < words; ++x)
-            v[x] ^= r[x];
-        }
+    // reduces `v` by the rows; returns its pivot (lowest bit), or -1 if it is in their span
+    const auto reduce = [&](Z2_vector& v) -> long {
+      while(!is_zero(v))
+      {
+        const std::size_t p = lowest_bit(v);
+        if(row_of_pivot[p] < 0)
+          return static_cast<long>(p);
+        add_to(v, rows[static_cast<std::size_t>(row_of_pivot[p])]);
+      }
       return -1;
     };
     for(int g : component)
     {
       if(g == f)
         continue;
-      std::vector<std::uint64_t> v = boundary(g);
+      Z2_vector v = boundary(g);
       const long p = reduce(v);
       if(p >= 0)
       {
@@ -476,7 +468,7 @@ private:
         rows.push_back(std::move(v));
       }
     }
-    std::vector<std::uint64_t> v = boundary(f);
+    Z2_vector v = boundary(f);
     return reduce(v) < 0;
   }
 

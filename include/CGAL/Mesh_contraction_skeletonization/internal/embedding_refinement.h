@@ -390,6 +390,17 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
   return moved;
 }
 
+/// r_k for node k at its current position: the mean distance to the input positions of the vertices
+/// of Pi_k (0 for an empty region).
+inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, const Positions& points)
+{
+  const std::vector<int>& region = skeleton.regions[k];
+  double sum = 0.;
+  for(int v : region)
+    sum += (points.row(v) - skeleton.positions.row(static_cast<Eigen::Index>(k))).norm();
+  return region.empty() ? 0. : sum / static_cast<double>(region.size());
+}
+
 /// Our addition, like `move_nodes_inside()`: two inside nodes can still be joined by an edge that
 /// leaves the shape, where a thin part bends between sparse nodes (femur.off: 5% of the edge samples
 /// were outside). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
@@ -406,13 +417,7 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
   const std::size_t splits_per_edge = 16;
   const double exit_tolerance = 0.05;
   // mean distance from node k to its region's vertices: the local thickness
-  const auto thickness = [&](int k) {
-    double sum = 0.;
-    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
-      sum += (points.row(v) - skeleton.positions.row(k)).norm();
-    return skeleton.regions[static_cast<std::size_t>(k)].empty()
-             ? 0. : sum / static_cast<double>(skeleton.regions[static_cast<std::size_t>(k)].size());
-  };
+  const auto thickness = [&](int k) { return node_thickness(skeleton, static_cast<std::size_t>(k), points); };
   std::vector<std::pair<std::pair<int, int>, int> > work;
   for(std::size_t k = 0; k < skeleton.edges.size(); ++k)
     work.emplace_back(skeleton.edges[k], static_cast<int>(k));
@@ -521,13 +526,7 @@ inline void compute_radii(Index_skeleton& skeleton, const Positions& points)
 {
   skeleton.radii.assign(skeleton.number_of_nodes(), 0.);
   for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
-  {
-    double sum = 0.;
-    for(int v : skeleton.regions[k])
-      sum += (points.row(v) - skeleton.positions.row(static_cast<Eigen::Index>(k))).norm();
-    if(!skeleton.regions[k].empty())
-      skeleton.radii[k] = sum / static_cast<double>(skeleton.regions[k].size());
-  }
+    skeleton.radii[k] = node_thickness(skeleton, k, points);
 }
 
 } // namespace Mesh_contraction_internal
