@@ -13,6 +13,7 @@
 
 #include <CGAL/Mesh_contraction_skeletonization/Eigen_normal_equation_solver_traits.h>
 #include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Canonical_frame.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/connectivity_surgery.h>
@@ -248,10 +249,18 @@ public:
 
   /// Whether `refine_embedding()` splits an edge that leaves the mesh at a point inside (our addition
   /// to Section 6, see the user manual, "Edges outside the mesh"). Default: true. With false, the
-  /// refined skeleton has the unrefined one's nodes less the junction merges, as in the paper.
+  /// refined skeleton has the unrefined one's nodes less the junction merges, as in the paper
+  /// (if `slices_long_terminal_regions()` is false too).
   bool splits_edges_leaving_the_mesh() const { return split_edges_; }
   /// Sets whether edges that leave the mesh are split.
   void set_split_edges_leaving_the_mesh(bool split) { split_edges_ = split; }
+
+  /// Whether `refine_embedding()` cuts a terminal region that is long for its width into slices, one
+  /// node each, so that the branch reaches the end of its limb instead of stopping at the region's
+  /// mean (our addition to Section 6, see the user manual, "Terminal branches"). Default: true.
+  bool slices_long_terminal_regions() const { return slice_terminals_; }
+  /// Sets whether long terminal regions are cut into slices.
+  void set_slice_long_terminal_regions(bool slice) { slice_terminals_ = slice; }
 
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
@@ -344,6 +353,8 @@ public:
   Point contracted_point(vertex_descriptor v) const
   {
     const Eigen::Index i = canonical_index(v);
+    if(iterations() == 0 && !proxy_)
+      return get(vpm_, v); // exactly the input, not its image through the canonical frame and back
     return make_point(contracted_positions().row(i));
   }
 
@@ -351,9 +362,7 @@ public:
   /// \pre same as `contracted_point()`.
   Vector contraction_displacement(vertex_descriptor v) const
   {
-    const Eigen::Index i = canonical_index(v);
-    const Eigen::RowVector3d d = contracted_positions().row(i) - mesh_.points.row(i);
-    return traits_.construct_vector_3_object()(d(0), d(1), d(2));
+    return traits_.construct_vector_3_object()(get(vpm_, v), contracted_point(v));
   }
 
   /// @}
@@ -454,6 +463,7 @@ public:
     Mesh_contraction_internal::Index_skeleton refined = unrefined_;
     Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions());
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
+    number_of_terminal_slices_ = slice_terminals_ ? Mesh_contraction_internal::slice_long_terminal_regions(refined, mesh_) : 0;
     if(!oracle_)
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
@@ -470,6 +480,9 @@ public:
   /// Edges that the last `refine_embedding()` found leaving the mesh and split at a point inside (a
   /// new node of degree 2 each; see the user manual, "Nodes outside the mesh").
   std::size_t number_of_edge_splits() const { return number_of_edge_splits_; }
+  /// Nodes that the last `refine_embedding()` added by cutting long terminal regions into slices
+  /// (see `set_slice_long_terminal_regions()`).
+  std::size_t number_of_terminal_slices() const { return number_of_terminal_slices_; }
 
   /// The skeleton as the last `connectivity_surgery()` left it (before refinement).
   void unrefined_skeleton(Skeleton& skeleton) const { to_skeleton(unrefined_, skeleton); }
@@ -507,6 +520,15 @@ private:
     std::vector<std::array<double, 3> > xyz;
     std::vector<Mesh_contraction_internal::Triangle> faces;
     Mesh_contraction_internal::extract_and_validate(tmesh_, vpm_, traits_, input_vertices_, xyz, faces);
+    // Every step runs in the shape's own frame, so that a rotated or rescaled input gives the same
+    // skeleton, rotated or rescaled (internal/Canonical_frame.h). The frame is computed over the
+    // vertices in canonical order, then the canonical mesh is built again from the new coordinates.
+    frame_ = Mesh_contraction_internal::canonical_frame(Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces).points);
+    for(std::array<double, 3>& p : xyz)
+    {
+      const Eigen::RowVector3d q = frame_.to_canonical(Eigen::RowVector3d(p[0], p[1], p[2]));
+      p = {q(0), q(1), q(2)};
+    }
     mesh_ = Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces);
     canonical_of_vertex_.reserve(mesh_.number_of_vertices());
     for(std::size_t c = 0; c < mesh_.input_index.size(); ++c)
@@ -598,8 +620,10 @@ private:
     return input_vertices_[mesh_.input_index[static_cast<std::size_t>(canonical)]];
   }
 
-  Point make_point(const Eigen::RowVector3d& p) const
+  // a point of the canonical frame, in the input's coordinates
+  Point make_point(const Eigen::RowVector3d& canonical) const
   {
+    const Eigen::RowVector3d p = frame_.point_to_input(canonical);
     return traits_.construct_point_3_object()(p(0), p(1), p(2));
   }
 
@@ -613,7 +637,7 @@ private:
       skeleton[node].vertices.reserve(in.regions[k].size());
       for(int v : in.regions[k])
         skeleton[node].vertices.push_back(input_vertex(v));
-      skeleton[node].radius = in.radii.empty() ? 0. : in.radii[k];
+      skeleton[node].radius = in.radii.empty() ? 0. : frame_.length_to_input(in.radii[k]);
     }
     for(const auto& e : in.edges)
       boost::add_edge(static_cast<std::size_t>(e.first), static_cast<std::size_t>(e.second), skeleton);
@@ -623,11 +647,13 @@ private:
   Vertex_point_map vpm_;
   Traits traits_;
   std::vector<vertex_descriptor> input_vertices_;
+  Mesh_contraction_internal::Canonical_frame frame_; // input coordinates -> the coordinates of mesh_
   Mesh_contraction_internal::Indexed_mesh mesh_;
   Mesh_contraction_internal::Contraction_parameters parameters_;
   Mesh_contraction_internal::Surgery_parameters surgery_parameters_;
   double merge_ratio_ = 0.9;
   bool split_edges_ = true;
+  bool slice_terminals_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
   Mesh_contraction_internal::Surgery_result surgery_;
@@ -639,7 +665,7 @@ private:
   bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
-  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0;
+  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_terminal_slices_ = 0;
   std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
 };
 

@@ -298,19 +298,22 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
   BOOST_TEST(survivor_node.size() >= num_vertices(p.unrefined));
 }
 
-// Junction merging (Section 6) only unites whole regions: with the edge splits off, each refined
-// node's vertices are the union of some unrefined nodes' vertices, and the node count drops by the
-// number of merges. With them on (the default), each split adds one node.
+// Junction merging (Section 6) only unites whole regions: with the edge splits and the terminal
+// slices off, each refined node's vertices are the union of some unrefined nodes' vertices, and the
+// node count drops by the number of merges. With them on (the default), each split and each slice
+// adds one node.
 BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshes()), name)
 {
   const Pipeline& p = pipeline(name);
   Skeletonization& s = *p.skeletonization;
-  const std::size_t splits = s.number_of_edge_splits();
-  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() == num_vertices(p.unrefined) + splits, name);
+  const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_terminal_slices();
+  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() == num_vertices(p.unrefined) + splits + slices, name);
   s.set_split_edges_leaving_the_mesh(false);
+  s.set_slice_long_terminal_regions(false);
   Skeleton merged_only;
   s.refine_embedding(merged_only);
   s.set_split_edges_leaving_the_mesh(true);
+  s.set_slice_long_terminal_regions(true);
   std::map<Vertex, std::size_t> unrefined_node;
   for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
     for(Vertex v : p.unrefined[k].vertices)
@@ -334,6 +337,7 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
   s.refine_embedding(again);
   BOOST_TEST(identical(again, p.refined) == "", name);
   BOOST_TEST(s.number_of_edge_splits() == splits);
+  BOOST_TEST(s.number_of_terminal_slices() == slices);
 }
 
 // Issue 4: the refined skeleton lies inside the shape: every node (CGAL::Side_of_triangle_mesh),
@@ -478,35 +482,81 @@ BOOST_DATA_TEST_CASE(identical_skeleton_for_shuffled_order,
   BOOST_TEST((c == d), name << " shuffled (seed " << seed << "), refined: " << first_difference(c, d));
 }
 
-// Rotation, uniform scaling and translation: the topology must not change at all, and the geometry
-// only by rounding. Issue 4's target (< 0.5% of the bounding-box diagonal, symmetric Hausdorff
-// distance of the edge samples after undoing the transform) is measured on 16 meshes by
-// benchmark/Mesh_contraction_skeletonization (RESULTS.md) and is NOT met yet: rounding of ~1e-16 is
-// amplified by the late contraction iterations until the surgery's greedy order diverges (elephant,
-// rotated: 0.89%). This test is the regression guard: 2% of the diagonal, four times what we measure
-// on these shapes (0.89% worst). Only meshes that are the same in every process: the generated star
-// is not (CGAL's surface mesher depends on memory addresses), and one of its versions changed by
-// 4% under scaling, which made this test fail once in ten runs.
+// Same nodes in the same order with the same vertices and edges; positions within `tolerance`, radii
+// within `tolerance` too ("" if so, else the first difference in words).
+std::string same_up_to_rounding(const Skeleton& a, const Skeleton& b, double tolerance)
+{
+  if(num_vertices(a) != num_vertices(b) || num_edges(a) != num_edges(b))
+    return "sizes differ: " + invariants(a).str() + " vs " + invariants(b).str();
+  for(std::size_t k = 0; k < num_vertices(a); ++k)
+  {
+    const double d = std::sqrt(CGAL::squared_distance(a[k].point, b[k].point));
+    if(!(d <= tolerance))
+      return "node " + std::to_string(k) + " moved by " + std::to_string(d);
+    if(a[k].vertices != b[k].vertices)
+      return "node " + std::to_string(k) + " has different vertices";
+    if(!(std::abs(a[k].radius - b[k].radius) <= tolerance))
+      return "node " + std::to_string(k) + " has a different radius";
+  }
+  std::set<std::pair<std::size_t, std::size_t> > ea, eb;
+  for(auto e : CGAL::make_range(boost::edges(a)))
+    ea.insert(std::minmax(source(e, a), target(e, a)));
+  for(auto e : CGAL::make_range(boost::edges(b)))
+    eb.insert(std::minmax(source(e, b), target(e, b)));
+  return ea == eb ? std::string() : std::string("edge sets differ");
+}
+
+Similarity in_diagonals(Similarity similarity, double diagonal)
+{
+  for(double& c : similarity.translation) // translations are given in diagonals
+    c *= diagonal;
+  return similarity;
+}
+
+// Issue 4: rotation, uniform scaling and translation change nothing but rounding. Every step runs in
+// the shape's own frame (internal/Canonical_frame.h), so a similar copy gives the same skeleton: the
+// same nodes in the same order, the same regions and edges, and positions and radii that differ only
+// by the rounding of the transformation and its inverse (1e-9 of the diagonal here; without the
+// frame, elephant's rotated skeleton moved by 0.89% and femur's by 4.2%).
 BOOST_DATA_TEST_CASE(skeleton_under_similarity,
-                     bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "gen:torus"})
+                     bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "homer.off", "femur.off"})
                        * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), random_rotation(1),
-                                                             translation(2.5, -1.5, 4.)}),
+                                                             random_rotation(7), translation(2.5, -1.5, 4.)}),
                      name, transform)
 {
   const Pipeline& reference = pipeline(name);
   const double diagonal = bbox_diagonal(*reference.mesh);
-  Similarity similarity = transform;
-  for(double& c : similarity.translation) // translations are given in diagonals
-    c *= diagonal;
+  const Similarity similarity = in_diagonals(transform, diagonal);
   const std::unique_ptr<Pipeline> p = run_pipeline(transformed(*reference.mesh, similarity));
-  const auto back = [&similarity](const Point& q) { return similarity.inverse(q); };
-  const Skeleton refined = map_positions(p->refined, back), unrefined = map_positions(p->unrefined, back);
-  const double step = 1e-3 * diagonal;
-  const Hausdorff_result h = skeleton_hausdorff(reference.refined, refined, step);
-  BOOST_TEST(h.distance < 2e-2 * diagonal,
-             name << ", " << transform << ": " << h.explain(diagonal) << "; before refinement: "
-                  << skeleton_hausdorff(reference.unrefined, unrefined, step).explain(diagonal) << "; skeletons "
-                  << invariants(reference.refined).str() << " and " << invariants(refined).str());
+  const auto back = [&similarity](Skeleton s) {
+    for(auto v : CGAL::make_range(boost::vertices(s)))
+    {
+      s[v].point = similarity.inverse(s[v].point);
+      s[v].radius /= similarity.scale;
+    }
+    return s;
+  };
+  const std::string refined = same_up_to_rounding(reference.refined, back(p->refined), 1e-9 * diagonal);
+  const std::string unrefined = same_up_to_rounding(reference.unrefined, back(p->unrefined), 1e-9 * diagonal);
+  BOOST_TEST(refined == "", name << ", " << transform << " (refined): " << refined);
+  BOOST_TEST(unrefined == "", name << ", " << transform << " (unrefined): " << unrefined);
+}
+
+// A shape with symmetries has no well-defined frame (its farthest vertex is not unique: the generated
+// torus has many), so a rotated copy can be computed in another frame and differs by floating-point
+// amplification (Canonical_frame.h). The topology must still not change, and the geometry little:
+// regression guard at 2% of the diagonal.
+BOOST_DATA_TEST_CASE(symmetric_shape_under_similarity,
+                     bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), random_rotation(1), translation(2.5, -1.5, 4.)}),
+                     transform)
+{
+  const Pipeline& reference = pipeline("gen:torus");
+  const double diagonal = bbox_diagonal(*reference.mesh);
+  const Similarity similarity = in_diagonals(transform, diagonal);
+  const std::unique_ptr<Pipeline> p = run_pipeline(transformed(*reference.mesh, similarity));
+  const Skeleton refined = map_positions(p->refined, [&similarity](const Point& q) { return similarity.inverse(q); });
+  const Hausdorff_result h = skeleton_hausdorff(reference.refined, refined, 1e-3 * diagonal);
+  BOOST_TEST(h.distance < 2e-2 * diagonal, transform << ": " << h.explain(diagonal));
   BOOST_TEST(invariants(refined).cycles == invariants(reference.refined).cycles);
   BOOST_TEST(invariants(refined).components == invariants(reference.refined).components);
 }
@@ -573,6 +623,63 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
     if(side(p.refined[n].point) == CGAL::ON_UNBOUNDED_SIDE)
       ++outside;
   BOOST_TEST(outside == 0u);
+}
+
+// A whole limb collapsed into one terminal node (what a noisy surface gives): a capsule of radius 1
+// and length 8 split at its middle into two terminal regions. The paper puts each
+// terminal at its region's mean, 2.5 from the centre, half-way to the pole at 5. Cutting the long
+// terminal regions into slices must give a path from pole to pole, nodes on the axis, every vertex in
+// exactly one node, and end nodes within about one radius of the poles.
+BOOST_AUTO_TEST_CASE(long_terminal_regions_are_sliced_to_the_tip)
+{
+  const Mesh mesh = make_capsule(1., 8., 32);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const Eigen::Index n = indexed.points.rows();
+  internal::Index_skeleton skeleton;
+  skeleton.regions.resize(2);
+  for(int v = 0; v < int(n); ++v)
+    skeleton.regions[indexed.points(v, 2) < 0. ? 0 : 1].push_back(v);
+  skeleton.positions.resize(2, 3);
+  for(int k = 0; k < 2; ++k)
+  {
+    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+    for(int v : skeleton.regions[std::size_t(k)])
+      mean += indexed.points.row(v);
+    skeleton.positions.row(k) = mean / double(skeleton.regions[std::size_t(k)].size());
+  }
+  skeleton.anchors = skeleton.positions;
+  skeleton.edges = {{0, 1}};
+  BOOST_TEST_REQUIRE(std::abs(skeleton.positions(0, 2) + 2.5) < 0.3); // the paper's terminal: half-way
+
+  const std::size_t added = internal::slice_long_terminal_regions(skeleton, indexed);
+  // each half reaches 5 = 4 + 1 from its boundary ring at z = 0, and its width is 1: 5 slices
+  BOOST_TEST(added == 8u);
+  BOOST_TEST(skeleton.number_of_nodes() == 2 + added);
+  BOOST_TEST(skeleton.edges.size() == skeleton.number_of_nodes() - 1); // a tree ...
+  std::vector<int> degree(skeleton.number_of_nodes(), 0), owner(std::size_t(n), -1);
+  for(const auto& e : skeleton.edges)
+    ++degree[std::size_t(e.first)], ++degree[std::size_t(e.second)];
+  BOOST_TEST(std::count(degree.begin(), degree.end(), 1) == 2); // ... that is a path
+  double lowest = 0., highest = 0.;
+  for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
+  {
+    const Eigen::RowVector3d p = skeleton.positions.row(Eigen::Index(k));
+    BOOST_TEST(std::hypot(p(0), p(1)) < 0.05, "node " << k << " is off the axis");
+    lowest = std::min(lowest, p(2));
+    highest = std::max(highest, p(2));
+    BOOST_TEST(!skeleton.regions[k].empty());
+    for(int v : skeleton.regions[k])
+    {
+      BOOST_TEST(owner[std::size_t(v)] == -1);
+      owner[std::size_t(v)] = int(k);
+    }
+  }
+  BOOST_TEST(std::count(owner.begin(), owner.end(), -1) == 0);
+  BOOST_TEST(lowest < -4.);
+  BOOST_TEST(highest > 4.);
+  // a region no longer than twice its width is left alone
+  internal::Index_skeleton compact = skeleton;
+  BOOST_TEST(internal::slice_long_terminal_regions(compact, indexed) == 0u);
 }
 
 // Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
@@ -663,6 +770,7 @@ BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
   Skeletonization s(*p.mesh);
   s.set_junction_merge_ratio(0.);
   s.set_split_edges_leaving_the_mesh(false);
+  s.set_slice_long_terminal_regions(false);
   Skeleton unrefined, refined;
   s.connectivity_surgery(unrefined);
   s.refine_embedding(refined);

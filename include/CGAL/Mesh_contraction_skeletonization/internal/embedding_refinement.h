@@ -36,6 +36,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <utility>
 #include <vector>
 
@@ -330,6 +333,144 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
   std::sort(compact.edges.begin(), compact.edges.end());
   skeleton = std::move(compact);
   return merges;
+}
+
+/// Our addition; the paper puts a terminal node at the mean of its region (Section 6). The
+/// contraction shortens limbs from their tips, more so on a noisy surface, and the surgery can then
+/// collapse a whole limb into one terminal node: its mean sits half-way along the limb and the
+/// skeleton stops there (a noisy copy of CGAL's elephant lost half a leg this way, 11% of the
+/// diagonal). So a terminal region that is long for its width is cut into slices by geodesic distance
+/// from its boundary (its vertices with a mesh edge into another region): rings round the limb, each
+/// becoming a node at the mean of its vertices, chained from the neighbour to the tip. The terminal
+/// node keeps the first slice (its edge is unchanged), new nodes take the others, and every vertex
+/// stays in exactly one node. Width w: the mean distance from the boundary's vertices to their mean
+/// (the limb's radius where the region starts). A region whose farthest vertex is geodesically more
+/// than `length_in_widths` x w from the boundary is cut into floor(length / w) slices of equal
+/// geodesic length, at most `max_slices`; a region that is not connected, or whose boundary is
+/// empty, is left alone. Scale-free, and deterministic in the canonical vertex order. Returns the
+/// number of nodes added.
+inline std::size_t slice_long_terminal_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
+                                               double length_in_widths = 2., std::size_t max_slices = 64)
+{
+  const std::size_t n = mesh.number_of_vertices();
+  const std::vector<int> node = node_of_each_vertex(skeleton, n);
+  std::vector<int> degree(skeleton.number_of_nodes(), 0);
+  for(const auto& e : skeleton.edges)
+    ++degree[static_cast<std::size_t>(e.first)], ++degree[static_cast<std::size_t>(e.second)];
+  // mesh neighbours of the vertices of terminal regions (an edge is listed once per face)
+  std::vector<std::vector<int> > neighbours(n);
+  for(const Triangle& f : mesh.faces)
+    for(int c = 0; c < 3; ++c)
+    {
+      const int a = f[static_cast<std::size_t>(c)], b = f[static_cast<std::size_t>((c + 1) % 3)];
+      if(degree[static_cast<std::size_t>(node[static_cast<std::size_t>(a)])] == 1)
+        neighbours[static_cast<std::size_t>(a)].push_back(b);
+      if(degree[static_cast<std::size_t>(node[static_cast<std::size_t>(b)])] == 1)
+        neighbours[static_cast<std::size_t>(b)].push_back(a);
+    }
+  const Positions& points = mesh.points;
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> distance(n, infinity);
+  std::size_t added = 0;
+  const std::size_t terminals_end = skeleton.number_of_nodes(); // new nodes are never terminals to cut
+  for(std::size_t k = 0; k < terminals_end; ++k)
+  {
+    if(degree[k] != 1 || skeleton.regions[k].size() < 8)
+      continue;
+    const std::vector<int> region = skeleton.regions[k];
+    std::vector<int> boundary;
+    for(int v : region)
+      for(int w : neighbours[static_cast<std::size_t>(v)])
+        if(node[static_cast<std::size_t>(w)] != static_cast<int>(k))
+        {
+          boundary.push_back(v);
+          break;
+        }
+    if(boundary.empty())
+      continue;
+    Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
+    for(int v : boundary)
+      centre += points.row(v);
+    centre /= static_cast<double>(boundary.size());
+    double width = 0.;
+    for(int v : boundary)
+      width += (points.row(v) - centre).norm();
+    width /= static_cast<double>(boundary.size());
+
+    // geodesic distance from the boundary, along mesh edges inside the region (Dijkstra)
+    typedef std::pair<double, int> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    for(int v : boundary)
+    {
+      distance[static_cast<std::size_t>(v)] = 0.;
+      queue.emplace(0., v);
+    }
+    while(!queue.empty())
+    {
+      const Entry top = queue.top();
+      queue.pop();
+      if(top.first > distance[static_cast<std::size_t>(top.second)])
+        continue;
+      for(int w : neighbours[static_cast<std::size_t>(top.second)])
+      {
+        if(node[static_cast<std::size_t>(w)] != static_cast<int>(k))
+          continue;
+        const double d = top.first + (points.row(w) - points.row(top.second)).norm();
+        if(d < distance[static_cast<std::size_t>(w)])
+        {
+          distance[static_cast<std::size_t>(w)] = d;
+          queue.emplace(d, w);
+        }
+      }
+    }
+    double length = 0.;
+    for(int v : region)
+      length = std::max(length, distance[static_cast<std::size_t>(v)]);
+    std::vector<double> region_distance;
+    for(int v : region)
+    {
+      region_distance.push_back(distance[static_cast<std::size_t>(v)]);
+      distance[static_cast<std::size_t>(v)] = infinity;
+    }
+    if(!(width > 0.) || !std::isfinite(length) || !(length > length_in_widths * width))
+      continue;
+    const std::size_t slices = std::min(max_slices, static_cast<std::size_t>(length / width));
+    std::vector<std::vector<int> > slice(slices);
+    for(std::size_t x = 0; x < region.size(); ++x)
+      slice[std::min(slices - 1, static_cast<std::size_t>(region_distance[x] / length * double(slices)))].push_back(region[x]);
+
+    // slice 0 holds the boundary and stays node k, so its edge is unchanged; every other slice that
+    // is not empty becomes a new node, chained towards the tip
+    int previous = -1;
+    for(std::size_t s = 0; s < slices; ++s)
+    {
+      if(slice[s].empty())
+        continue;
+      Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+      for(int v : slice[s])
+        mean += points.row(v);
+      mean /= static_cast<double>(slice[s].size());
+      int target = static_cast<int>(k);
+      if(s > 0)
+      {
+        target = static_cast<int>(skeleton.regions.size());
+        skeleton.regions.emplace_back();
+        skeleton.positions.conservativeResize(target + 1, 3);
+        if(skeleton.anchors.rows() == target)
+        {
+          skeleton.anchors.conservativeResize(target + 1, 3);
+          skeleton.anchors.row(target) = mean;
+        }
+        skeleton.edges.emplace_back(previous, target);
+        ++added;
+      }
+      skeleton.regions[static_cast<std::size_t>(target)] = std::move(slice[s]);
+      skeleton.positions.row(target) = mean;
+      previous = target;
+    }
+  }
+  std::sort(skeleton.edges.begin(), skeleton.edges.end());
+  return added;
 }
 
 /// Moves every node that `oracle` reports outside the input surface (or on it) to a point inside and
