@@ -250,17 +250,18 @@ public:
   /// Whether `refine_embedding()` splits an edge that leaves the mesh at a point inside (our addition
   /// to Section 6, see the user manual, "Edges outside the mesh"). Default: true. With false, the
   /// refined skeleton has the unrefined one's nodes less the junction merges, as in the paper
-  /// (if `slices_long_terminal_regions()` is false too).
+  /// (if `slices_long_regions()` is false too).
   bool splits_edges_leaving_the_mesh() const { return split_edges_; }
   /// Sets whether edges that leave the mesh are split.
   void set_split_edges_leaving_the_mesh(bool split) { split_edges_ = split; }
 
-  /// Whether `refine_embedding()` cuts a terminal region that is long for its width into slices, one
-  /// node each, so that the branch reaches the end of its limb instead of stopping at the region's
-  /// mean (our addition to Section 6, see the user manual, "Terminal branches"). Default: true.
-  bool slices_long_terminal_regions() const { return slice_terminals_; }
-  /// Sets whether long terminal regions are cut into slices.
-  void set_slice_long_terminal_regions(bool slice) { slice_terminals_ = slice; }
+  /// Whether `refine_embedding()` cuts the region of a terminal or regular node that is long for its
+  /// width into slices, one node each, so that a branch reaches the end of its limb instead of
+  /// stopping at the region's mean, and a long tube gets a node every local radius (our addition to
+  /// Section 6, see the user manual, "Long regions"). Default: true.
+  bool slices_long_regions() const { return slice_regions_; }
+  /// Sets whether long regions are cut into slices.
+  void set_slice_long_regions(bool slice) { slice_regions_ = slice; }
 
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
@@ -463,7 +464,7 @@ public:
     Mesh_contraction_internal::Index_skeleton refined = unrefined_;
     Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions());
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
-    number_of_terminal_slices_ = slice_terminals_ ? Mesh_contraction_internal::slice_long_terminal_regions(refined, mesh_) : 0;
+    number_of_region_slices_ = slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_) : 0;
     if(!oracle_)
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
@@ -480,9 +481,9 @@ public:
   /// Edges that the last `refine_embedding()` found leaving the mesh and split at a point inside (a
   /// new node of degree 2 each; see the user manual, "Nodes outside the mesh").
   std::size_t number_of_edge_splits() const { return number_of_edge_splits_; }
-  /// Nodes that the last `refine_embedding()` added by cutting long terminal regions into slices
-  /// (see `set_slice_long_terminal_regions()`).
-  std::size_t number_of_terminal_slices() const { return number_of_terminal_slices_; }
+  /// Nodes that the last `refine_embedding()` added by cutting long regions into slices (see
+  /// `set_slice_long_regions()`).
+  std::size_t number_of_region_slices() const { return number_of_region_slices_; }
 
   /// The skeleton as the last `connectivity_surgery()` left it (before refinement).
   void unrefined_skeleton(Skeleton& skeleton) const { to_skeleton(unrefined_, skeleton); }
@@ -653,7 +654,7 @@ private:
   Mesh_contraction_internal::Surgery_parameters surgery_parameters_;
   double merge_ratio_ = 0.9;
   bool split_edges_ = true;
-  bool slice_terminals_ = true;
+  bool slice_regions_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
   Mesh_contraction_internal::Surgery_result surgery_;
@@ -665,7 +666,7 @@ private:
   bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
-  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_terminal_slices_ = 0;
+  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0;
   std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
 };
 

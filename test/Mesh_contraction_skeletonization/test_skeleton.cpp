@@ -306,14 +306,14 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
 {
   const Pipeline& p = pipeline(name);
   Skeletonization& s = *p.skeletonization;
-  const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_terminal_slices();
+  const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_region_slices();
   BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() == num_vertices(p.unrefined) + splits + slices, name);
   s.set_split_edges_leaving_the_mesh(false);
-  s.set_slice_long_terminal_regions(false);
+  s.set_slice_long_regions(false);
   Skeleton merged_only;
   s.refine_embedding(merged_only);
   s.set_split_edges_leaving_the_mesh(true);
-  s.set_slice_long_terminal_regions(true);
+  s.set_slice_long_regions(true);
   std::map<Vertex, std::size_t> unrefined_node;
   for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
     for(Vertex v : p.unrefined[k].vertices)
@@ -337,7 +337,7 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
   s.refine_embedding(again);
   BOOST_TEST(identical(again, p.refined) == "", name);
   BOOST_TEST(s.number_of_edge_splits() == splits);
-  BOOST_TEST(s.number_of_terminal_slices() == slices);
+  BOOST_TEST(s.number_of_region_slices() == slices);
 }
 
 // Issue 4: the refined skeleton lies inside the shape: every node (CGAL::Side_of_triangle_mesh),
@@ -563,9 +563,9 @@ BOOST_DATA_TEST_CASE(symmetric_shape_under_similarity,
 
 // Noise insensitivity (the paper's claim): Gaussian noise of 0.5 mean edge lengths along the normals
 // keeps the topology, and moves the skeleton little. Issue 4's target (< 2% of the diagonal) is
-// measured by the benchmark (RESULTS.md) and is NOT met yet: terminal branches appear or disappear
-// (elephant: 64 -> 52 nodes, 4.2%; dino 2.6%), while the mean distance stays below 0.7%. This test is
-// the regression guard at 6% of the diagonal.
+// measured by the benchmark (RESULTS.md) and is NOT met yet: parts only a few noise amplitudes
+// thick (in one noisy copy of the elephant, a tusk) disappear and junctions rearrange, while the mean
+// distance stays below 1% on most meshes. This test is the regression guard at 6% of the diagonal.
 BOOST_DATA_TEST_CASE(skeleton_under_normal_noise, bdata::make(std::vector<std::string>{"elephant.off", "dino.off"}), name)
 {
   const Pipeline& reference = pipeline(name);
@@ -625,22 +625,23 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
   BOOST_TEST(outside == 0u);
 }
 
-// A whole limb collapsed into one terminal node (what a noisy surface gives): a capsule of radius 1
-// and length 8 split at its middle into two terminal regions. The paper puts each
-// terminal at its region's mean, 2.5 from the centre, half-way to the pole at 5. Cutting the long
-// terminal regions into slices must give a path from pole to pole, nodes on the axis, every vertex in
-// exactly one node, and end nodes within about one radius of the poles.
-BOOST_AUTO_TEST_CASE(long_terminal_regions_are_sliced_to_the_tip)
+// Long regions (what a noisy surface or a coarse surgery gives): a capsule of radius 1 and length 12
+// (poles at z = -7 and 7) cut at z = -2 and 2 into two terminal regions, each a whole limb, and a
+// regular region between them. The paper puts each terminal at its region's mean, about half-way to
+// the pole. Cutting the long regions into slices must give a path from pole to pole, nodes on the
+// axis, every vertex in exactly one node, end nodes within about one radius of the poles, and a node
+// at least every 1.5 radii.
+BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
 {
-  const Mesh mesh = make_capsule(1., 8., 32);
+  const Mesh mesh = make_capsule(1., 12., 32);
   const internal::Indexed_mesh indexed = indexed_mesh(mesh);
   const Eigen::Index n = indexed.points.rows();
   internal::Index_skeleton skeleton;
-  skeleton.regions.resize(2);
+  skeleton.regions.resize(3);
   for(int v = 0; v < int(n); ++v)
-    skeleton.regions[indexed.points(v, 2) < 0. ? 0 : 1].push_back(v);
-  skeleton.positions.resize(2, 3);
-  for(int k = 0; k < 2; ++k)
+    skeleton.regions[indexed.points(v, 2) < -2. ? 0 : (indexed.points(v, 2) > 2. ? 2 : 1)].push_back(v);
+  skeleton.positions.resize(3, 3);
+  for(int k = 0; k < 3; ++k)
   {
     Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
     for(int v : skeleton.regions[std::size_t(k)])
@@ -648,25 +649,25 @@ BOOST_AUTO_TEST_CASE(long_terminal_regions_are_sliced_to_the_tip)
     skeleton.positions.row(k) = mean / double(skeleton.regions[std::size_t(k)].size());
   }
   skeleton.anchors = skeleton.positions;
-  skeleton.edges = {{0, 1}};
-  BOOST_TEST_REQUIRE(std::abs(skeleton.positions(0, 2) + 2.5) < 0.3); // the paper's terminal: half-way
+  skeleton.edges = {{0, 1}, {1, 2}};
+  BOOST_TEST_REQUIRE(skeleton.positions(0, 2) > -5.); // the paper's terminal stops half-way
 
-  const std::size_t added = internal::slice_long_terminal_regions(skeleton, indexed);
-  // each half reaches 5 = 4 + 1 from its boundary ring at z = 0, and its width is 1: 5 slices
-  BOOST_TEST(added == 8u);
-  BOOST_TEST(skeleton.number_of_nodes() == 2 + added);
+  const std::size_t added = internal::slice_long_regions(skeleton, indexed);
+  // terminals: 5 = 4 + 1 from their boundary rings, width 1: 5 slices each; the middle: its two
+  // boundary rings are a little less than 4 apart, so 3 slices
+  BOOST_TEST(added == 10u);
+  BOOST_TEST(skeleton.number_of_nodes() == 3 + added);
   BOOST_TEST(skeleton.edges.size() == skeleton.number_of_nodes() - 1); // a tree ...
   std::vector<int> degree(skeleton.number_of_nodes(), 0), owner(std::size_t(n), -1);
   for(const auto& e : skeleton.edges)
     ++degree[std::size_t(e.first)], ++degree[std::size_t(e.second)];
   BOOST_TEST(std::count(degree.begin(), degree.end(), 1) == 2); // ... that is a path
-  double lowest = 0., highest = 0.;
+  std::vector<double> heights;
   for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
   {
     const Eigen::RowVector3d p = skeleton.positions.row(Eigen::Index(k));
     BOOST_TEST(std::hypot(p(0), p(1)) < 0.05, "node " << k << " is off the axis");
-    lowest = std::min(lowest, p(2));
-    highest = std::max(highest, p(2));
+    heights.push_back(p(2));
     BOOST_TEST(!skeleton.regions[k].empty());
     for(int v : skeleton.regions[k])
     {
@@ -675,11 +676,17 @@ BOOST_AUTO_TEST_CASE(long_terminal_regions_are_sliced_to_the_tip)
     }
   }
   BOOST_TEST(std::count(owner.begin(), owner.end(), -1) == 0);
-  BOOST_TEST(lowest < -4.);
-  BOOST_TEST(highest > 4.);
-  // a region no longer than twice its width is left alone
-  internal::Index_skeleton compact = skeleton;
-  BOOST_TEST(internal::slice_long_terminal_regions(compact, indexed) == 0u);
+  std::sort(heights.begin(), heights.end());
+  BOOST_TEST(heights.front() < -6.);
+  BOOST_TEST(heights.back() > 6.);
+  for(std::size_t k = 1; k < heights.size(); ++k)
+    BOOST_TEST(heights[k] - heights[k - 1] < 1.5, "gap after node at height " << heights[k - 1]);
+  // every edge joins nodes that are next to each other along the axis
+  for(const auto& e : skeleton.edges)
+    BOOST_TEST(std::abs(skeleton.positions(e.first, 2) - skeleton.positions(e.second, 2)) < 1.5);
+  // the slices are no longer than their width: nothing more to cut
+  internal::Index_skeleton again = skeleton;
+  BOOST_TEST(internal::slice_long_regions(again, indexed) == 0u);
 }
 
 // Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
@@ -770,7 +777,7 @@ BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
   Skeletonization s(*p.mesh);
   s.set_junction_merge_ratio(0.);
   s.set_split_edges_leaving_the_mesh(false);
-  s.set_slice_long_terminal_regions(false);
+  s.set_slice_long_regions(false);
   Skeleton unrefined, refined;
   s.connectivity_surgery(unrefined);
   s.refine_embedding(refined);

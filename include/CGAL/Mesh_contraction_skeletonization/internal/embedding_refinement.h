@@ -335,113 +335,175 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
   return merges;
 }
 
-/// Our addition; the paper puts a terminal node at the mean of its region (Section 6). The
-/// contraction shortens limbs from their tips, more so on a noisy surface, and the surgery can then
-/// collapse a whole limb into one terminal node: its mean sits half-way along the limb and the
-/// skeleton stops there (a noisy copy of CGAL's elephant lost half a leg this way, 11% of the
-/// diagonal). So a terminal region that is long for its width is cut into slices by geodesic distance
-/// from its boundary (its vertices with a mesh edge into another region): rings round the limb, each
-/// becoming a node at the mean of its vertices, chained from the neighbour to the tip. The terminal
-/// node keeps the first slice (its edge is unchanged), new nodes take the others, and every vertex
-/// stays in exactly one node. Width w: the mean distance from the boundary's vertices to their mean
-/// (the limb's radius where the region starts). A region whose farthest vertex is geodesically more
-/// than `length_in_widths` x w from the boundary is cut into floor(length / w) slices of equal
-/// geodesic length, at most `max_slices`; a region that is not connected, or whose boundary is
-/// empty, is left alone. Scale-free, and deterministic in the canonical vertex order. Returns the
-/// number of nodes added.
-inline std::size_t slice_long_terminal_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
-                                               double length_in_widths = 2., std::size_t max_slices = 64)
+/// Geodesic distance from `sources` to every vertex of the region of node `k`, along mesh edges that
+/// stay in the region (Dijkstra). `distance` is indexed by vertex and must hold infinity on the
+/// region; the caller reads it and resets it.
+inline void region_distances(const std::vector<int>& sources, int k, const std::vector<int>& node,
+                             const std::vector<std::vector<int> >& neighbours, const Positions& points,
+                             std::vector<double>& distance)
+{
+  typedef std::pair<double, int> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  for(int v : sources)
+  {
+    distance[static_cast<std::size_t>(v)] = 0.;
+    queue.emplace(0., v);
+  }
+  while(!queue.empty())
+  {
+    const Entry top = queue.top();
+    queue.pop();
+    if(top.first > distance[static_cast<std::size_t>(top.second)])
+      continue;
+    for(int w : neighbours[static_cast<std::size_t>(top.second)])
+    {
+      if(node[static_cast<std::size_t>(w)] != k)
+        continue;
+      const double d = top.first + (points.row(w) - points.row(top.second)).norm();
+      if(d < distance[static_cast<std::size_t>(w)])
+      {
+        distance[static_cast<std::size_t>(w)] = d;
+        queue.emplace(d, w);
+      }
+    }
+  }
+}
+
+/// Our addition to Section 6: long regions are cut into slices, one node each, so that the skeleton
+/// samples a limb every local radius whatever the resolution the surgery ran at.
+///
+/// Why: the paper puts a terminal node at the mean of its region. The contraction shortens limbs from
+/// their tips, more so on a noisy surface, and the surgery can then collapse a whole limb into one
+/// terminal node: its mean sits half-way along the limb and the skeleton stops there (a noisy copy of
+/// CGAL's elephant lost half a leg this way, 11% of the diagonal). A regular node whose region spans a
+/// long stretch of a tube (few surgery nodes, as on the coarse proxy of a large mesh) is centred, but
+/// stands for the whole stretch.
+///
+/// How: for a terminal node, the geodesic distance d from the region's boundary (its vertices with a
+/// mesh edge into another region) cuts the region into rings round the limb, from the neighbour to the
+/// tip. For a regular node between neighbours a and b, the parameter t = d_a / (d_a + d_b) of the
+/// geodesic distances to the two boundaries cuts it into rings from a to b. Each ring becomes a node at
+/// the mean of its vertices, and the nodes form a chain in place of the old node. Width w: the mean
+/// distance from a boundary's vertices to their mean (the tube's radius there; averaged over both
+/// boundaries of a regular node). Length: the largest d (terminal), or the mean of d_a over the
+/// vertices of boundary b (regular). A region longer than `length_in_widths` x w is cut into
+/// floor(length / w) slices, at most `max_slices`; a region that is not connected, lacks a boundary,
+/// or has fewer than 8 vertices is left alone, and so are junctions. Every vertex stays in exactly one
+/// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
+/// order. `regular_nodes` false restricts it to terminals. Returns the number of nodes added.
+inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh, bool regular_nodes = true,
+                                      double length_in_widths = 2., std::size_t max_slices = 64)
 {
   const std::size_t n = mesh.number_of_vertices();
+  const std::size_t m = skeleton.number_of_nodes();
   const std::vector<int> node = node_of_each_vertex(skeleton, n);
-  std::vector<int> degree(skeleton.number_of_nodes(), 0);
-  for(const auto& e : skeleton.edges)
-    ++degree[static_cast<std::size_t>(e.first)], ++degree[static_cast<std::size_t>(e.second)];
-  // mesh neighbours of the vertices of terminal regions (an edge is listed once per face)
+  const std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
+  const auto sliceable = [&](std::size_t k) {
+    return (adjacent[k].size() == 1 || (regular_nodes && adjacent[k].size() == 2)) && skeleton.regions[k].size() >= 8;
+  };
+  // mesh neighbours of the vertices of sliceable regions (an edge is listed once per face)
   std::vector<std::vector<int> > neighbours(n);
   for(const Triangle& f : mesh.faces)
     for(int c = 0; c < 3; ++c)
     {
       const int a = f[static_cast<std::size_t>(c)], b = f[static_cast<std::size_t>((c + 1) % 3)];
-      if(degree[static_cast<std::size_t>(node[static_cast<std::size_t>(a)])] == 1)
+      if(sliceable(static_cast<std::size_t>(node[static_cast<std::size_t>(a)])))
         neighbours[static_cast<std::size_t>(a)].push_back(b);
-      if(degree[static_cast<std::size_t>(node[static_cast<std::size_t>(b)])] == 1)
+      if(sliceable(static_cast<std::size_t>(node[static_cast<std::size_t>(b)])))
         neighbours[static_cast<std::size_t>(b)].push_back(a);
     }
   const Positions& points = mesh.points;
   const double infinity = std::numeric_limits<double>::infinity();
-  std::vector<double> distance(n, infinity);
+  std::vector<double> distance(n, infinity), other(n, infinity);
+  // loop width: mean distance from the loop's vertices to their mean
+  const auto width_of = [&points](const std::vector<int>& loop) {
+    Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
+    for(int v : loop)
+      centre += points.row(v);
+    centre /= static_cast<double>(loop.size());
+    double w = 0.;
+    for(int v : loop)
+      w += (points.row(v) - centre).norm();
+    return w / static_cast<double>(loop.size());
+  };
+
+  // chain[k]: the nodes that replace node k, from its first neighbour's side on (k alone if not cut)
+  std::vector<std::vector<int> > chain(m);
   std::size_t added = 0;
-  const std::size_t terminals_end = skeleton.number_of_nodes(); // new nodes are never terminals to cut
-  for(std::size_t k = 0; k < terminals_end; ++k)
+  for(std::size_t k = 0; k < m; ++k)
   {
-    if(degree[k] != 1 || skeleton.regions[k].size() < 8)
+    chain[k] = {static_cast<int>(k)};
+    if(!sliceable(k))
       continue;
     const std::vector<int> region = skeleton.regions[k];
-    std::vector<int> boundary;
+    const int kk = static_cast<int>(k);
+    // boundary[j]: the region's vertices with a mesh edge into neighbour j's region (terminal: any
+    // other region)
+    const bool terminal = adjacent[k].size() == 1;
+    std::vector<std::vector<int> > boundary(terminal ? 1 : 2);
     for(int v : region)
-      for(int w : neighbours[static_cast<std::size_t>(v)])
-        if(node[static_cast<std::size_t>(w)] != static_cast<int>(k))
+      for(std::size_t j = 0; j < boundary.size(); ++j)
+        for(int w : neighbours[static_cast<std::size_t>(v)])
         {
-          boundary.push_back(v);
-          break;
+          const int owner = node[static_cast<std::size_t>(w)];
+          if(owner != kk && (terminal || owner == adjacent[k][j]))
+          {
+            boundary[j].push_back(v);
+            break;
+          }
         }
-    if(boundary.empty())
+    bool usable = true;
+    for(const std::vector<int>& b : boundary)
+      usable = usable && !b.empty();
+    if(!usable)
       continue;
-    Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
-    for(int v : boundary)
-      centre += points.row(v);
-    centre /= static_cast<double>(boundary.size());
     double width = 0.;
-    for(int v : boundary)
-      width += (points.row(v) - centre).norm();
-    width /= static_cast<double>(boundary.size());
+    for(const std::vector<int>& b : boundary)
+      width += width_of(b) / static_cast<double>(boundary.size());
 
-    // geodesic distance from the boundary, along mesh edges inside the region (Dijkstra)
-    typedef std::pair<double, int> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    for(int v : boundary)
+    region_distances(boundary[0], kk, node, neighbours, points, distance);
+    if(!terminal)
+      region_distances(boundary[1], kk, node, neighbours, points, other);
+    // position along the region in [0, 1] and the region's length
+    std::vector<double> t(region.size(), 0.);
+    double length = 0.;
+    bool connected = true;
+    for(std::size_t x = 0; x < region.size(); ++x)
     {
-      distance[static_cast<std::size_t>(v)] = 0.;
-      queue.emplace(0., v);
+      const double d = distance[static_cast<std::size_t>(region[x])];
+      connected = connected && std::isfinite(d) && (terminal || std::isfinite(other[static_cast<std::size_t>(region[x])]));
+      if(terminal)
+        length = std::max(length, d);
     }
-    while(!queue.empty())
+    if(connected && !terminal)
     {
-      const Entry top = queue.top();
-      queue.pop();
-      if(top.first > distance[static_cast<std::size_t>(top.second)])
-        continue;
-      for(int w : neighbours[static_cast<std::size_t>(top.second)])
+      for(int v : boundary[1])
+        length += distance[static_cast<std::size_t>(v)];
+      length /= static_cast<double>(boundary[1].size());
+    }
+    for(std::size_t x = 0; connected && x < region.size(); ++x)
+    {
+      const double da = distance[static_cast<std::size_t>(region[x])];
+      if(terminal)
+        t[x] = length > 0. ? da / length : 0.;
+      else
       {
-        if(node[static_cast<std::size_t>(w)] != static_cast<int>(k))
-          continue;
-        const double d = top.first + (points.row(w) - points.row(top.second)).norm();
-        if(d < distance[static_cast<std::size_t>(w)])
-        {
-          distance[static_cast<std::size_t>(w)] = d;
-          queue.emplace(d, w);
-        }
+        const double db = other[static_cast<std::size_t>(region[x])];
+        t[x] = da + db > 0. ? da / (da + db) : 0.;
       }
     }
-    double length = 0.;
     for(int v : region)
-      length = std::max(length, distance[static_cast<std::size_t>(v)]);
-    std::vector<double> region_distance;
-    for(int v : region)
-    {
-      region_distance.push_back(distance[static_cast<std::size_t>(v)]);
-      distance[static_cast<std::size_t>(v)] = infinity;
-    }
-    if(!(width > 0.) || !std::isfinite(length) || !(length > length_in_widths * width))
+      distance[static_cast<std::size_t>(v)] = other[static_cast<std::size_t>(v)] = infinity;
+    if(!connected || !(width > 0.) || !(length > length_in_widths * width))
       continue;
     const std::size_t slices = std::min(max_slices, static_cast<std::size_t>(length / width));
     std::vector<std::vector<int> > slice(slices);
     for(std::size_t x = 0; x < region.size(); ++x)
-      slice[std::min(slices - 1, static_cast<std::size_t>(region_distance[x] / length * double(slices)))].push_back(region[x]);
+      slice[std::min(slices - 1, static_cast<std::size_t>(t[x] * double(slices)))].push_back(region[x]);
 
-    // slice 0 holds the boundary and stays node k, so its edge is unchanged; every other slice that
-    // is not empty becomes a new node, chained towards the tip
-    int previous = -1;
+    // the first slice holds boundary 0 and keeps node k; every other slice that is not empty becomes
+    // a new node
+    chain[k].clear();
     for(std::size_t s = 0; s < slices; ++s)
     {
       if(slice[s].empty())
@@ -450,7 +512,7 @@ inline std::size_t slice_long_terminal_regions(Index_skeleton& skeleton, const I
       for(int v : slice[s])
         mean += points.row(v);
       mean /= static_cast<double>(slice[s].size());
-      int target = static_cast<int>(k);
+      int target = kk;
       if(s > 0)
       {
         target = static_cast<int>(skeleton.regions.size());
@@ -461,15 +523,33 @@ inline std::size_t slice_long_terminal_regions(Index_skeleton& skeleton, const I
           skeleton.anchors.conservativeResize(target + 1, 3);
           skeleton.anchors.row(target) = mean;
         }
-        skeleton.edges.emplace_back(previous, target);
         ++added;
       }
       skeleton.regions[static_cast<std::size_t>(target)] = std::move(slice[s]);
       skeleton.positions.row(target) = mean;
-      previous = target;
+      chain[k].push_back(target);
     }
   }
-  std::sort(skeleton.edges.begin(), skeleton.edges.end());
+  if(added == 0)
+    return 0;
+
+  // the edges: each chain in order, and each old edge (u, v) between the ends of u's and v's chains
+  // that face each other
+  const auto end_facing = [&](int u, int v) {
+    const std::vector<int>& c = chain[static_cast<std::size_t>(u)];
+    return adjacent[static_cast<std::size_t>(u)].size() == 2 && adjacent[static_cast<std::size_t>(u)][1] == v ? c.back() : c.front();
+  };
+  std::vector<std::pair<int, int> > edges;
+  for(const auto& e : skeleton.edges)
+  {
+    const int a = end_facing(e.first, e.second), b = end_facing(e.second, e.first);
+    edges.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  for(const std::vector<int>& c : chain)
+    for(std::size_t x = 1; x < c.size(); ++x)
+      edges.emplace_back(std::min(c[x - 1], c[x]), std::max(c[x - 1], c[x]));
+  std::sort(edges.begin(), edges.end());
+  skeleton.edges = std::move(edges);
   return added;
 }
 
