@@ -102,18 +102,20 @@ std::vector<std::string> all_meshes()
 const std::map<std::string, std::size_t> stated_genus = {{"eight.off", 2}, {"knot.off", 1}, {"elk.off", 1},
                                                          {"elephant.off", 3}, {"gen:torus", 1}, {"gen:double_torus", 2}};
 
-/// Exact comparison: same nodes in the same order, same edges, same regions and radii.
-std::string identical(const Skeleton& a, const Skeleton& b)
+/// Same nodes in the same order with the same vertices and edges, positions and radii within
+/// `tolerance` ("" if so, else the first difference in words).
+std::string same_up_to_rounding(const Skeleton& a, const Skeleton& b, double tolerance)
 {
   if(num_vertices(a) != num_vertices(b) || num_edges(a) != num_edges(b))
     return "sizes differ: " + invariants(a).str() + " vs " + invariants(b).str();
   for(std::size_t k = 0; k < num_vertices(a); ++k)
   {
-    if(a[k].point != b[k].point)
-      return "node " + std::to_string(k) + " has a different position";
+    const double d = std::sqrt(CGAL::squared_distance(a[k].point, b[k].point));
+    if(!(d <= tolerance))
+      return "node " + std::to_string(k) + " moved by " + std::to_string(d);
     if(a[k].vertices != b[k].vertices)
       return "node " + std::to_string(k) + " has different vertices";
-    if(a[k].radius != b[k].radius)
+    if(!(std::abs(a[k].radius - b[k].radius) <= tolerance))
       return "node " + std::to_string(k) + " has a different radius";
   }
   std::set<std::pair<std::size_t, std::size_t> > ea, eb;
@@ -121,10 +123,11 @@ std::string identical(const Skeleton& a, const Skeleton& b)
     ea.insert(std::minmax(source(e, a), target(e, a)));
   for(auto e : CGAL::make_range(boost::edges(b)))
     eb.insert(std::minmax(source(e, b), target(e, b)));
-  if(ea != eb)
-    return "edge sets differ";
-  return "";
+  return ea == eb ? std::string() : std::string("edge sets differ");
 }
+
+/// Exact comparison: same nodes in the same order, same edges, same regions and radii.
+std::string identical(const Skeleton& a, const Skeleton& b) { return same_up_to_rounding(a, b, 0.); }
 
 } // namespace
 
@@ -480,30 +483,6 @@ BOOST_DATA_TEST_CASE(identical_skeleton_for_shuffled_order,
   BOOST_TEST((a == b), name << " shuffled (seed " << seed << "), unrefined: " << first_difference(a, b));
   const Canonical_skeleton c = canonical(reference.refined, *reference.mesh), d = canonical(p->refined, *p->mesh);
   BOOST_TEST((c == d), name << " shuffled (seed " << seed << "), refined: " << first_difference(c, d));
-}
-
-// Same nodes in the same order with the same vertices and edges; positions within `tolerance`, radii
-// within `tolerance` too ("" if so, else the first difference in words).
-std::string same_up_to_rounding(const Skeleton& a, const Skeleton& b, double tolerance)
-{
-  if(num_vertices(a) != num_vertices(b) || num_edges(a) != num_edges(b))
-    return "sizes differ: " + invariants(a).str() + " vs " + invariants(b).str();
-  for(std::size_t k = 0; k < num_vertices(a); ++k)
-  {
-    const double d = std::sqrt(CGAL::squared_distance(a[k].point, b[k].point));
-    if(!(d <= tolerance))
-      return "node " + std::to_string(k) + " moved by " + std::to_string(d);
-    if(a[k].vertices != b[k].vertices)
-      return "node " + std::to_string(k) + " has different vertices";
-    if(!(std::abs(a[k].radius - b[k].radius) <= tolerance))
-      return "node " + std::to_string(k) + " has a different radius";
-  }
-  std::set<std::pair<std::size_t, std::size_t> > ea, eb;
-  for(auto e : CGAL::make_range(boost::edges(a)))
-    ea.insert(std::minmax(source(e, a), target(e, a)));
-  for(auto e : CGAL::make_range(boost::edges(b)))
-    eb.insert(std::minmax(source(e, b), target(e, b)));
-  return ea == eb ? std::string() : std::string("edge sets differ");
 }
 
 Similarity in_diagonals(Similarity similarity, double diagonal)
