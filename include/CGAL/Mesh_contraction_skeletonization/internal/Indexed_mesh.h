@@ -169,6 +169,31 @@ inline std::vector<std::pair<int, int> > unique_edges(const std::vector<Triangle
   return edges;
 }
 
+/// Neighbours of every vertex in one flat array (compressed rows): those of v are
+/// `list[begin[v]] ... list[begin[v + 1] - 1]`. Built from the directed edges a -> b of the faces:
+/// on a closed, consistently oriented mesh each undirected edge is such an edge from each of its ends
+/// exactly once, so every neighbour is listed once.
+struct Vertex_adjacency
+{
+  std::vector<int> begin, list;
+
+  Vertex_adjacency(const std::vector<Triangle>& faces, std::size_t number_of_vertices)
+    : begin(number_of_vertices + 1, 0), list(3 * faces.size())
+  {
+    for(const Triangle& f : faces)
+      for(int v : f)
+        ++begin[static_cast<std::size_t>(v) + 1];
+    for(std::size_t v = 0; v < number_of_vertices; ++v)
+      begin[v + 1] += begin[v];
+    std::vector<int> next(begin.begin(), begin.end() - 1);
+    for(const Triangle& f : faces)
+      for(std::size_t k = 0; k < 3; ++k)
+        list[static_cast<std::size_t>(next[static_cast<std::size_t>(f[k])]++)] = f[(k + 1) % 3];
+  }
+  const int* neighbours_begin(int v) const { return list.data() + begin[static_cast<std::size_t>(v)]; }
+  const int* neighbours_end(int v) const { return list.data() + begin[static_cast<std::size_t>(v) + 1]; }
+};
+
 /// Key of the undirected edge (a, b), the same for (b, a): the smaller index in the high half.
 inline std::uint64_t edge_key(int a, int b)
 {

@@ -339,7 +339,7 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
 /// stay in the region (Dijkstra). `distance` is indexed by vertex and must hold infinity on the
 /// region; the caller reads it and resets it.
 inline void region_distances(const std::vector<int>& sources, int k, const std::vector<int>& node,
-                             const std::vector<std::vector<int> >& neighbours, const Positions& points,
+                             const Vertex_adjacency& adjacency, const Positions& points,
                              std::vector<double>& distance)
 {
   typedef std::pair<double, int> Entry;
@@ -355,8 +355,9 @@ inline void region_distances(const std::vector<int>& sources, int k, const std::
     queue.pop();
     if(top.first > distance[static_cast<std::size_t>(top.second)])
       continue;
-    for(int w : neighbours[static_cast<std::size_t>(top.second)])
+    for(const int* it = adjacency.neighbours_begin(top.second); it != adjacency.neighbours_end(top.second); ++it)
     {
+      const int w = *it;
       if(node[static_cast<std::size_t>(w)] != k)
         continue;
       const double d = top.first + (points.row(w) - points.row(top.second)).norm();
@@ -401,17 +402,7 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
   const auto sliceable = [&](std::size_t k) {
     return (adjacent[k].size() == 1 || (regular_nodes && adjacent[k].size() == 2)) && skeleton.regions[k].size() >= 8;
   };
-  // mesh neighbours of the vertices of sliceable regions (an edge is listed once per face)
-  std::vector<std::vector<int> > neighbours(n);
-  for(const Triangle& f : mesh.faces)
-    for(int c = 0; c < 3; ++c)
-    {
-      const int a = f[static_cast<std::size_t>(c)], b = f[static_cast<std::size_t>((c + 1) % 3)];
-      if(sliceable(static_cast<std::size_t>(node[static_cast<std::size_t>(a)])))
-        neighbours[static_cast<std::size_t>(a)].push_back(b);
-      if(sliceable(static_cast<std::size_t>(node[static_cast<std::size_t>(b)])))
-        neighbours[static_cast<std::size_t>(b)].push_back(a);
-    }
+  const Vertex_adjacency adjacency(mesh.faces, n);
   const Positions& points = mesh.points;
   const double infinity = std::numeric_limits<double>::infinity();
   std::vector<double> distance(n, infinity), other(n, infinity);
@@ -443,9 +434,9 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     std::vector<std::vector<int> > boundary(terminal ? 1 : 2);
     for(int v : region)
       for(std::size_t j = 0; j < boundary.size(); ++j)
-        for(int w : neighbours[static_cast<std::size_t>(v)])
+        for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
         {
-          const int owner = node[static_cast<std::size_t>(w)];
+          const int owner = node[static_cast<std::size_t>(*it)];
           if(owner != kk && (terminal || owner == adjacent[k][j]))
           {
             boundary[j].push_back(v);
@@ -461,9 +452,9 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     for(const std::vector<int>& b : boundary)
       width += width_of(b) / static_cast<double>(boundary.size());
 
-    region_distances(boundary[0], kk, node, neighbours, points, distance);
+    region_distances(boundary[0], kk, node, adjacency, points, distance);
     if(!terminal)
-      region_distances(boundary[1], kk, node, neighbours, points, other);
+      region_distances(boundary[1], kk, node, adjacency, points, other);
     // position along the region in [0, 1] and the region's length
     std::vector<double> t(region.size(), 0.);
     double length = 0.;
