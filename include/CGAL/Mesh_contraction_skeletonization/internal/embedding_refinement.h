@@ -391,8 +391,8 @@ inline void region_distances(const std::vector<int>& sources, int k, const std::
 /// floor(length / w) slices, at most `max_slices`; a region that is not connected, lacks a boundary,
 /// or has fewer than 8 vertices is left alone, and so are junctions. Every vertex stays in exactly one
 /// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
-/// order. `regular_nodes` false restricts it to terminals. Returns the number of nodes added.
-inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh, bool regular_nodes = true,
+/// order. Returns the number of nodes added.
+inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
                                       double length_in_widths = 2., std::size_t max_slices = 64)
 {
   const std::size_t n = mesh.number_of_vertices();
@@ -400,7 +400,7 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
   const std::vector<int> node = node_of_each_vertex(skeleton, n);
   const std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
   const auto sliceable = [&](std::size_t k) {
-    return (adjacent[k].size() == 1 || (regular_nodes && adjacent[k].size() == 2)) && skeleton.regions[k].size() >= 8;
+    return (adjacent[k].size() == 1 || adjacent[k].size() == 2) && skeleton.regions[k].size() >= 8;
   };
   const Vertex_adjacency adjacency(mesh.faces, n);
   const Positions& points = mesh.points;
