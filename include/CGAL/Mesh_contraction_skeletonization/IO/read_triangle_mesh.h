@@ -576,6 +576,45 @@ void parse_binary_OFF(const std::string& text, const std::string& name, PointRan
   }
 }
 
+// True if `tm` is a closed triangle mesh whose connectivity can be walked safely. Every index is
+// checked against the arrays before it is followed: PMP::remove_degenerate_faces() (CGAL 5.5) can
+// leave a face whose cycle runs through removed or out-of-range halfedges on a pair of faces with
+// the same three vertices (found by our fuzzer), and Surface_mesh::is_valid() does not see it.
+template <class Point>
+bool is_walkable_closed_triangle_mesh(const Surface_mesh<Point>& tm)
+{
+  typedef typename Surface_mesh<Point>::Halfedge_index Halfedge_index;
+  typedef typename Surface_mesh<Point>::Vertex_index Vertex_index;
+  typedef typename Surface_mesh<Point>::Face_index Face_index;
+  const auto live_halfedge = [&tm](Halfedge_index h) { return tm.has_valid_index(h) && !tm.is_removed(h); };
+  const auto live_vertex = [&tm](Vertex_index v) { return tm.has_valid_index(v) && !tm.is_removed(v); };
+  const auto live_face = [&tm](Face_index f) { return tm.has_valid_index(f) && !tm.is_removed(f); };
+  for(Halfedge_index h : tm.halfedges())
+  {
+    if(!live_face(tm.face(h)) || !live_vertex(tm.target(h)) || !live_halfedge(tm.opposite(h)))
+      return false;
+    Halfedge_index g = h;
+    for(int step = 0; step < 3; ++step)
+    {
+      g = tm.next(g);
+      if(!live_halfedge(g) || tm.face(g) != tm.face(h))
+        return false;
+    }
+    if(g != h)
+      return false;
+  }
+  for(Face_index f : tm.faces())
+    if(!live_halfedge(tm.halfedge(f)) || tm.face(tm.halfedge(f)) != f)
+      return false;
+  for(Vertex_index v : tm.vertices())
+  {
+    const Halfedge_index h = tm.halfedge(v);
+    if(h != Surface_mesh<Point>::null_halfedge() && (!live_halfedge(h) || tm.target(h) != v))
+      return false;
+  }
+  return tm.number_of_faces() > 0;
+}
+
 } // namespace Mesh_contraction_internal
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
@@ -1008,6 +1047,19 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
         ++still_open;
     if(still_open > 0)
       throw Error(Error::OPEN_MESH, name + ": hole filling left " + std::to_string(still_open) + " boundary edges");
+    // A hole whose border has coincident points can be closed by one face of the whole loop instead
+    // of triangles (found by our fuzzer); the next steps need triangles, so it is triangulated now.
+    bool all_triangles = true;
+    for(Face_index f : tm.faces())
+      all_triangles = all_triangles && tm.degree(f) == 3;
+    if(!all_triangles)
+    {
+      bool triangulated = PMP::triangulate_faces(tm) && tm.is_valid(false);
+      for(Face_index f : tm.faces())
+        triangulated = triangulated && tm.degree(f) == 3;
+      if(!triangulated)
+        throw Error(Error::OPEN_MESH, name + ": hole filling left a face that is not a triangle");
+    }
     report.notices.push_back(std::to_string(report.filled_holes) + " holes filled with "
                              + std::to_string(report.hole_vertices) + " new vertices");
   }
@@ -1026,11 +1078,10 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     bool ok = false;
     try
     {
-      ok = PMP::remove_degenerate_faces(repaired) && repaired.is_valid(false) && repaired.number_of_faces() > 0;
-      for(Halfedge_index h : repaired.halfedges())
-        ok = ok && !repaired.is_border(h);
-      for(Face_index f : repaired.faces())
-        ok = ok && repaired.degree(f) == 3;
+      ok = PMP::remove_degenerate_faces(repaired)
+           && Mesh_contraction_internal::is_walkable_closed_triangle_mesh(repaired) && repaired.is_valid(false)
+           // the vertex maps below are indexed by the input's vertices: the removal must add none
+           && repaired.number_of_vertices() + repaired.number_of_removed_vertices() <= tm.number_of_vertices();
     }
     catch(const std::exception&)
     {
