@@ -11,6 +11,7 @@
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 
 #include "svg_writer.h"
 
@@ -542,6 +543,9 @@ int run(const Options& o)
 
 int main(int argc, char** argv)
 {
+  // before any thread starts: freed arrays are reused instead of faulting in fresh pages (10% of
+  // the wall time at 416k vertices, see memory_reuse.h)
+  CGAL::keep_freed_memory_for_reuse();
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGHUP, on_signal);

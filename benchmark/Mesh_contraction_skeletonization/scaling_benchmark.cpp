@@ -13,8 +13,10 @@
 //
 // Usage:
 //   mcs_scaling_benchmark --mesh-dir DIR --cache DIR [--full] [--max-vertices N] [--methods ours,mcf]
-//                         [--time-limit S] [--csv FILE]
+//                         [--time-limit S] [--csv FILE] [--default-allocator]
 //       generates what is missing, runs every mesh and method, prints a Markdown table on stdout.
+//       Every run (both methods) calls CGAL::keep_freed_memory_for_reuse() first, as our
+//       command-line tool does; --default-allocator leaves glibc's defaults, to measure the gain.
 //   mcs_scaling_benchmark --run ours|mcf MESH OUTPUT_PREFIX
 //       one run (what the children do): prints "RESULT key=value ..." on stdout and writes
 //       OUTPUT_PREFIX.polylines.txt (one "2 x y z x y z" line per skeleton edge) and
@@ -27,6 +29,7 @@
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -366,6 +369,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " --mesh-dir DIR --cache DIR [--full] [--max-vertices N] [--methods ours,mcf] [--time-limit S] [--csv FILE]\n"
+            << "       [--default-allocator]\n"
             << "       " << program << " --run ours|mcf MESH OUTPUT_PREFIX\n";
   return 2;
 }
@@ -378,6 +382,11 @@ int main(int argc, char** argv)
   {
     if(argc != 5)
       return usage(argv[0]);
+    // Both methods run with the allocator setting of our command-line tool, unless the parent was
+    // given --default-allocator (which measures what the setting gains).
+    const char* allocator = std::getenv("MCS_BENCHMARK_ALLOCATOR");
+    if(!(allocator && std::string(allocator) == "default"))
+      CGAL::keep_freed_memory_for_reuse();
     return run_one(argv[2], argv[3], argv[4]);
   }
 
@@ -395,6 +404,7 @@ int main(int argc, char** argv)
     else if(a == "--methods" && has_value) methods = argv[++i];
     else if(a == "--time-limit" && has_value) time_limit = std::stoi(argv[++i]);
     else if(a == "--csv" && has_value) csv = argv[++i];
+    else if(a == "--default-allocator") ::setenv("MCS_BENCHMARK_ALLOCATOR", "default", 1);
     else return usage(argv[0]);
   }
   if(mesh_dir.empty() || cache.empty())

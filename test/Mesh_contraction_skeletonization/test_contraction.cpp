@@ -21,6 +21,8 @@
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/cotangent_laplacian.h>
+#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/generators.h>
 
@@ -527,6 +529,52 @@ BOOST_AUTO_TEST_SUITE_END()
 
 // =====================================================================================================
 BOOST_AUTO_TEST_SUITE(api)
+
+// Most files are clean closed surfaces; the repair then writes the halfedge structure directly
+// (add_faces_of_closed_soup) instead of adding face by face. The mesh must be the soup itself: the
+// same vertices, every polygon as a face in the file's order with its orientation, a valid
+// structure without border.
+BOOST_DATA_TEST_CASE(repair_keeps_a_clean_closed_soup, boost::unit_test::data::make(std::vector<std::string>{"elephant.off", "eight.off", "camel.off"}), name)
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  CGAL::read_polygon_soup_for_skeletonization(mesh_path(name), points, polygons);
+  Mesh mesh;
+  CGAL::Triangle_mesh_repair_report report;
+  CGAL::repair_triangle_mesh(points, polygons, mesh, report, name);
+  BOOST_TEST_REQUIRE(report.notices.empty()); // the file is clean: nothing was repaired
+  BOOST_TEST(mesh.is_valid(false));
+  BOOST_TEST(CGAL::is_closed(mesh));
+  BOOST_TEST_REQUIRE(mesh.number_of_vertices() == points.size());
+  BOOST_TEST_REQUIRE(mesh.number_of_faces() == polygons.size());
+  std::size_t moved_points = 0, changed_faces = 0, stale_vertex_halfedges = 0;
+  for(std::size_t i = 0; i < points.size(); ++i)
+    moved_points += mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(report.input_to_mesh[i]))) != points[i];
+  for(std::size_t k = 0; k < polygons.size(); ++k)
+  {
+    std::vector<std::size_t> face;
+    for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(Mesh::Face_index(static_cast<Mesh::size_type>(k))), mesh))
+      face.push_back(report.mesh_to_input[v]);
+    const auto start = std::find(face.begin(), face.end(), polygons[k].front());
+    if(start != face.end())
+      std::rotate(face.begin(), start, face.end());
+    changed_faces += face != polygons[k];
+  }
+  for(Mesh::Vertex_index v : mesh.vertices())
+    stale_vertex_halfedges += mesh.target(mesh.halfedge(v)) != v;
+  BOOST_TEST(moved_points == 0u);
+  BOOST_TEST(changed_faces == 0u);
+  BOOST_TEST(stale_vertex_halfedges == 0u);
+}
+
+#if defined(__GLIBC__)
+// The command-line tool's allocator setting: glibc must accept both values (it refuses an mmap
+// threshold above 32 MiB on 64-bit systems, and the call would then change nothing).
+BOOST_AUTO_TEST_CASE(allocator_setting_is_accepted)
+{
+  BOOST_TEST(CGAL::keep_freed_memory_for_reuse());
+}
+#endif
 
 BOOST_AUTO_TEST_CASE(defaults_are_the_papers)
 {

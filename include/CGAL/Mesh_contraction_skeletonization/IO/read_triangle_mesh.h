@@ -576,6 +576,92 @@ void parse_binary_OFF(const std::string& text, const std::string& name, PointRan
   }
 }
 
+// Adds the polygons of a soup to `tm`, which holds their vertices, by writing the halfedge arrays
+// directly, if every edge is shared by exactly two polygons that run through it in opposite
+// directions (a closed, consistently oriented surface; a pinched vertex is still possible and is
+// the caller's check). Otherwise returns false and leaves `tm` untouched. Polygon k has the corners
+// corners[begin[k]] .. corners[begin[k + 1] - 1], which index `vertex_of_corner_point`.
+// Why: Surface_mesh::add_face() (through Euler::add_face) allocates and searches per face: 0.56 s
+// of the read at 832k faces, against ~0.1 s here, on the path that every clean input takes.
+template <class Point>
+bool add_faces_of_closed_soup(const std::vector<std::size_t>& corners, const std::vector<std::size_t>& begin,
+                              const std::vector<std::size_t>& vertex_of_corner_point, Surface_mesh<Point>& tm)
+{
+  typedef typename Surface_mesh<Point>::Vertex_index Vertex_index;
+  typedef typename Surface_mesh<Point>::Halfedge_index Halfedge_index;
+  typedef typename Surface_mesh<Point>::Face_index Face_index;
+  typedef std::uint32_t Index; // Surface_mesh's indices are 32 bits wide too
+  const std::size_t nh = corners.size(), nv = tm.number_of_vertices();
+  if(nh >= std::numeric_limits<Index>::max() / 2 || tm.number_of_halfedges() != 0 || tm.number_of_faces() != 0)
+    return false;
+  // halfedge k runs from corner k to the next corner of its polygon
+  std::vector<Index> vertex(nh), next(nh);
+  for(std::size_t f = 0; f + 1 < begin.size(); ++f)
+    for(std::size_t k = begin[f]; k < begin[f + 1]; ++k)
+    {
+      vertex[k] = static_cast<Index>(vertex_of_corner_point[corners[k]]);
+      next[k] = static_cast<Index>(k + 1 < begin[f + 1] ? k + 1 : begin[f]);
+    }
+  // the halfedges leaving each vertex, with their targets (a counting sort): the opposite of a -> b
+  // is found by a contiguous scan of b's list
+  std::vector<Index> first(nv + 1, 0), leaving(nh), leaving_target(nh);
+  for(std::size_t k = 0; k < nh; ++k)
+    ++first[vertex[k] + 1];
+  for(std::size_t v = 0; v < nv; ++v)
+    first[v + 1] += first[v];
+  {
+    std::vector<Index> fill(first.begin(), first.end() - 1);
+    for(std::size_t k = 0; k < nh; ++k)
+    {
+      const Index slot = fill[vertex[k]]++;
+      leaving[slot] = static_cast<Index>(k);
+      leaving_target[slot] = vertex[next[k]];
+    }
+  }
+  // exactly one halfedge b -> a for each a -> b: then each edge has two sides in opposite directions.
+  // Edge e gets the Surface_mesh halfedges 2e (the side met first) and 2e + 1.
+  const Index none = std::numeric_limits<Index>::max();
+  std::vector<Index> halfedge_of(nh, none);
+  Index halfedges = 0;
+  for(std::size_t k = 0; k < nh; ++k)
+  {
+    const Index a = vertex[k], b = vertex[next[k]];
+    std::size_t found = 0;
+    Index opposite = none;
+    for(Index i = first[b]; i < first[b + 1]; ++i)
+      if(leaving_target[i] == a)
+      {
+        opposite = leaving[i];
+        ++found;
+      }
+    if(found != 1)
+      return false;
+    if(halfedge_of[k] == none)
+    {
+      halfedge_of[k] = halfedges++;
+      halfedge_of[opposite] = halfedges++;
+    }
+  }
+  const std::size_t faces = begin.size() - 1;
+  tm.resize(static_cast<typename Surface_mesh<Point>::size_type>(nv), static_cast<typename Surface_mesh<Point>::size_type>(nh / 2),
+            static_cast<typename Surface_mesh<Point>::size_type>(faces));
+  for(std::size_t f = 0; f < faces; ++f)
+  {
+    const Face_index face(static_cast<typename Surface_mesh<Point>::size_type>(f));
+    tm.set_halfedge(face, Halfedge_index(halfedge_of[begin[f]]));
+    for(std::size_t k = begin[f]; k < begin[f + 1]; ++k)
+    {
+      const Halfedge_index h(halfedge_of[k]);
+      const Vertex_index target(static_cast<typename Surface_mesh<Point>::size_type>(vertex[next[k]]));
+      tm.set_face(h, face);
+      tm.set_target(h, target);
+      tm.set_next(h, Halfedge_index(halfedge_of[next[k]]));
+      tm.set_halfedge(target, h);
+    }
+  }
+  return true;
+}
+
 // True if `tm` is a closed triangle mesh whose connectivity can be walked safely. Every index is
 // checked against the arrays before it is followed: PMP::remove_degenerate_faces() (CGAL 5.5) can
 // leave a face whose cycle runs through removed or out-of-range halfedges on a pair of faces with
@@ -832,13 +918,20 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     }
   }
   std::vector<Point> soup_points(points.begin(), points.end());
-  std::vector<std::vector<std::size_t> > soup;
-  soup.reserve(polygons.size());
+  // The cleaned soup, flat (one allocation instead of one per polygon): polygon k has the corners
+  // soup_corners[soup_begin[k]] .. soup_corners[soup_begin[k + 1] - 1].
+  std::vector<std::size_t> soup_corners, soup_begin;
   {
     // Each polygon (vertices replaced by their representatives, repeats removed) and its sorted
     // vertex list, flat. Duplicates: sort the polygons by a hash of the sorted list, compare the
     // lists within runs of equal hashes, keep the first polygon of each set of equal ones.
     std::vector<std::size_t> cleaned, keys, begin_of{0};
+    std::size_t input_corners = 0;
+    for(const auto& polygon : polygons)
+      input_corners += polygon.size();
+    cleaned.reserve(input_corners);
+    keys.reserve(input_corners);
+    begin_of.reserve(polygons.size() + 1);
     std::vector<std::size_t> p;
     for(const auto& polygon : polygons)
     {
@@ -902,15 +995,27 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
         r = end;
       }
     }
-    for(std::size_t f = 0; f < kept; ++f)
-      if(!duplicate[f])
-        soup.emplace_back(cleaned.begin() + static_cast<std::ptrdiff_t>(begin_of[f]),
-                          cleaned.begin() + static_cast<std::ptrdiff_t>(begin_of[f + 1]));
+    if(report.dropped_duplicate_polygons == 0)
+    {
+      soup_corners = std::move(cleaned);
+      soup_begin = std::move(begin_of);
+    }
+    else
+    {
+      soup_begin.push_back(0);
+      for(std::size_t f = 0; f < kept; ++f)
+        if(!duplicate[f])
+        {
+          soup_corners.insert(soup_corners.end(), cleaned.begin() + static_cast<std::ptrdiff_t>(begin_of[f]),
+                              cleaned.begin() + static_cast<std::ptrdiff_t>(begin_of[f + 1]));
+          soup_begin.push_back(soup_corners.size());
+        }
+    }
   }
   notice(report.merged_duplicate_vertices, "duplicate vertices merged into the earlier vertex at the same position");
   notice(report.dropped_degenerate_polygons, "degenerate faces (fewer than 3 distinct vertices) dropped");
   notice(report.dropped_duplicate_polygons, "duplicate faces dropped");
-  if(soup.empty())
+  if(soup_begin.size() < 2)
     throw Error(Error::EMPTY_MESH, name + ": no face is left after removing degenerate faces");
 
   // --- 2. build the mesh from the referenced points, in soup order. Usually the soup already is an
@@ -925,31 +1030,49 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   auto build_mesh = [&]() {
     tm.clear();
     report.mesh_to_input.clear();
-    std::size_t corners = 0;
-    for(const auto& p : soup)
-      corners += p.size();
-    tm.reserve(static_cast<typename Mesh::size_type>(soup_points.size()), static_cast<typename Mesh::size_type>(corners / 2),
-               static_cast<typename Mesh::size_type>(soup.size()));
+    tm.reserve(static_cast<typename Mesh::size_type>(soup_points.size()), static_cast<typename Mesh::size_type>(soup_corners.size() / 2),
+               static_cast<typename Mesh::size_type>(soup_begin.size() - 1));
     mesh_of_point.assign(soup_points.size(), npos);
-    for(const auto& p : soup)
-      for(std::size_t v : p)
-        mesh_of_point[v] = 0;
+    for(std::size_t v : soup_corners)
+      mesh_of_point[v] = 0;
     for(std::size_t j = 0; j < soup_points.size(); ++j)
       if(mesh_of_point[j] == 0)
       {
         mesh_of_point[j] = static_cast<std::size_t>(tm.add_vertex(soup_points[j]));
         report.mesh_to_input.push_back(copy_of[j]);
       }
+    if(Mesh_contraction_internal::add_faces_of_closed_soup(soup_corners, soup_begin, mesh_of_point, tm))
+      return true;
+    // with a boundary or a non-manifold edge: face by face (add_face() refuses what would break the
+    // halfedge structure)
     std::vector<Vertex_index> f;
-    for(const auto& p : soup)
+    for(std::size_t k = 0; k + 1 < soup_begin.size(); ++k)
     {
       f.clear();
-      for(std::size_t v : p)
-        f.push_back(Vertex_index(static_cast<typename Mesh::size_type>(mesh_of_point[v])));
+      for(std::size_t c = soup_begin[k]; c < soup_begin[k + 1]; ++c)
+        f.push_back(Vertex_index(static_cast<typename Mesh::size_type>(mesh_of_point[soup_corners[c]])));
       if(tm.add_face(f) == Mesh::null_face())
         return false;
     }
     return true;
+  };
+  // PMP's orienter works on nested vectors (only on the repair path)
+  auto unflatten_soup = [&]() {
+    std::vector<std::vector<std::size_t> > soup;
+    soup.reserve(soup_begin.size() - 1);
+    for(std::size_t k = 0; k + 1 < soup_begin.size(); ++k)
+      soup.emplace_back(soup_corners.begin() + static_cast<std::ptrdiff_t>(soup_begin[k]),
+                        soup_corners.begin() + static_cast<std::ptrdiff_t>(soup_begin[k + 1]));
+    return soup;
+  };
+  auto flatten_soup = [&](const std::vector<std::vector<std::size_t> >& soup) {
+    soup_corners.clear();
+    soup_begin.assign(1, 0);
+    for(const auto& polygon : soup)
+    {
+      soup_corners.insert(soup_corners.end(), polygon.begin(), polygon.end());
+      soup_begin.push_back(soup_corners.size());
+    }
   };
   auto has_pinched_vertex = [&tm]() {
     std::vector<Halfedge_index> pinched;
@@ -974,13 +1097,15 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       } visitor;
       visitor.copy_of = &copy_of;
       visitor.reversed = &report.reoriented_polygons;
+      std::vector<std::vector<std::size_t> > soup = unflatten_soup();
       PMP::orient_polygon_soup(soup_points, soup, parameters::visitor(visitor));
+      flatten_soup(soup);
       report.split_non_manifold_vertices = soup_points.size() - n;
       copy_of.resize(soup_points.size(), npos);
       notice(report.split_non_manifold_vertices, "non-manifold vertices split into separate copies");
       notice(report.reoriented_polygons, "faces reversed for a consistent orientation");
     }
-    if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
+    if(!PMP::is_polygon_soup_a_polygon_mesh(unflatten_soup()))
       throw Error(Error::NON_MANIFOLD, name + (repair ? ": non-manifold or non-orientable surface that cannot be repaired"
                                                       : ": non-manifold or inconsistently oriented surface"));
     if(!build_mesh())
