@@ -523,8 +523,15 @@ private:
     Mesh_contraction_internal::extract_and_validate(tmesh_, vpm_, traits_, input_vertices_, xyz, faces);
     // Every step runs in the shape's own frame, so that a rotated or rescaled input gives the same
     // skeleton, rotated or rescaled (internal/Canonical_frame.h). The frame is computed over the
-    // vertices in canonical order, then the canonical mesh is built again from the new coordinates.
-    frame_ = Mesh_contraction_internal::canonical_frame(Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces).points);
+    // vertices in canonical order, then the canonical mesh is built from the new coordinates.
+    {
+      const std::vector<std::size_t> order = Mesh_contraction_internal::canonical_vertex_order(xyz, faces);
+      Mesh_contraction_internal::Positions sorted(static_cast<Eigen::Index>(order.size()), 3);
+      for(std::size_t c = 0; c < order.size(); ++c)
+        for(int k = 0; k < 3; ++k)
+          sorted(static_cast<Eigen::Index>(c), k) = xyz[order[c]][static_cast<std::size_t>(k)];
+      frame_ = Mesh_contraction_internal::canonical_frame(sorted);
+    }
     for(std::array<double, 3>& p : xyz)
     {
       const Eigen::RowVector3d q = frame_.to_canonical(Eigen::RowVector3d(p[0], p[1], p[2]));
@@ -533,7 +540,7 @@ private:
     mesh_ = Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces);
     canonical_of_vertex_.reserve(mesh_.number_of_vertices());
     for(std::size_t c = 0; c < mesh_.input_index.size(); ++c)
-      canonical_of_vertex_.emplace(input_vertices_[mesh_.input_index[c]], static_cast<Eigen::Index>(c));
+      canonical_of_vertex_.add(input_vertices_[mesh_.input_index[c]], static_cast<int>(c));
   }
 
   void check_positive(double w, const char* name) const
@@ -611,9 +618,9 @@ private:
 
   Eigen::Index canonical_index(vertex_descriptor v) const
   {
-    const auto it = canonical_of_vertex_.find(v);
-    CGAL_precondition(it != canonical_of_vertex_.end());
-    return it->second;
+    const int c = canonical_of_vertex_.find(v);
+    CGAL_precondition(c >= 0);
+    return static_cast<Eigen::Index>(c);
   }
 
   vertex_descriptor input_vertex(int canonical) const
@@ -667,7 +674,7 @@ private:
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0;
-  std::unordered_map<vertex_descriptor, Eigen::Index, boost::hash<vertex_descriptor> > canonical_of_vertex_;
+  Mesh_contraction_internal::Vertex_numbering<vertex_descriptor> canonical_of_vertex_; // vertices that faces use
 };
 
 /// \ingroup PkgMeshContractionSkeletonizationRef

@@ -44,16 +44,9 @@ struct Indexed_mesh
   std::size_t number_of_faces() const { return faces.size(); }
 };
 
-/// Builds an `Indexed_mesh` from raw arrays: `xyz[i]` is the position of input vertex `i`,
-/// `input_faces` index into `xyz`. Vertices that no face references are left out (they have no
-/// Laplacian row); `input_index` tells which input vertex each kept vertex is.
-///
-/// Canonical order: vertices sorted lexicographically by (x, y, z); coincident vertices (CGAL's
-/// cow.off has a pair) by the sorted positions of their neighbours, then by input index (only if
-/// those are equal too); each face rotated so that its smallest canonical index comes first
-/// (orientation unchanged), then faces sorted lexicographically.
-inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<double, 3> >& xyz,
-                                                const std::vector<Triangle>& input_faces)
+/// The referenced input vertices in the canonical vertex order of `make_canonical_indexed_mesh()`.
+inline std::vector<std::size_t> canonical_vertex_order(const std::vector<std::array<double, 3> >& xyz,
+                                                       const std::vector<Triangle>& input_faces)
 {
   const std::size_t n_in = xyz.size();
   std::vector<char> referenced(n_in, 0);
@@ -110,7 +103,22 @@ inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<dou
       first = last;
     }
   }
+  return order;
+}
 
+/// Builds an `Indexed_mesh` from raw arrays: `xyz[i]` is the position of input vertex `i`,
+/// `input_faces` index into `xyz`. Vertices that no face references are left out (they have no
+/// Laplacian row); `input_index` tells which input vertex each kept vertex is.
+///
+/// Canonical order: vertices sorted lexicographically by (x, y, z); coincident vertices (CGAL's
+/// cow.off has a pair) by the sorted positions of their neighbours, then by input index (only if
+/// those are equal too); each face rotated so that its smallest canonical index comes first
+/// (orientation unchanged), then faces sorted lexicographically.
+inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<double, 3> >& xyz,
+                                                const std::vector<Triangle>& input_faces)
+{
+  const std::size_t n_in = xyz.size();
+  const std::vector<std::size_t> order = canonical_vertex_order(xyz, input_faces);
   std::vector<int> canonical_of_input(n_in, -1);
   Indexed_mesh mesh;
   mesh.points.resize(static_cast<Eigen::Index>(order.size()), 3);

@@ -22,7 +22,9 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -54,6 +56,55 @@ std::size_t number_of_boundary_loops(const TriangleMesh& tm)
 
 /// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertex_list[i]`) and
 /// throws a Mesh_contraction_skeletonization_error for the first violated precondition.
+// Vertex descriptor -> a non-negative number (position in vertices(tm) here). Descriptors that are integers (Surface_mesh's
+// indices) use an array; others (Polyhedron_3's handles, OpenMesh) a hash map. The hash map was
+// 0.14-0.23 s of the validation at 416k vertices, most of it.
+template <class VertexDescriptor, bool is_integer = std::is_convertible<VertexDescriptor, std::size_t>::value>
+class Vertex_numbering
+{
+public:
+  void reserve(std::size_t n) { index_.reserve(n); }
+  void add(VertexDescriptor v, int i) { index_.emplace(v, i); }
+  int at(VertexDescriptor v) const { return index_.at(v); }
+  int find(VertexDescriptor v) const
+  {
+    const auto it = index_.find(v);
+    return it == index_.end() ? -1 : it->second;
+  }
+
+private:
+  std::unordered_map<VertexDescriptor, int, boost::hash<VertexDescriptor> > index_;
+};
+
+template <class VertexDescriptor>
+class Vertex_numbering<VertexDescriptor, true>
+{
+public:
+  void reserve(std::size_t n) { index_.reserve(n); }
+  void add(VertexDescriptor v, int i)
+  {
+    const std::size_t k = static_cast<std::size_t>(v);
+    if(k >= index_.size())
+      index_.resize(k + 1, -1);
+    index_[k] = i;
+  }
+  int at(VertexDescriptor v) const
+  {
+    const std::size_t k = static_cast<std::size_t>(v);
+    if(k >= index_.size() || index_[k] < 0)
+      throw std::out_of_range("Vertex_numbering: a face refers to a vertex that vertices() does not list");
+    return index_[k];
+  }
+  int find(VertexDescriptor v) const
+  {
+    const std::size_t k = static_cast<std::size_t>(v);
+    return k < index_.size() ? index_[k] : -1;
+  }
+
+private:
+  std::vector<int> index_;
+};
+
 template <class TriangleMesh, class VertexPointMap, class Traits>
 void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Traits& traits,
                           std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_list,
@@ -67,7 +118,8 @@ void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Trai
   vertex_list.clear();
   xyz.clear();
   faces_out.clear();
-  std::unordered_map<vertex_descriptor, int, boost::hash<vertex_descriptor> > index;
+  Vertex_numbering<vertex_descriptor> index;
+  index.reserve(static_cast<std::size_t>(num_vertices(tm)));
   for(vertex_descriptor v : vertices(tm))
   {
     const auto& p = get(vpm, v);
@@ -77,7 +129,7 @@ void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Trai
     if(!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
       throw Error(Error::NON_FINITE_POINT, "vertex " + std::to_string(vertex_list.size())
                                              + " has a non-finite coordinate (NaN or infinity)");
-    index.emplace(v, static_cast<int>(vertex_list.size()));
+    index.add(v, static_cast<int>(vertex_list.size()));
     vertex_list.push_back(v);
     xyz.push_back(c);
   }
