@@ -1125,7 +1125,10 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       ++report.triangulated_polygons;
   if(report.triangulated_polygons > 0)
   {
-    if(!PMP::triangulate_faces(tm))
+    // Quads are split along a diagonal; larger polygons by PMP's hole-filling triangulation (the
+    // one step 5 uses), not by its default 2D constrained Delaunay triangulation in the polygon's
+    // plane: that one never returned on a non-planar, self-overlapping octagon (found by our fuzzer).
+    if(!PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)))
       throw Error(Error::NOT_TRIANGLE_MESH, name + ": a face with more than 3 vertices could not be triangulated");
     notice(report.triangulated_polygons, "faces with more than 3 vertices triangulated");
   }
@@ -1179,7 +1182,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       all_triangles = all_triangles && tm.degree(f) == 3;
     if(!all_triangles)
     {
-      bool triangulated = PMP::triangulate_faces(tm) && tm.is_valid(false);
+      bool triangulated = PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)) && tm.is_valid(false);
       for(Face_index f : tm.faces())
         triangulated = triangulated && tm.degree(f) == 3;
       if(!triangulated)
