@@ -567,7 +567,15 @@ BOOST_DATA_TEST_CASE(repair_keeps_a_clean_closed_soup, boost::unit_test::data::m
   BOOST_TEST(stale_vertex_halfedges == 0u);
 }
 
-#if defined(__GLIBC__)
+// AddressSanitizer replaces malloc, and its mallopt() accepts nothing: the check is for glibc's own.
+#if defined(__SANITIZE_ADDRESS__)
+#define MCS_TEST_MALLOC_REPLACED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
+#define MCS_TEST_MALLOC_REPLACED 1
+#endif
+#endif
+#if defined(__GLIBC__) && !defined(MCS_TEST_MALLOC_REPLACED)
 // The command-line tool's allocator setting: glibc must accept both values (it refuses an mmap
 // threshold above 32 MiB on 64-bit systems, and the call would then change nothing).
 BOOST_AUTO_TEST_CASE(allocator_setting_is_accepted)

@@ -32,7 +32,8 @@ namespace CGAL {
 /// systems (larger blocks still come from `mmap()` and go back to the system when freed), and the
 /// trim threshold to its maximum, so that freed memory stays in the heap. Setting either also stops
 /// glibc's own adjustment of the thresholds.
-/// \returns `true` if the settings were applied, `false` with another C library (nothing changes).
+/// \returns `true` if the settings were applied; `false` with another C library or where malloc is
+/// replaced (e.g. under AddressSanitizer, whose `mallopt()` accepts nothing); nothing changes then.
 inline bool keep_freed_memory_for_reuse()
 {
 #if defined(__GLIBC__)
