@@ -54,11 +54,9 @@ std::size_t number_of_boundary_loops(const TriangleMesh& tm)
   return loops;
 }
 
-/// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertex_list[i]`) and
-/// throws a Mesh_contraction_skeletonization_error for the first violated precondition.
-// Vertex descriptor -> a non-negative number (position in vertices(tm) here). Descriptors that are integers (Surface_mesh's
-// indices) use an array; others (Polyhedron_3's handles, OpenMesh) a hash map. The hash map was
-// 0.14-0.23 s of the validation at 416k vertices, most of it.
+// Vertex descriptor -> a non-negative number (position in vertices(tm) here). Descriptors that are
+// integers (Surface_mesh's indices) use an array; others (Polyhedron_3's handles, OpenMesh) a hash
+// map. The hash map was 0.14-0.23 s of the validation at 416k vertices, most of it.
 template <class VertexDescriptor, bool is_integer = std::is_convertible<VertexDescriptor, std::size_t>::value>
 class Vertex_numbering
 {
@@ -105,6 +103,8 @@ private:
   std::vector<int> index_;
 };
 
+/// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertex_list[i]`) and
+/// throws a Mesh_contraction_skeletonization_error for the first violated precondition.
 template <class TriangleMesh, class VertexPointMap, class Traits>
 void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Traits& traits,
                           std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_list,
