@@ -104,36 +104,23 @@ public:
     // Costs never change, so the initial edges are sorted once and only the edges that collapses
     // create go through a heap; taking the smaller of the two heads gives the order of a single
     // priority queue (a heap of all 2.5M entries at 416k vertices spent 0.7 s in cache misses).
-    // Both directions of an edge have the same cost: each edge is sorted once, taken from the face
-    // in which it runs from the smaller index to the larger (on a closed surface from a halfedge
-    // graph there is exactly one such face), then both directions are listed and each run of equal
-    // costs is put in (source, target) order, the order of sorting all directed entries (half the
-    // sorting work: 0.6 s -> 0.3 s at 416k vertices).
+    // Both directions of an edge have the same cost, and the order (cost, source, target) puts the
+    // one from the smaller index first. So an edge enters the order once, in that direction; only if
+    // that collapse is refused does the other direction enter the heap, which gives it back exactly
+    // when a list of both directions would have reached it (after an accepted collapse the other
+    // direction would have been skipped: its target is gone). The same proxy as listing both
+    // directions, with half the entries to sort and sift (simplification at 416k: 2.0 s -> 1.6 s).
+    // The initial edges: each taken from the face in which it runs from the smaller index to the
+    // larger (on a closed surface from a halfedge graph there is exactly one such face).
     const Collapse_entry_greater greater;
     const auto before = [&greater](const Entry& a, const Entry& b) { return greater(b, a); };
     std::vector<Entry> initial;
-    initial.reserve(faces_.size() * 3);
+    initial.reserve(faces_.size() * 3 / 2);
     for(const Triangle& t : faces_)
       for(std::size_t k = 0; k < 3; ++k)
         if(t[k] < t[(k + 1) % 3])
           initial.push_back(entry(t[k], t[(k + 1) % 3]));
     std::sort(initial.begin(), initial.end(), before);
-    const std::size_t edges = initial.size();
-    initial.resize(2 * edges);
-    for(std::size_t e = edges; e-- > 0;)
-    {
-      initial[2 * e] = initial[e];
-      initial[2 * e + 1] = Entry{initial[e].cost, initial[e].target, initial[e].source};
-    }
-    for(std::size_t begin = 0; begin < initial.size();)
-    {
-      std::size_t end = begin + 1;
-      while(end < initial.size() && initial[end].cost == initial[begin].cost)
-        ++end;
-      if(end - begin > 1)
-        std::sort(initial.begin() + static_cast<std::ptrdiff_t>(begin), initial.begin() + static_cast<std::ptrdiff_t>(end), before);
-      begin = end;
-    }
     std::size_t next_initial = 0;
     while(alive > target_ && (next_initial < initial.size() || !queue_.empty()))
     {
@@ -148,7 +135,11 @@ public:
       if(!alive_[static_cast<std::size_t>(e.source)] || !alive_[static_cast<std::size_t>(e.target)])
         continue;
       if(!is_valid_collapse(e.source, e.target))
+      {
+        if(e.source < e.target)
+          queue_.push(Entry{e.cost, e.target, e.source});
         continue;
+      }
       collapse(e.source, e.target);
       --alive;
     }
@@ -265,13 +256,10 @@ private:
     parent_[static_cast<std::size_t>(i)] = j;
     collapses_.emplace_back(i, j);
     --component_size_[static_cast<std::size_t>(component_[static_cast<std::size_t>(j)])];
-    // the edges (j, k) new to j need entries
+    // the edges (j, k) new to j need an entry, from the smaller index (see run())
     for(int k : ring_i_)
       if(k != j && mark_[static_cast<std::size_t>(k)] != stamp_)
-      {
-        queue_.push(entry(j, k));
-        queue_.push(entry(k, j));
-      }
+        queue_.push(entry(std::min(j, k), std::max(j, k)));
   }
 
   Proxy_mesh make_result()
