@@ -247,6 +247,15 @@ public:
     merge_ratio_ = r;
   }
 
+  /// Whether `refine_embedding()` measures a boundary loop's displacement from the loop's centre, so
+  /// that a regular node goes to the mean of its two boundary loops' centres and a junction to the
+  /// loop-length weighted mean of its loops' centres (our change to equation 9, see the user manual,
+  /// "Embedding refinement"). Default: true. With false, the paper's equation 9: the mean
+  /// displacement of the loops' contracted vertices.
+  bool centres_at_boundary_loops() const { return centre_at_loops_; }
+  /// Sets whether nodes are centred at their boundary loops' centres (true) or by equation 9 (false).
+  void set_centre_at_boundary_loops(bool at_loops) { centre_at_loops_ = at_loops; }
+
   /// Whether `refine_embedding()` splits an edge that leaves the mesh at a point inside (our addition
   /// to Section 6, see the user manual, "Edges outside the mesh"). Default: true. With false, the
   /// refined skeleton has the unrefined one's nodes less the junction merges, as in the paper
@@ -462,7 +471,7 @@ public:
       throw Mesh_contraction_skeletonization_error(Mesh_contraction_skeletonization_error::WRONG_STEP_ORDER,
                                                    "refine_embedding() needs connectivity_surgery() first");
     Mesh_contraction_internal::Index_skeleton refined = unrefined_;
-    Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions());
+    Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions(), centre_at_loops_);
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
     number_of_region_slices_ = slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_) : 0;
     if(!oracle_)
@@ -662,6 +671,7 @@ private:
   double merge_ratio_ = 0.9;
   bool split_edges_ = true;
   bool slice_regions_ = true;
+  bool centre_at_loops_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
   Mesh_contraction_internal::Surgery_result surgery_;

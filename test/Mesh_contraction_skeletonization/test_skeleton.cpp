@@ -744,6 +744,119 @@ BOOST_AUTO_TEST_CASE(edge_leaving_a_c_shape_is_split_inside)
   BOOST_TEST(std::count(owner.begin(), owner.end(), -1) == 0);
 }
 
+// Equation 9 moves a node by its boundary loops' mean displacement, which centres it only if the
+// loops' contracted vertices sit where the node is. A tube of 6 rings, three nodes of two rings each;
+// every vertex contracted exactly onto the axis, but the middle node (the contracted position of its
+// surviving vertex, as in a part the contraction left thick) 0.6 radii off the axis. Centred at its
+// boundary loops (our default), the node goes to the axis; by equation 9 as written it stays off.
+BOOST_AUTO_TEST_CASE(regular_node_is_centred_at_its_boundary_loops)
+{
+  const auto tube_with_off_axis_node = [](internal::Indexed_mesh& tube, internal::Positions& contracted) {
+    const int rings = 6, per_ring = 8;
+    tube = internal::Indexed_mesh();
+    tube.points.resize(rings * per_ring, 3);
+    contracted.resize(rings * per_ring, 3);
+    for(int r = 0; r < rings; ++r)
+      for(int v = 0; v < per_ring; ++v)
+      {
+        const double angle = 2. * CGAL_PI * v / per_ring;
+        tube.points.row(r * per_ring + v) = Eigen::RowVector3d(std::cos(angle), std::sin(angle), double(r));
+        contracted.row(r * per_ring + v) = Eigen::RowVector3d(0., 0., double(r));
+      }
+    for(int r = 0; r + 1 < rings; ++r)
+      for(int v = 0; v < per_ring; ++v)
+      {
+        const int a = r * per_ring + v, b = r * per_ring + (v + 1) % per_ring;
+        tube.faces.push_back({a, b, b + per_ring});
+        tube.faces.push_back({a, b + per_ring, a + per_ring});
+      }
+    internal::Index_skeleton skeleton;
+    skeleton.positions.resize(3, 3);
+    skeleton.positions.row(0) = Eigen::RowVector3d(0., 0., 0.5);
+    skeleton.positions.row(1) = Eigen::RowVector3d(0.6, 0., 2.5);
+    skeleton.positions.row(2) = Eigen::RowVector3d(0., 0., 4.5);
+    skeleton.anchors = skeleton.positions;
+    skeleton.regions.resize(3);
+    for(int i = 0; i < rings * per_ring; ++i)
+      skeleton.regions[static_cast<std::size_t>(i / (2 * per_ring))].push_back(i);
+    skeleton.edges = {{0, 1}, {1, 2}};
+    return skeleton;
+  };
+  internal::Indexed_mesh tube;
+  internal::Positions contracted;
+  internal::Index_skeleton ours = tube_with_off_axis_node(tube, contracted);
+  internal::centre_nodes(ours, tube, contracted);
+  // the middle of its boundary rings 2 and 3
+  BOOST_TEST((ours.positions.row(1) - Eigen::RowVector3d(0., 0., 2.5)).norm() < 1e-12);
+  // the terminals: minus their regions' mean displacement, 0 here
+  BOOST_TEST((ours.positions.row(0) - Eigen::RowVector3d(0., 0., 0.5)).norm() < 1e-12);
+  BOOST_TEST((ours.positions.row(2) - Eigen::RowVector3d(0., 0., 4.5)).norm() < 1e-12);
+
+  internal::Index_skeleton paper = tube_with_off_axis_node(tube, contracted);
+  internal::centre_nodes(paper, tube, contracted, false);
+  BOOST_TEST((paper.positions.row(1) - Eigen::RowVector3d(0.6, 0., 2.5)).norm() < 1e-12);
+
+  // the class option reaches the step: on the elephant the two give different skeletons
+  const Pipeline& p = pipeline("elephant.off");
+  BOOST_TEST(p.skeletonization->centres_at_boundary_loops());
+  Skeletonization s(*p.mesh);
+  s.set_centre_at_boundary_loops(false);
+  Skeleton by_equation_9;
+  s(by_equation_9);
+  BOOST_TEST(identical(by_equation_9, p.refined) != "");
+}
+
+// The split point must lie near the edge it splits. An inward chord can run along a limb, and its
+// middle far from both ends (armadillo_loop1 on the proxy: a node 27 units from an edge of length 8
+// between nodes of thickness 3; it got one vertex and a thickness of 26). An oracle that puts the
+// chord's middle a given offset away from the outside stretch: far, the edge stays as it is; near,
+// it is split there.
+BOOST_AUTO_TEST_CASE(edge_split_point_stays_near_the_edge)
+{
+  struct Offset_chord_oracle
+  {
+    Eigen::RowVector3d offset;
+    // the edge from (0,0,0) to (1,0,0) is outside between x = 0.3 and 0.7; everything else is inside
+    bool is_inside(const Eigen::RowVector3d& x) const
+    {
+      return !(std::abs(x(0) - 0.5) < 0.2 && std::abs(x(1)) < 1e-9 && std::abs(x(2)) < 1e-9);
+    }
+    double distance_to_surface(const Eigen::RowVector3d&) const { return 0.1; }
+    bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
+    {
+      q = p + offset;
+      return true;
+    }
+  };
+  const auto splits_with_chord_offset = [](const Eigen::RowVector3d& offset, internal::Index_skeleton& skeleton) {
+    // two nodes of thickness 0.2, each with a ring of 8 vertices round it
+    internal::Positions points(16, 3);
+    for(int k = 0; k < 2; ++k)
+      for(int v = 0; v < 8; ++v)
+        points.row(8 * k + v) = Eigen::RowVector3d(k, 0.2 * std::cos(v * CGAL_PI / 4.), 0.2 * std::sin(v * CGAL_PI / 4.));
+    skeleton = internal::Index_skeleton();
+    skeleton.positions.resize(2, 3);
+    skeleton.positions.row(0) = Eigen::RowVector3d(0., 0., 0.);
+    skeleton.positions.row(1) = Eigen::RowVector3d(1., 0., 0.);
+    skeleton.anchors = skeleton.positions;
+    skeleton.regions = {{0, 1, 2, 3, 4, 5, 6, 7}, {8, 9, 10, 11, 12, 13, 14, 15}};
+    skeleton.edges = {{0, 1}};
+    return internal::split_edges_leaving_the_mesh(skeleton, Offset_chord_oracle{offset}, points);
+  };
+  internal::Index_skeleton skeleton;
+  // near: 0.3 from the edge (reach: deepest 0.1 + 2 x thickness 0.2 = 0.5)
+  BOOST_TEST(splits_with_chord_offset(Eigen::RowVector3d(0., 0.3, 0.), skeleton) == 1u);
+  BOOST_TEST_REQUIRE(skeleton.number_of_nodes() == 3u);
+  BOOST_TEST(std::abs(skeleton.positions(2, 1) - 0.3) < 1e-12);
+  BOOST_TEST(skeleton.edges.size() == 2u);
+  // far: 5 edge lengths away, the split is refused and the graph unchanged
+  BOOST_TEST(splits_with_chord_offset(Eigen::RowVector3d(0., 5., 0.), skeleton) == 0u);
+  BOOST_TEST(skeleton.number_of_nodes() == 2u);
+  BOOST_TEST(skeleton.edges.size() == 1u);
+  BOOST_TEST(skeleton.regions[0].size() == 8u);
+  BOOST_TEST(skeleton.regions[1].size() == 8u);
+}
+
 // unrefined_skeleton() gives back the surgery's output, and refinement with merging disabled keeps
 // the graph (same nodes, same edges), only moving the nodes.
 BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)

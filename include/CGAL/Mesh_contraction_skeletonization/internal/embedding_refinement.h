@@ -106,7 +106,21 @@ inline std::vector<std::vector<int> > node_neighbors(const Index_skeleton& skele
 }
 
 /// Moves every node to the centre of its region (equation 9 and the rules after it).
-inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, const Positions& contracted)
+///
+/// With `at_boundary_loops` (our default), a loop's displacement is measured from the loop's own
+/// centre instead of from its contracted vertices: d_j = u - c_j, where c_j is the loop's centre
+/// (its vertices' input positions weighted by the lengths l_{j,i}, as in equation 9) and u the
+/// node's position. The rules after equation 9 then put a regular node at (c_1 + c_2) / 2 and a
+/// junction at the loop-length weighted mean of its loops' centres. Why: equation 9 moves the node
+/// by the loops' mean displacement, which puts it at the loops' centre only if the loops' contracted
+/// vertices sit where the node is. They sit at the borders with the neighbouring nodes, and where the
+/// contraction left a sheet or a thick part (the coarse proxy of a large mesh, a flat torso) the
+/// difference is carried into the node's position. On the 16 meshes of the quality table the mean
+/// centredness rose from 0.545 to 0.566 (higher on every mesh), the samples inside from 99.75% to
+/// 99.80%, and on the proxy of armadillo, Loop 1, from 0.595 to 0.622. Terminals follow the paper
+/// either way. With `at_boundary_loops` false, the paper's equation 9 as written.
+inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, const Positions& contracted,
+                         bool at_boundary_loops = true)
 {
   const std::size_t m = skeleton.number_of_nodes();
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
@@ -166,7 +180,7 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
     begin = end;
     for(int v : s)
       in_loop[static_cast<std::size_t>(v)] = loop_id;
-    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+    Eigen::RowVector3d sum = Eigen::RowVector3d::Zero(), centre_sum = Eigen::RowVector3d::Zero();
     double total = 0.;
     for(int v : s)
     {
@@ -175,17 +189,22 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
         if(in_loop[static_cast<std::size_t>(edge_end[q])] == loop_id)
           l += (mesh.points.row(v) - mesh.points.row(edge_end[q])).norm();
       sum += l * displacement.row(v);
+      centre_sum += l * mesh.points.row(v);
       total += l;
     }
     Eigen::RowVector3d d = Eigen::RowVector3d::Zero();
-    if(total > 0.)
+    if(total > 0. && at_boundary_loops)
+      d = skeleton.positions.row(static_cast<Eigen::Index>(k)) - centre_sum / total; // u - c_j
+    else if(total > 0.)
       d = sum / total; // equation (9)
     else
     {
       // no two vertices of the loop share an edge (a loop of one vertex): plain mean
       for(int v : s)
-        d += displacement.row(v);
+        d += at_boundary_loops ? Eigen::RowVector3d(mesh.points.row(v)) : Eigen::RowVector3d(displacement.row(v));
       d /= static_cast<double>(s.size());
+      if(at_boundary_loops)
+        d = skeleton.positions.row(static_cast<Eigen::Index>(k)) - d;
     }
     const double loop_length = total > 0. ? 0.5 * total : 1.; // each loop edge counted at both ends
     ++loop_count[k];
@@ -613,6 +632,15 @@ inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, cons
   return region.empty() ? 0. : sum / static_cast<double>(region.size());
 }
 
+/// Distance from `q` to the segment [a, b].
+inline double distance_to_segment(const Eigen::RowVector3d& q, const Eigen::RowVector3d& a, const Eigen::RowVector3d& b)
+{
+  const Eigen::RowVector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0. ? std::min(1., std::max(0., (q - a).dot(ab) / length2)) : 0.;
+  return (q - (a + t * ab)).norm();
+}
+
 /// Our addition, like `move_nodes_inside()`: two inside nodes can still be joined by an edge that
 /// leaves the shape, where a thin part bends between sparse nodes (femur.off: 5% of the edge samples
 /// were outside). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
@@ -660,11 +688,28 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     if(first >= 0 && deepest <= exit_tolerance * std::min(thickness(e.first), thickness(e.second)))
       first = -1;
     // the split point: the middle of an inward chord at the surface point closest to the middle of
-    // the outside stretch, or else to its first or last sample
+    // the outside stretch, or else to its first or last sample, or else to its other samples from
+    // the middle outwards. It must lie near the edge: an inward chord can run along a limb, and its
+    // middle far from both ends made a node with a bogus region (armadillo_loop1 on the proxy: a
+    // node 27 units from an edge of length 8 between nodes of thickness 3, given one vertex,
+    // thickness 26). Near: within deepest + 2 x the larger thickness of the ends (the chord's
+    // middle lies within about one thickness of the surface point).
     Eigen::RowVector3d q;
     bool found = false;
-    for(const double s : {0.5 * (first + last), double(first), double(last)})
-      if(first >= 0 && !found && oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) && oracle.is_inside(q))
+    const double reach = first >= 0 ? deepest + 2. * std::max(thickness(e.first), thickness(e.second)) : 0.;
+    std::vector<double> candidates;
+    if(first >= 0)
+    {
+      const double middle = 0.5 * (first + last);
+      for(int s = first + 1; s < last; ++s)
+        candidates.push_back(double(s));
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [middle](double a, double b) { return std::abs(a - middle) < std::abs(b - middle); });
+      candidates.insert(candidates.begin(), {middle, double(first), double(last)});
+    }
+    for(const double s : candidates)
+      if(!found && oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) &&
+         distance_to_segment(q, pa, pb) <= reach && oracle.is_inside(q))
         found = true;
     if(!found)
     {
