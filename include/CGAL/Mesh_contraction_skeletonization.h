@@ -533,14 +533,8 @@ private:
     // Every step runs in the shape's own frame, so that a rotated or rescaled input gives the same
     // skeleton, rotated or rescaled (internal/Canonical_frame.h). The frame is computed over the
     // vertices in canonical order, then the canonical mesh is built from the new coordinates.
-    {
-      const std::vector<std::size_t> order = Mesh_contraction_internal::canonical_vertex_order(xyz, faces);
-      Mesh_contraction_internal::Positions sorted(static_cast<Eigen::Index>(order.size()), 3);
-      for(std::size_t c = 0; c < order.size(); ++c)
-        for(int k = 0; k < 3; ++k)
-          sorted(static_cast<Eigen::Index>(c), k) = xyz[order[c]][static_cast<std::size_t>(k)];
-      frame_ = Mesh_contraction_internal::canonical_frame(sorted);
-    }
+    frame_ = Mesh_contraction_internal::canonical_frame(
+      Mesh_contraction_internal::positions_in_order(xyz, Mesh_contraction_internal::canonical_vertex_order(xyz, faces)));
     for(std::array<double, 3>& p : xyz)
     {
       const Eigen::RowVector3d q = frame_.to_canonical(Eigen::RowVector3d(p[0], p[1], p[2]));

@@ -1056,7 +1056,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     }
     return true;
   };
-  // PMP's orienter works on nested vectors (only on the repair path)
+  // PMP's orienter and manifold check work on nested vectors (only when the direct build fails)
   auto unflatten_soup = [&]() {
     std::vector<std::vector<std::size_t> > soup;
     soup.reserve(soup_begin.size() - 1);
@@ -1081,6 +1081,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   };
   if(!build_mesh() || has_pinched_vertex())
   {
+    std::vector<std::vector<std::size_t> > soup = unflatten_soup();
     if(repair)
     {
       struct Visitor : public PMP::Default_orientation_visitor
@@ -1097,17 +1098,17 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       } visitor;
       visitor.copy_of = &copy_of;
       visitor.reversed = &report.reoriented_polygons;
-      std::vector<std::vector<std::size_t> > soup = unflatten_soup();
       PMP::orient_polygon_soup(soup_points, soup, parameters::visitor(visitor));
-      flatten_soup(soup);
       report.split_non_manifold_vertices = soup_points.size() - n;
       copy_of.resize(soup_points.size(), npos);
       notice(report.split_non_manifold_vertices, "non-manifold vertices split into separate copies");
       notice(report.reoriented_polygons, "faces reversed for a consistent orientation");
     }
-    if(!PMP::is_polygon_soup_a_polygon_mesh(unflatten_soup()))
+    if(!PMP::is_polygon_soup_a_polygon_mesh(soup))
       throw Error(Error::NON_MANIFOLD, name + (repair ? ": non-manifold or non-orientable surface that cannot be repaired"
                                                       : ": non-manifold or inconsistently oriented surface"));
+    if(repair)
+      flatten_soup(soup);
     if(!build_mesh())
       throw Error(Error::NON_MANIFOLD, name + ": the faces do not form a 2-manifold surface");
   }
@@ -1120,15 +1121,16 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   notice(report.unreferenced_vertices, "unreferenced vertices (used by no face) left out of the mesh");
 
   // --- 4. triangulate polygons.
+  // Quads are split along a diagonal; larger polygons by PMP's hole-filling triangulation (the one
+  // step 5 uses), not by its default 2D constrained Delaunay triangulation in the polygon's plane:
+  // that one never returned on a non-planar, self-overlapping octagon (found by our fuzzer).
+  auto triangulate_polygons = [&tm]() { return PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)); };
   for(Face_index f : tm.faces())
     if(tm.degree(f) > 3)
       ++report.triangulated_polygons;
   if(report.triangulated_polygons > 0)
   {
-    // Quads are split along a diagonal; larger polygons by PMP's hole-filling triangulation (the
-    // one step 5 uses), not by its default 2D constrained Delaunay triangulation in the polygon's
-    // plane: that one never returned on a non-planar, self-overlapping octagon (found by our fuzzer).
-    if(!PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)))
+    if(!triangulate_polygons())
       throw Error(Error::NOT_TRIANGLE_MESH, name + ": a face with more than 3 vertices could not be triangulated");
     notice(report.triangulated_polygons, "faces with more than 3 vertices triangulated");
   }
@@ -1182,7 +1184,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       all_triangles = all_triangles && tm.degree(f) == 3;
     if(!all_triangles)
     {
-      bool triangulated = PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)) && tm.is_valid(false);
+      bool triangulated = triangulate_polygons() && tm.is_valid(false);
       for(Face_index f : tm.faces())
         triangulated = triangulated && tm.degree(f) == 3;
       if(!triangulated)

@@ -106,6 +106,16 @@ inline std::vector<std::size_t> canonical_vertex_order(const std::vector<std::ar
   return order;
 }
 
+/// The points `xyz[order[c]]`, one row per entry of `order`.
+inline Positions positions_in_order(const std::vector<std::array<double, 3> >& xyz, const std::vector<std::size_t>& order)
+{
+  Positions points(static_cast<Eigen::Index>(order.size()), 3);
+  for(std::size_t c = 0; c < order.size(); ++c)
+    for(int k = 0; k < 3; ++k)
+      points(static_cast<Eigen::Index>(c), k) = xyz[order[c]][static_cast<std::size_t>(k)];
+  return points;
+}
+
 /// Builds an `Indexed_mesh` from raw arrays: `xyz[i]` is the position of input vertex `i`,
 /// `input_faces` index into `xyz`. Vertices that no face references are left out (they have no
 /// Laplacian row); `input_index` tells which input vertex each kept vertex is.
@@ -121,14 +131,10 @@ inline Indexed_mesh make_canonical_indexed_mesh(const std::vector<std::array<dou
   const std::vector<std::size_t> order = canonical_vertex_order(xyz, input_faces);
   std::vector<int> canonical_of_input(n_in, -1);
   Indexed_mesh mesh;
-  mesh.points.resize(static_cast<Eigen::Index>(order.size()), 3);
+  mesh.points = positions_in_order(xyz, order);
   mesh.input_index = order;
   for(std::size_t c = 0; c < order.size(); ++c)
-  {
     canonical_of_input[order[c]] = static_cast<int>(c);
-    for(int k = 0; k < 3; ++k)
-      mesh.points(static_cast<Eigen::Index>(c), k) = xyz[order[c]][static_cast<std::size_t>(k)];
-  }
 
   mesh.faces.reserve(input_faces.size());
   for(const Triangle& f : input_faces)
