@@ -192,20 +192,25 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
       centre_sum += l * mesh.points.row(v);
       total += l;
     }
-    Eigen::RowVector3d d = Eigen::RowVector3d::Zero();
-    if(total > 0. && at_boundary_loops)
-      d = skeleton.positions.row(static_cast<Eigen::Index>(k)) - centre_sum / total; // u - c_j
-    else if(total > 0.)
-      d = sum / total; // equation (9)
+    Eigen::RowVector3d mean_displacement = Eigen::RowVector3d::Zero(), centre = Eigen::RowVector3d::Zero();
+    if(total > 0.)
+    {
+      mean_displacement = sum / total;
+      centre = centre_sum / total;
+    }
     else
     {
-      // no two vertices of the loop share an edge (a loop of one vertex): plain mean
+      // no two vertices of the loop share an edge (a loop of one vertex): plain means
       for(int v : s)
-        d += at_boundary_loops ? Eigen::RowVector3d(mesh.points.row(v)) : Eigen::RowVector3d(displacement.row(v));
-      d /= static_cast<double>(s.size());
-      if(at_boundary_loops)
-        d = skeleton.positions.row(static_cast<Eigen::Index>(k)) - d;
+      {
+        mean_displacement += displacement.row(v);
+        centre += mesh.points.row(v);
+      }
+      mean_displacement /= static_cast<double>(s.size());
+      centre /= static_cast<double>(s.size());
     }
+    const Eigen::RowVector3d d = at_boundary_loops ? Eigen::RowVector3d(skeleton.positions.row(static_cast<Eigen::Index>(k)) - centre) // u - c_j
+                                                   : mean_displacement; // equation (9)
     const double loop_length = total > 0. ? 0.5 * total : 1.; // each loop edge counted at both ends
     ++loop_count[k];
     plain_sum[k] += d;
@@ -685,8 +690,15 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     }
     // an edge that only grazes the surface is left alone: whether it does is decided by rounding
     // (a rotated copy of the mesh would split it differently), and it hardly leaves the shape
-    if(first >= 0 && deepest <= exit_tolerance * std::min(thickness(e.first), thickness(e.second)))
-      first = -1;
+    double reach = 0.; // how far from the edge its split point may lie (below)
+    if(first >= 0)
+    {
+      const double thickness_a = thickness(e.first), thickness_b = thickness(e.second);
+      if(deepest <= exit_tolerance * std::min(thickness_a, thickness_b))
+        first = -1;
+      else
+        reach = deepest + 2. * std::max(thickness_a, thickness_b);
+    }
     // the split point: the middle of an inward chord at the surface point closest to the middle of
     // the outside stretch, or else to its first or last sample, or else to its other samples from
     // the middle outwards. It must lie near the edge: an inward chord can run along a limb, and its
@@ -696,21 +708,24 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     // middle lies within about one thickness of the surface point).
     Eigen::RowVector3d q;
     bool found = false;
-    const double reach = first >= 0 ? deepest + 2. * std::max(thickness(e.first), thickness(e.second)) : 0.;
     std::vector<double> candidates;
     if(first >= 0)
     {
       const double middle = 0.5 * (first + last);
       for(int s = first + 1; s < last; ++s)
-        candidates.push_back(double(s));
+        if(double(s) != middle) // tried first, below
+          candidates.push_back(double(s));
       std::stable_sort(candidates.begin(), candidates.end(),
                        [middle](double a, double b) { return std::abs(a - middle) < std::abs(b - middle); });
       candidates.insert(candidates.begin(), {middle, double(first), double(last)});
     }
     for(const double s : candidates)
-      if(!found && oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) &&
-         distance_to_segment(q, pa, pb) <= reach && oracle.is_inside(q))
+      if(oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) && distance_to_segment(q, pa, pb) <= reach
+         && oracle.is_inside(q))
+      {
         found = true;
+        break;
+      }
     if(!found)
     {
       kept.push_back(e);
