@@ -543,6 +543,9 @@ int run(const Options& o)
 
 int main(int argc, char** argv)
 {
+  // before anything else: huge pages for the allocator (10% of the wall time at 416k vertices), by
+  // running the program again with glibc's tunable set where the system needs it (memory_reuse.h)
+  CGAL::rerun_with_transparent_huge_pages(argv);
   // before any thread starts: freed arrays are reused instead of faulting in fresh pages (10% of
   // the wall time at 416k vertices, see memory_reuse.h)
   CGAL::keep_freed_memory_for_reuse();

@@ -15,8 +15,9 @@
 //   mcs_scaling_benchmark --mesh-dir DIR --cache DIR [--full] [--max-vertices N] [--methods ours,mcf]
 //                         [--time-limit S] [--csv FILE] [--default-allocator]
 //       generates what is missing, runs every mesh and method, prints a Markdown table on stdout.
-//       Every run (both methods) calls CGAL::keep_freed_memory_for_reuse() first, as our
-//       command-line tool does; --default-allocator leaves glibc's defaults, to measure the gain.
+//       Every run (both methods) calls CGAL::rerun_with_transparent_huge_pages() and
+//       CGAL::keep_freed_memory_for_reuse() first, as our command-line tool does;
+//       --default-allocator leaves glibc's defaults, to measure the gain.
 //   mcs_scaling_benchmark --run ours|mcf MESH OUTPUT_PREFIX
 //       one run (what the children do): prints "RESULT key=value ..." on stdout and writes
 //       OUTPUT_PREFIX.polylines.txt (one "2 x y z x y z" line per skeleton edge) and
@@ -386,7 +387,10 @@ int main(int argc, char** argv)
     // given --default-allocator (which measures what the setting gains).
     const char* allocator = std::getenv("MCS_BENCHMARK_ALLOCATOR");
     if(!(allocator && std::string(allocator) == "default"))
+    {
+      CGAL::rerun_with_transparent_huge_pages(argv);
       CGAL::keep_freed_memory_for_reuse();
+    }
     return run_one(argv[2], argv[3], argv[4]);
   }
 

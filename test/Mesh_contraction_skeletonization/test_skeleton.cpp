@@ -595,6 +595,15 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
   BOOST_TEST(internal::move_nodes_inside(kept, oracle, indexed.points) == 0u);
   BOOST_TEST(kept.positions.row(0) == inside_point);
 
+  // the segment test that lets the edge check skip its samples: from the outside mean to an inside
+  // point the segment meets the surface; a segment shorter than the depth of its end does not
+  const Eigen::RowVector3d outside_mean = indexed.points.colwise().mean();
+  BOOST_TEST(oracle.segment_meets_surface(outside_mean, inside_point));
+  const double depth = oracle.distance_to_surface(inside_point);
+  BOOST_TEST_REQUIRE(depth > 0.);
+  BOOST_TEST(!oracle.segment_meets_surface(inside_point, inside_point + Eigen::RowVector3d(0., 0., 0.5 * depth)));
+  BOOST_TEST(!oracle.segment_meets_surface(inside_point, inside_point)); // a point meets nothing
+
   // and the whole pipeline on the C shape keeps every node inside
   const Pipeline& p = pipeline("gen:c_shape");
   std::size_t outside = 0;
@@ -822,6 +831,8 @@ BOOST_AUTO_TEST_CASE(edge_split_point_stays_near_the_edge)
       return !(std::abs(x(0) - 0.5) < 0.2 && std::abs(x(1)) < 1e-9 && std::abs(x(2)) < 1e-9);
     }
     double distance_to_surface(const Eigen::RowVector3d&) const { return 0.1; }
+    // no shortcut: every edge is sampled
+    bool segment_meets_surface(const Eigen::RowVector3d&, const Eigen::RowVector3d&) const { return true; }
     bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
     {
       q = p + offset;

@@ -9,6 +9,14 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#if defined(__GLIBC__) && defined(__linux__)
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <unistd.h>
+#endif
 
 namespace CGAL {
 
@@ -41,6 +49,53 @@ inline bool keep_freed_memory_for_reuse()
   const bool trim = ::mallopt(M_TRIM_THRESHOLD, 0x7fffffff) == 1;
   return threshold && trim;
 #else
+  return false;
+#endif
+}
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Runs the program again, from its start, with glibc's allocator asking the kernel for transparent
+/// huge pages (the tunable `glibc.malloc.hugetlb=1`, glibc 2.35 and later) when the system gives
+/// them only to programs that ask (`/sys/kernel/mm/transparent_hugepage/enabled` reads
+/// `[madvise]`, Debian's default). Call it first thing in `main()`, with `main()`'s `argv`; it
+/// returns (with `false`) when it does not apply: another C library or system, huge pages `always`
+/// or `never`, the tunable already set, the program already re-run, or `execv()` failing. Like
+/// `keep_freed_memory_for_reuse()`, the library never calls it itself (the command-line tool does).
+///
+/// Why: glibc's tunables are read when a program starts, so a running program cannot switch them on
+/// for itself; re-running it with the variable set is the only way. With 2 MiB pages, the arrays of
+/// a large mesh fault in 512 times fewer pages. Measured with the command-line tool on
+/// Loop-subdivided armadillo (416k vertices), alternating runs on a shared 2-core machine: 4.62-4.82
+/// s against 5.18-5.44 s of wall time, the same peak memory (480-494 MiB) and the same skeleton.
+/// A library user gets the same by starting the program with
+/// `GLIBC_TUNABLES=glibc.malloc.hugetlb=1` in its environment.
+inline bool rerun_with_transparent_huge_pages(char** argv)
+{
+#if defined(__GLIBC__) && defined(__linux__)
+  const char* const marker = "CGAL_MCS_RERUN_WITH_HUGE_PAGES";
+  if(argv == nullptr || argv[0] == nullptr || std::getenv(marker) != nullptr)
+    return false;
+  std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
+  const std::string mode((std::istreambuf_iterator<char>(setting)), std::istreambuf_iterator<char>());
+  if(mode.find("[madvise]") == std::string::npos)
+    return false;
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  std::string value = tunables ? tunables : "";
+  if(value.find("glibc.malloc.hugetlb") != std::string::npos)
+    return false;
+  value += (value.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  if(::setenv(marker, "1", 1) != 0 || ::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
+    return false;
+  ::execv("/proc/self/exe", argv);
+  // still here: the program was not replaced; it goes on with the settings it started with
+  if(tunables)
+    ::setenv("GLIBC_TUNABLES", tunables, 1);
+  else
+    ::unsetenv("GLIBC_TUNABLES");
+  return false;
+#else
+  (void)argv;
   return false;
 #endif
 }

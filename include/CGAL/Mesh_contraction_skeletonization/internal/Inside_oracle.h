@@ -130,6 +130,15 @@ public:
     return std::sqrt(tree_->squared_distance(Point(p(0), p(1), p(2))));
   }
 
+  /// Whether the segment [a, b] meets the surface. If it does not, all its points are on the same
+  /// side, so one inside test tells for the whole segment.
+  bool segment_meets_surface(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) const
+  {
+    if(tree_->empty() || a == b)
+      return false;
+    return tree_->do_intersect(K::Segment_3(Point(a(0), a(1), a(2)), Point(b(0), b(1), b(2))));
+  }
+
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.
   bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
   {

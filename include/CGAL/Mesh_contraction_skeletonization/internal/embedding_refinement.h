@@ -124,43 +124,30 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
 {
   const std::size_t m = skeleton.number_of_nodes();
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
-  const std::vector<std::pair<int, int> > mesh_edges = unique_edges(mesh.faces);
+  // the mesh's edges at each vertex (the mesh is closed and consistently oriented: each neighbour
+  // is listed once); a compressed-rows build in one pass, where sorting the edges took 0.4 s of the
+  // refinement at 1.12M vertices
+  const std::size_t n = mesh.number_of_vertices();
+  const Vertex_adjacency adjacency(mesh.faces, n);
   const Positions displacement = contracted - mesh.points; // v~_i - v_i
 
   // boundary loop S_j of node k towards neighbour node m: (k, m, vertex) triples, sorted, so that
   // each loop is a run of equal (k, m) with its vertices increasing (flat arrays: at 416k vertices
   // a map of vectors and per-vertex edge lists took half of the refinement's time)
   std::vector<std::array<int, 3> > loop_vertices;
-  for(const auto& e : mesh_edges)
-  {
-    const int ka = node[static_cast<std::size_t>(e.first)], kb = node[static_cast<std::size_t>(e.second)];
-    if(ka == kb)
-      continue;
-    loop_vertices.push_back({ka, kb, e.first});
-    loop_vertices.push_back({kb, ka, e.second});
-  }
+  for(int a = 0; a < static_cast<int>(n); ++a)
+    for(const int* it = adjacency.neighbours_begin(a); it != adjacency.neighbours_end(a); ++it)
+    {
+      const int b = *it;
+      const int ka = node[static_cast<std::size_t>(a)], kb = node[static_cast<std::size_t>(b)];
+      if(a > b || ka == kb)
+        continue;
+      loop_vertices.push_back({ka, kb, a});
+      loop_vertices.push_back({kb, ka, b});
+    }
   std::sort(loop_vertices.begin(), loop_vertices.end());
   loop_vertices.erase(std::unique(loop_vertices.begin(), loop_vertices.end()), loop_vertices.end());
 
-  // the mesh's edges at each vertex (compressed rows), for the lengths l_{j,i} of the loop edges
-  const std::size_t n = mesh.number_of_vertices();
-  std::vector<std::size_t> first_edge(n + 1, 0);
-  for(const auto& e : mesh_edges)
-  {
-    ++first_edge[static_cast<std::size_t>(e.first) + 1];
-    ++first_edge[static_cast<std::size_t>(e.second) + 1];
-  }
-  for(std::size_t i = 0; i < n; ++i)
-    first_edge[i + 1] += first_edge[i];
-  std::vector<int> edge_end(first_edge[n]);
-  {
-    std::vector<std::size_t> slot(first_edge.begin(), first_edge.end() - 1);
-    for(const auto& e : mesh_edges)
-    {
-      edge_end[slot[static_cast<std::size_t>(e.first)]++] = e.second;
-      edge_end[slot[static_cast<std::size_t>(e.second)]++] = e.first;
-    }
-  }
   std::vector<int> in_loop(n, -1);
 
   // per node: sum of d_j, sum of L_j d_j, sum of L_j, number of loops
@@ -185,9 +172,9 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
     for(int v : s)
     {
       double l = 0.; // l_{j,i}: lengths of the loop edges at v
-      for(std::size_t q = first_edge[static_cast<std::size_t>(v)]; q < first_edge[static_cast<std::size_t>(v) + 1]; ++q)
-        if(in_loop[static_cast<std::size_t>(edge_end[q])] == loop_id)
-          l += (mesh.points.row(v) - mesh.points.row(edge_end[q])).norm();
+      for(const int* w = adjacency.neighbours_begin(v); w != adjacency.neighbours_end(v); ++w)
+        if(in_loop[static_cast<std::size_t>(*w)] == loop_id)
+          l += (mesh.points.row(v) - mesh.points.row(*w)).norm();
       sum += l * displacement.row(v);
       centre_sum += l * mesh.points.row(v);
       total += l;
@@ -654,7 +641,10 @@ inline double distance_to_segment(const Eigen::RowVector3d& q, const Eigen::RowV
 /// vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never gives away
 /// all its vertices; if none is closer, the one nearest to the new node), so every input vertex stays
 /// in exactly one node; the two new edges are checked again, breadth first, up to 16 splits per edge of the input skeleton. The topology is unchanged (an edge becomes
-/// a path). Edges are tested at 32 interior points. Returns the number of splits.
+/// a path). Edges are tested at 32 interior points, unless the edge does not meet the surface (then one
+/// point tells). `Oracle` provides `is_inside(p)`, `distance_to_surface(p)`,
+/// `segment_meets_surface(a, b)` and `inside_point_near(p, q)` (Inside_oracle.h). Returns the number
+/// of splits.
 template <class Oracle>
 std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
 {
@@ -677,6 +667,15 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     const Eigen::RowVector3d pa = skeleton.positions.row(e.first), pb = skeleton.positions.row(e.second);
     int first = -1, last = -1;
     double deepest = 0.;
+    // an edge that does not meet the surface lies on one side of it, and one sample tells which:
+    // one segment query instead of `samples` inside tests (two thirds of the edges at 1.12M
+    // vertices: 0.68 s -> 0.42 s)
+    const bool one_side = !oracle.segment_meets_surface(pa, pb);
+    if(one_side && oracle.is_inside(pa + (pb - pa) * (double(samples / 2) / (samples + 1))))
+    {
+      kept.push_back(e);
+      continue;
+    }
     for(int s = 1; s <= samples && splits_left[static_cast<std::size_t>(origin)] > 0; ++s)
     {
       const Eigen::RowVector3d x = pa + (pb - pa) * (double(s) / (samples + 1));
