@@ -11,7 +11,6 @@
 #endif
 #if defined(__GLIBC__) && defined(__linux__)
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -81,16 +80,18 @@ inline bool rerun_with_transparent_huge_pages(char** argv)
   if(mode.find("[madvise]") == std::string::npos)
     return false;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
-  std::string value = tunables ? tunables : "";
-  if(value.find("glibc.malloc.hugetlb") != std::string::npos)
+  const bool had_tunables = tunables != nullptr;
+  const std::string original = had_tunables ? tunables : ""; // a copy: setenv() replaces the string
+  if(original.find("glibc.malloc.hugetlb") != std::string::npos)
     return false;
-  value += (value.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  const std::string value = original + (original.empty() ? "" : ":") + "glibc.malloc.hugetlb=1";
   if(::setenv(marker, "1", 1) != 0 || ::setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0)
     return false;
   ::execv("/proc/self/exe", argv);
-  // still here: the program was not replaced; it goes on with the settings it started with
-  if(tunables)
-    ::setenv("GLIBC_TUNABLES", tunables, 1);
+  // still here: the program was not replaced; it goes on with the settings it started with (the
+  // marker stays, so that it is not tried again)
+  if(had_tunables)
+    ::setenv("GLIBC_TUNABLES", original.c_str(), 1);
   else
     ::unsetenv("GLIBC_TUNABLES");
   return false;

@@ -125,8 +125,8 @@ inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, con
   const std::size_t m = skeleton.number_of_nodes();
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
   // the mesh's edges at each vertex (the mesh is closed and consistently oriented: each neighbour
-  // is listed once); a compressed-rows build in one pass, where sorting the edges took 0.4 s of the
-  // refinement at 1.12M vertices
+  // is listed once), built in one pass; sorting the unique edges instead made this function take
+  // 0.63 s instead of 0.12 s at 1.12M vertices
   const std::size_t n = mesh.number_of_vertices();
   const Vertex_adjacency adjacency(mesh.faces, n);
   const Positions displacement = contracted - mesh.points; // v~_i - v_i
