@@ -13,6 +13,9 @@
 //     vertex lies on the surface (d <= min distance <= mean distance). HIGHER IS BETTER: 1 means the
 //     node is as far from the surface as from its own vertices, i.e. at the centre of a round
 //     cross-section. The score of a skeleton is the mean over its nodes that have a region;
+//     "centredness per vertex" is the mean over the input vertices of their node's c_k, i.e. each node
+//     weighted by its region's size: the per-node mean depends on how many nodes a method puts in thin
+//     and in thick parts (more nodes in a thick part raise it), the per-vertex mean much less;
 //   - robustness: the change of the skeleton under a random rotation, uniform scaling by 1e-3 and 1e3,
 //     a random vertex and face order, and Gaussian noise (standard deviation 0.5 mean edge length)
 //     along the vertex normals. Change = symmetric Hausdorff distance between the sampled edges of
@@ -31,6 +34,9 @@
 //                          refinement (to see which step a difference comes from)
 //   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
 //                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
+//   --skeleton-dir DIR     write every skeleton compared (ours and MCF, input and transformed runs,
+//                          the latter mapped back to the input's frame) as an OBJ polyline file
+//                          DIR/MESH_METHOD[_TRANSFORMATION].obj, to look at where two differ
 // Exit status: 0 when every mesh was read and our pipeline ran on it, 1 otherwise, 2 on bad usage.
 // Targets that are missed are reported, not turned into a failure: this is a measurement.
 
@@ -235,6 +241,7 @@ struct Quality
 {
   double inside_fraction = 0.;
   double centredness = 0.;
+  double vertex_centredness = 0.; // the mean of c_k over the input vertices (each counts its node's c_k)
   std::size_t nodes_without_region = 0;
 };
 
@@ -248,8 +255,8 @@ Quality quality(const Graph& g, const Mesh& mesh, const Tree& tree, std::size_t 
     inside += side(to_point(s)) != CGAL::ON_UNBOUNDED_SIDE;
   q.inside_fraction = samples.empty() ? 0. : double(inside) / double(samples.size());
 
-  double sum = 0.;
-  std::size_t counted = 0;
+  double sum = 0., vertex_sum = 0.;
+  std::size_t counted = 0, vertices_counted = 0;
   for(std::size_t k = 0; k < g.nodes.size(); ++k)
   {
     if(g.regions[k].empty())
@@ -267,8 +274,11 @@ Quality quality(const Graph& g, const Mesh& mesh, const Tree& tree, std::size_t 
       c = std::min(1., std::sqrt(tree.squared_distance(p)) / mean_distance);
     sum += c;
     ++counted;
+    vertex_sum += c * double(g.regions[k].size());
+    vertices_counted += g.regions[k].size();
   }
   q.centredness = counted == 0 ? 0. : sum / double(counted);
+  q.vertex_centredness = vertices_counted == 0 ? 0. : vertex_sum / double(vertices_counted);
   return q;
 }
 
@@ -484,22 +494,48 @@ struct Options
   std::size_t proxy_vertex_count = std::size_t(-1); // the package's default; 0: no proxy
   unsigned seed = 1;
   std::string csv;
+  std::string skeleton_dir; // empty: write no skeletons
   std::vector<std::string> meshes;
 };
 
+// OBJ polylines: a vertex per node, a line per edge (1-based), a comment per node with its region size.
+void write_obj(const Graph& g, const std::string& path)
+{
+  std::ofstream out(path);
+  out << std::setprecision(17);
+  for(std::size_t k = 0; k < g.nodes.size(); ++k)
+    out << "v " << g.nodes[k][0] << ' ' << g.nodes[k][1] << ' ' << g.nodes[k][2] << "  # region "
+        << (k < g.regions.size() ? g.regions[k].size() : 0) << '\n';
+  for(const auto& e : g.edges)
+    out << "l " << e.first + 1 << ' ' << e.second + 1 << '\n';
+  if(!out)
+    std::cerr << "cannot write " << path << std::endl;
+}
+
+void write_skeleton(const Options& options, const std::string& stem, const Graph& g)
+{
+  if(!options.skeleton_dir.empty())
+    write_obj(g, options.skeleton_dir + "/" + stem + ".obj");
+}
+
 template <class Runner>
 void measure_robustness(const Mesh& mesh, const Graph& reference, double diagonal, const Options& options,
-                        Runner runner, Method_result& out)
+                        const std::string& stem, Runner runner, Method_result& out)
 {
   // Each transformation gets its own generator so that adding or skipping one changes no other.
+  int transformation = 0;
   const auto change = [&](const Run& r, auto undo) -> std::optional<Change> {
+    static const char* const names[] = {"rotation", "scale_1e-3", "scale_1e3", "order", "noise"};
+    const std::string name = names[transformation++];
     if(!r.ok)
     {
       Change failed; // infinitely changed
       failed.error = r.error;
       return failed;
     }
-    return compare(reference, map_nodes(r.graph, undo), options.per_edge, diagonal);
+    const Graph back = map_nodes(r.graph, undo);
+    write_skeleton(options, stem + "_" + name, back);
+    return compare(reference, back, options.per_edge, diagonal);
   };
   std::mt19937 rotation_rng(options.seed);
   const Rotation rotation = random_rotation(rotation_rng);
@@ -561,10 +597,11 @@ Mesh_result evaluate(const std::string& path, const Options& options)
   {
     result.ours.topo = topology(result.ours.run.graph);
     result.ours.qual = quality(result.ours.run.graph, mesh, tree, options.per_edge);
+    write_skeleton(options, result.name + "_ours", result.ours.run.graph);
     if(options.robustness)
     {
       std::cerr << ", ours transformed" << std::flush;
-      measure_robustness(mesh, result.ours.run.graph, result.diagonal, options, ours, result.ours);
+      measure_robustness(mesh, result.ours.run.graph, result.diagonal, options, result.name + "_ours", ours, result.ours);
     }
   }
 
@@ -578,10 +615,11 @@ Mesh_result evaluate(const std::string& path, const Options& options)
     {
       result.mcf.topo = topology(result.mcf.run.graph);
       result.mcf.qual = quality(result.mcf.run.graph, mesh, tree, options.per_edge);
+      write_skeleton(options, result.name + "_mcf", result.mcf.run.graph);
       if(options.robustness && options.mcf_robustness)
       {
         std::cerr << ", MCF transformed" << std::flush;
-        measure_robustness(mesh, result.mcf.run.graph, result.diagonal, options, run_mcf, result.mcf);
+        measure_robustness(mesh, result.mcf.run.graph, result.diagonal, options, result.name + "_mcf", run_mcf, result.mcf);
       }
     }
   }
@@ -594,33 +632,33 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
 {
   out << "### Skeletons" << (options.unrefined ? " (ours: unrefined, as the surgery leaves it)" : "") << "\n\n"
       << "| mesh | vertices | genus | method | time (s) | iterations | nodes | terminals | junctions | cycles "
-         "| components | samples inside (%) | centredness |\n"
-      << "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "| components | samples inside (%) | centredness | centredness per vertex |\n"
+      << "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for(const Mesh_result& r : results)
   {
     if(!r.error.empty())
     {
-      out << "| " << r.name << " | - | - | - | " << r.error << " | | | | | | | | |\n";
+      out << "| " << r.name << " | - | - | - | " << r.error << " | | | | | | | | | |\n";
       continue;
     }
     const auto row = [&](const char* method, const Method_result& m) {
       out << "| " << r.name << " | " << r.vertices << " | " << r.genus << " | " << method << " | ";
       if(!m.run.ok)
       {
-        out << "failed: " << m.run.error << " | | | | | | | | |\n";
+        out << "failed: " << m.run.error << " | | | | | | | | | |\n";
         return;
       }
       out << fixed(m.run.seconds, 2) << " | " << (method[0] == 'o' ? std::to_string(m.run.iterations) + (m.run.converged ? "" : " (not converged)") : "-")
           << " | " << m.topo.nodes << " | " << m.topo.terminals << " | " << m.topo.junctions << " | "
           << m.topo.cycles << " | " << m.topo.components << " | " << fixed(100. * m.qual.inside_fraction, 2)
-          << " | " << fixed(m.qual.centredness, 3) << " |\n";
+          << " | " << fixed(m.qual.centredness, 3) << " | " << fixed(m.qual.vertex_centredness, 3) << " |\n";
     };
     row("ours", r.ours);
     if(r.mcf_run)
       row("MCF", r.mcf);
     else if(options.mcf)
       out << "| " << r.name << " | " << r.vertices << " | " << r.genus << " | MCF | not run: "
-          << r.mesh_components << " components (MCF needs one) | | | | | | | | |\n";
+          << r.mesh_components << " components (MCF needs one) | | | | | | | | | |\n";
   }
 
   if(options.robustness)
@@ -747,14 +785,15 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "| pipeline runs on every mesh | failed on" << failed_runs << " | **MISSED** | " << failed_runs.substr(1) << " |\n";
   out << "\nSamples: every node plus " << options.per_edge
       << " interior points per edge. Centredness: mean over nodes of d(node, surface) / mean distance from the node "
-         "to its region's vertices, 0 for a node outside; in [0, 1], higher is better.\n" << std::flush;
+         "to its region's vertices, 0 for a node outside; in [0, 1], higher is better. Centredness per vertex: the "
+         "same ratios averaged over the input vertices (each node weighted by its region's size).\n" << std::flush;
 }
 
 void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
 {
   std::ofstream out(file);
   out << "mesh,vertices,genus,method,ok,seconds,iterations,converged,nodes,terminals,junctions,cycles,components,"
-         "inside_fraction,centredness";
+         "inside_fraction,centredness,vertex_centredness";
   for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "noise"})
     out << ",hausdorff_" << t << ",mean_change_" << t << ",nodes_" << t;
   out << "\n";
@@ -775,7 +814,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
           << std::setprecision(6) << m.run.seconds << ',' << m.run.iterations << ',' << m.run.converged << ','
           << m.topo.nodes << ',' << m.topo.terminals << ',' << m.topo.junctions << ',' << m.topo.cycles << ','
           << m.topo.components << ',' << std::setprecision(9) << m.qual.inside_fraction << ',' << m.qual.centredness
-          << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
+          << ',' << m.qual.vertex_centredness << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
           << ',' << opt(m.noise) << '\n';
     };
     row("ours", r.ours);
@@ -788,7 +827,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--csv FILE]"
-               " [--unrefined] [--proxy-vertex-count N]"
+               " [--unrefined] [--proxy-vertex-count N] [--skeleton-dir DIR]"
                " mesh.off [mesh.off ...]\n";
   return 2;
 }
@@ -810,6 +849,7 @@ int main(int argc, char** argv)
     else if(a == "--csv" && has_value) options.csv = argv[++i];
     else if(a == "--unrefined") options.unrefined = true;
     else if(a == "--proxy-vertex-count" && has_value) options.proxy_vertex_count = std::stoul(argv[++i]);
+    else if(a == "--skeleton-dir" && has_value) options.skeleton_dir = argv[++i];
     else if(!a.empty() && a[0] == '-') return usage(argv[0]);
     else options.meshes.push_back(a);
   }

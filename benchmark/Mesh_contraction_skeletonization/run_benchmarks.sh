@@ -200,7 +200,11 @@ Definitions:
   from the node to the input vertices of its region (the vertices the skeleton maps to it); c_k = 0 for
   a node outside the mesh. Since every vertex lies on the surface, d <= r_k, and c_k = 1 only for a
   node as far from the surface as from all its vertices (the centre of a round cross-section). The
-  score is the mean of c_k over the nodes.
+  score is the mean of c_k over the nodes. **Centredness per vertex**: the mean of c_k over the input
+  vertices (each vertex counts its node's c_k, so each node weighs as much as its region). The mean over
+  nodes rises with the number of nodes a method puts in thick parts, where c_k is high (short regions
+  of a wide tube); the mean over vertices depends much less on the node density, which depends on the
+  mesh's resolution (our direct solve) and differs between the methods.
 - **robustness**: the skeleton of the transformed mesh, mapped back by the inverse transformation,
   against the skeleton of the input: symmetric Hausdorff distance between the two sampled skeletons
   (each sample to the nearest point of the other skeleton's edges), in % of the input's bounding-box
