@@ -471,9 +471,11 @@ public:
       throw Mesh_contraction_skeletonization_error(Mesh_contraction_skeletonization_error::WRONG_STEP_ORDER,
                                                    "refine_embedding() needs connectivity_surgery() first");
     Mesh_contraction_internal::Index_skeleton refined = unrefined_;
-    Mesh_contraction_internal::centre_nodes(refined, mesh_, contracted_positions(), centre_at_loops_);
+    // the mesh's edges at each vertex, for the boundary loops of the centring and the slices
+    const Mesh_contraction_internal::Vertex_adjacency adjacency(mesh_.faces, mesh_.number_of_vertices());
+    Mesh_contraction_internal::centre_nodes(refined, mesh_, adjacency, contracted_positions(), centre_at_loops_);
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
-    number_of_region_slices_ = slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_) : 0;
+    number_of_region_slices_ = slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_, adjacency) : 0;
     if(!oracle_)
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);

@@ -640,7 +640,8 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
   skeleton.edges = {{0, 1}, {1, 2}};
   BOOST_TEST_REQUIRE(skeleton.positions(0, 2) > -5.); // the paper's terminal stops half-way
 
-  const std::size_t added = internal::slice_long_regions(skeleton, indexed);
+  const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
+  const std::size_t added = internal::slice_long_regions(skeleton, indexed, adjacency);
   // terminals: 5 = 4 + 1 from their boundary rings, width 1: 5 slices each; the middle: its two
   // boundary rings are a little less than 4 apart, so 3 slices
   BOOST_TEST(added == 10u);
@@ -674,7 +675,7 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
     BOOST_TEST(std::abs(skeleton.positions(e.first, 2) - skeleton.positions(e.second, 2)) < 1.5);
   // the slices are no longer than their width: nothing more to cut
   internal::Index_skeleton again = skeleton;
-  BOOST_TEST(internal::slice_long_regions(again, indexed) == 0u);
+  BOOST_TEST(internal::slice_long_regions(again, indexed, adjacency) == 0u);
 }
 
 // Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
@@ -794,7 +795,8 @@ BOOST_AUTO_TEST_CASE(regular_node_is_centred_at_its_boundary_loops)
   internal::Indexed_mesh tube;
   internal::Positions contracted;
   internal::Index_skeleton ours = tube_with_off_axis_node(tube, contracted);
-  internal::centre_nodes(ours, tube, contracted);
+  const internal::Vertex_adjacency adjacency(tube.faces, tube.number_of_vertices());
+  internal::centre_nodes(ours, tube, adjacency, contracted);
   // the middle of its boundary rings 2 and 3
   BOOST_TEST((ours.positions.row(1) - Eigen::RowVector3d(0., 0., 2.5)).norm() < 1e-12);
   // the terminals: minus their regions' mean displacement, 0 here
@@ -802,7 +804,7 @@ BOOST_AUTO_TEST_CASE(regular_node_is_centred_at_its_boundary_loops)
   BOOST_TEST((ours.positions.row(2) - Eigen::RowVector3d(0., 0., 4.5)).norm() < 1e-12);
 
   internal::Index_skeleton paper = tube_with_off_axis_node(tube, contracted);
-  internal::centre_nodes(paper, tube, contracted, false);
+  internal::centre_nodes(paper, tube, adjacency, contracted, false);
   BOOST_TEST((paper.positions.row(1) - Eigen::RowVector3d(0.6, 0., 2.5)).norm() < 1e-12);
 
   // the class option reaches the step: on the elephant the two give different skeletons

@@ -55,6 +55,21 @@ struct Index_skeleton
   std::vector<double> radii;                // r_k; empty until computed
 
   std::size_t number_of_nodes() const { return regions.size(); }
+
+  /// Appends a node at `p` (its anchor too, where the anchors are kept) and returns its index.
+  int add_node(const Eigen::RowVector3d& p, std::vector<int> region)
+  {
+    const int c = static_cast<int>(regions.size());
+    regions.push_back(std::move(region));
+    positions.conservativeResize(c + 1, 3);
+    positions.row(c) = p;
+    if(anchors.rows() == c)
+    {
+      anchors.conservativeResize(c + 1, 3);
+      anchors.row(c) = p;
+    }
+    return c;
+  }
 };
 
 /// The 1D graph left by the surgery: one node per survivor at its contracted position.
@@ -119,16 +134,15 @@ inline std::vector<std::vector<int> > node_neighbors(const Index_skeleton& skele
 /// centredness rose from 0.545 to 0.566 (higher on every mesh), the samples inside from 99.75% to
 /// 99.80%, and on the proxy of armadillo, Loop 1, from 0.595 to 0.622. Terminals follow the paper
 /// either way. With `at_boundary_loops` false, the paper's equation 9 as written.
-inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, const Positions& contracted,
-                         bool at_boundary_loops = true)
+inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, const Vertex_adjacency& adjacency,
+                         const Positions& contracted, bool at_boundary_loops = true)
 {
   const std::size_t m = skeleton.number_of_nodes();
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
-  // the mesh's edges at each vertex (the mesh is closed and consistently oriented: each neighbour
-  // is listed once), built in one pass; sorting the unique edges instead made this function take
-  // 0.63 s instead of 0.12 s at 1.12M vertices
+  // `adjacency`: the mesh's edges at each vertex (the mesh is closed and consistently oriented: each
+  // neighbour is listed once); sorting the unique edges instead made this function take 0.63 s
+  // instead of 0.12 s at 1.12M vertices
   const std::size_t n = mesh.number_of_vertices();
-  const Vertex_adjacency adjacency(mesh.faces, n);
   const Positions displacement = contracted - mesh.points; // v~_i - v_i
 
   // boundary loop S_j of node k towards neighbour node m: (k, m, vertex) triples, sorted, so that
@@ -404,7 +418,8 @@ inline void region_distances(const std::vector<int>& sources, int k, const std::
 /// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
 /// order. Returns the number of nodes added.
 inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
-                                      double length_in_widths = 2., std::size_t max_slices = 64)
+                                      const Vertex_adjacency& adjacency, double length_in_widths = 2.,
+                                      std::size_t max_slices = 64)
 {
   const std::size_t n = mesh.number_of_vertices();
   const std::size_t m = skeleton.number_of_nodes();
@@ -413,7 +428,6 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
   const auto sliceable = [&](std::size_t k) {
     return (adjacent[k].size() == 1 || adjacent[k].size() == 2) && skeleton.regions[k].size() >= 8;
   };
-  const Vertex_adjacency adjacency(mesh.faces, n);
   const Positions& points = mesh.points;
   const double infinity = std::numeric_limits<double>::infinity();
   std::vector<double> distance(n, infinity), other(n, infinity);
@@ -517,18 +531,14 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
       int target = kk;
       if(s > 0)
       {
-        target = static_cast<int>(skeleton.regions.size());
-        skeleton.regions.emplace_back();
-        skeleton.positions.conservativeResize(target + 1, 3);
-        if(skeleton.anchors.rows() == target)
-        {
-          skeleton.anchors.conservativeResize(target + 1, 3);
-          skeleton.anchors.row(target) = mean;
-        }
+        target = skeleton.add_node(mean, std::move(slice[s]));
         ++added;
       }
-      skeleton.regions[static_cast<std::size_t>(target)] = std::move(slice[s]);
-      skeleton.positions.row(target) = mean;
+      else
+      {
+        skeleton.regions[static_cast<std::size_t>(target)] = std::move(slice[s]);
+        skeleton.positions.row(target) = mean;
+      }
       chain[k].push_back(target);
     }
   }
@@ -773,15 +783,7 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
       region.erase(region.begin() + static_cast<std::ptrdiff_t>(best_index));
     }
     std::sort(taken.begin(), taken.end());
-    const int c = static_cast<int>(skeleton.regions.size());
-    skeleton.regions.push_back(std::move(taken));
-    skeleton.positions.conservativeResize(c + 1, 3);
-    skeleton.positions.row(c) = q;
-    if(skeleton.anchors.rows() == c)
-    {
-      skeleton.anchors.conservativeResize(c + 1, 3);
-      skeleton.anchors.row(c) = q;
-    }
+    const int c = skeleton.add_node(q, std::move(taken));
     --splits_left[static_cast<std::size_t>(origin)];
     work.emplace_back(std::make_pair(e.first, c), origin);
     work.emplace_back(std::make_pair(e.second, c), origin);
