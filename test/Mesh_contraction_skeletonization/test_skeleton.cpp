@@ -896,27 +896,32 @@ BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
 // Refinement centres the nodes (the purpose of Section 6): the mean centredness sigma_k (standard
 // deviation of the distances from node k to its region's input vertices, relative to the mean
 // distance) must not get worse on average.
+// Mean over the nodes of the standard deviation of their distances to their regions' vertices,
+// relative to the mean distance (a free function: a lambda capturing the Pipeline, which lives in an
+// anonymous namespace, made GCC warn -Wsubobject-linkage in the data test case's template).
+double mean_relative_sigma(const Skeleton& s, const Mesh& mesh)
+{
+  double total = 0.;
+  for(auto n : CGAL::make_range(boost::vertices(s)))
+  {
+    double sum = 0., sum2 = 0.;
+    for(Vertex v : s[n].vertices)
+    {
+      const double d = std::sqrt(CGAL::squared_distance(s[n].point, mesh.point(v)));
+      sum += d;
+      sum2 += d * d;
+    }
+    const double m = double(s[n].vertices.size());
+    const double mean = sum / m;
+    total += std::sqrt(std::max(0., sum2 / m - mean * mean)) / mean;
+  }
+  return total / double(num_vertices(s));
+}
+
 BOOST_DATA_TEST_CASE(refinement_improves_centredness, bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "camel.off", "gen:c_shape"}), name)
 {
   const Pipeline& p = pipeline(name);
-  const auto mean_relative_sigma = [&p](const Skeleton& s) {
-    double total = 0.;
-    for(auto n : CGAL::make_range(boost::vertices(s)))
-    {
-      double sum = 0., sum2 = 0.;
-      for(Vertex v : s[n].vertices)
-      {
-        const double d = std::sqrt(CGAL::squared_distance(s[n].point, p.mesh->point(v)));
-        sum += d;
-        sum2 += d * d;
-      }
-      const double m = double(s[n].vertices.size());
-      const double mean = sum / m;
-      total += std::sqrt(std::max(0., sum2 / m - mean * mean)) / mean;
-    }
-    return total / double(num_vertices(s));
-  };
-  const double before = mean_relative_sigma(p.unrefined), after = mean_relative_sigma(p.refined);
+  const double before = mean_relative_sigma(p.unrefined, *p.mesh), after = mean_relative_sigma(p.refined, *p.mesh);
   BOOST_TEST(after <= before, name << ": mean relative sigma " << before << " before refinement, " << after << " after");
 }
 
