@@ -523,10 +523,7 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
                         const std::string& stem, Runner runner, Method_result& out)
 {
   // Each transformation gets its own generator so that adding or skipping one changes no other.
-  int transformation = 0;
-  const auto change = [&](const Run& r, auto undo) -> std::optional<Change> {
-    static const char* const names[] = {"rotation", "scale_1e-3", "scale_1e3", "order", "noise"};
-    const std::string name = names[transformation++];
+  const auto change = [&](const char* name, const Run& r, auto undo) -> std::optional<Change> {
     if(!r.ok)
     {
       Change failed; // infinitely changed
@@ -534,23 +531,24 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
       return failed;
     }
     const Graph back = map_nodes(r.graph, undo);
-    write_skeleton(options, stem + "_" + name, back);
+    write_skeleton(options, stem + "_" + std::string(name), back);
     return compare(reference, back, options.per_edge, diagonal);
   };
   std::mt19937 rotation_rng(options.seed);
   const Rotation rotation = random_rotation(rotation_rng);
-  out.rotation = change(runner(map_points(mesh, [&](const Vec3& p) { return rotation.apply(p); })),
+  out.rotation = change("rotation", runner(map_points(mesh, [&](const Vec3& p) { return rotation.apply(p); })),
                         [&](const Vec3& p) { return rotation.apply_inverse(p); });
   for(double s : {1e-3, 1e3})
   {
-    const std::optional<Change> c = change(runner(map_points(mesh, [s](const Vec3& p) { return s * p; })),
+    const std::optional<Change> c = change(s < 1. ? "scale_1e-3" : "scale_1e3",
+                                           runner(map_points(mesh, [s](const Vec3& p) { return s * p; })),
                                            [s](const Vec3& p) { return (1. / s) * p; });
     (s < 1. ? out.scale_small : out.scale_large) = c;
   }
   std::mt19937 shuffle_rng(options.seed + 1);
-  out.order = change(runner(shuffled(mesh, shuffle_rng)), [](const Vec3& p) { return p; });
+  out.order = change("order", runner(shuffled(mesh, shuffle_rng)), [](const Vec3& p) { return p; });
   std::mt19937 noise_rng(options.seed + 2);
-  out.noise = change(runner(noisy(mesh, 0.5 * mean_edge_length(mesh), noise_rng)), [](const Vec3& p) { return p; });
+  out.noise = change("noise", runner(noisy(mesh, 0.5 * mean_edge_length(mesh), noise_rng)), [](const Vec3& p) { return p; });
 }
 
 Mesh_result evaluate(const std::string& path, const Options& options)
