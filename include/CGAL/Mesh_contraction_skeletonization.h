@@ -272,6 +272,14 @@ public:
   /// Sets whether long regions are cut into slices.
   void set_slice_long_regions(bool slice) { slice_regions_ = slice; }
 
+  /// Whether `refine_embedding()` moves each terminal node from its region's mean towards its
+  /// neighbour, to the centre of the largest inside ball that touches the limb's end (one limb radius
+  /// in from a flat end, the cap's centre of a round one; our addition to Section 6, see the user
+  /// manual, "Terminal nodes"). Default: true.
+  bool centres_terminal_nodes() const { return centre_terminals_; }
+  /// Sets whether terminal nodes are moved to the centre of the ball at their limb's end.
+  void set_centre_terminal_nodes(bool centre) { centre_terminals_ = centre; }
+
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
   /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
@@ -462,8 +470,9 @@ public:
   /// @{
 
   /// Recentres the skeleton of the last `connectivity_surgery()` (equation 9), merges junctions,
-  /// moves nodes that lie outside the input mesh back inside, computes the radii, and writes the
-  /// result to `skeleton` (cleared first).
+  /// cuts long regions into slices, moves nodes that lie outside the input mesh back inside, moves
+  /// terminal nodes to the centre of the ball at their limb's end, splits edges that leave the mesh,
+  /// computes the radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
   void refine_embedding(Skeleton& skeleton)
   {
@@ -480,6 +489,7 @@ public:
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
     number_moved_inside_ = Mesh_contraction_internal::move_nodes_inside(refined, *oracle_, mesh_.points);
+    number_of_centred_terminals_ = centre_terminals_ ? Mesh_contraction_internal::centre_terminal_nodes(refined, mesh_, adjacency, *oracle_) : 0;
     number_of_edge_splits_ = split_edges_ ? Mesh_contraction_internal::split_edges_leaving_the_mesh(refined, *oracle_, mesh_.points) : 0;
     Mesh_contraction_internal::compute_radii(refined, mesh_.points);
     to_skeleton(refined, skeleton);
@@ -495,6 +505,9 @@ public:
   /// Nodes that the last `refine_embedding()` added by cutting long regions into slices (see
   /// `set_slice_long_regions()`).
   std::size_t number_of_region_slices() const { return number_of_region_slices_; }
+  /// Terminal nodes that the last `refine_embedding()` moved to the centre of the ball at their limb's
+  /// end (see `set_centre_terminal_nodes()`).
+  std::size_t number_of_centred_terminal_nodes() const { return number_of_centred_terminals_; }
 
   /// The skeleton as the last `connectivity_surgery()` left it (before refinement).
   void unrefined_skeleton(Skeleton& skeleton) const { to_skeleton(unrefined_, skeleton); }
@@ -667,6 +680,7 @@ private:
   double merge_ratio_ = 0.9;
   bool split_edges_ = true;
   bool slice_regions_ = true;
+  bool centre_terminals_ = true;
   bool centre_at_loops_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
@@ -679,7 +693,8 @@ private:
   bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
-  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0;
+  std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0,
+              number_of_centred_terminals_ = 0;
   Mesh_contraction_internal::Vertex_numbering<vertex_descriptor> canonical_of_vertex_; // vertices that faces use
 };
 

@@ -678,6 +678,93 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
   BOOST_TEST(internal::slice_long_regions(again, indexed, adjacency) == 0u);
 }
 
+// Terminal nodes (centre_terminal_nodes()): a two-node skeleton of a tube of radius 1, the end
+// node at the mean of its end region, the other in the middle. The end node must go to the centre of
+// the largest inside ball that touches the end: one radius in from a flat end, the cap's centre of a
+// round end; an end that tapers slowly (a cone of half-angle 14 degrees) is left where it is, since
+// its inside distance grows at less than half the speed of a move along the axis.
+namespace {
+struct Terminal_move
+{
+  double before_z, after_z, axis_distance, distance_before, distance_after;
+  std::size_t moved;
+};
+
+// profile: (rho, z) from the south pole (the end) to the north pole; the end region is every vertex
+// below `end_below`
+Terminal_move move_terminal(const std::vector<std::pair<double, double> >& profile, double end_below)
+{
+  const Mesh mesh = make_revolution(profile, 32);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const internal::Inside_oracle oracle(indexed);
+  internal::Index_skeleton skeleton;
+  skeleton.regions.resize(2);
+  for(int v = 0; v < int(indexed.points.rows()); ++v)
+    skeleton.regions[indexed.points(v, 2) < end_below ? 0 : 1].push_back(v);
+  skeleton.positions = Eigen::MatrixXd::Zero(2, 3);
+  for(int v : skeleton.regions[0])
+    skeleton.positions.row(0) += indexed.points.row(v);
+  skeleton.positions.row(0) /= double(skeleton.regions[0].size());
+  skeleton.anchors = skeleton.positions;
+  skeleton.edges = {{0, 1}};
+  Terminal_move m;
+  m.before_z = skeleton.positions(0, 2);
+  m.distance_before = oracle.distance_to_surface(skeleton.positions.row(0));
+  const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
+  m.moved = internal::centre_terminal_nodes(skeleton, indexed, adjacency, oracle);
+  m.after_z = skeleton.positions(0, 2);
+  m.axis_distance = std::hypot(skeleton.positions(0, 0), skeleton.positions(0, 1));
+  m.distance_after = oracle.distance_to_surface(skeleton.positions.row(0));
+  BOOST_TEST(skeleton.positions.row(1).norm() == 0.); // the other node stays
+  return m;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(terminal_node_goes_to_the_ball_at_its_limb_end)
+{
+  // flat end at z = -4: a disc, then the tube up to z = 4 and a flat top
+  std::vector<std::pair<double, double> > flat = {{0., -4.}, {0.25, -4.}, {0.5, -4.}, {0.75, -4.}};
+  for(int k = 0; k <= 40; ++k)
+    flat.emplace_back(1., -4. + 0.2 * k);
+  for(double rho : {0.75, 0.5, 0.25, 0.})
+    flat.emplace_back(rho, 4.);
+  const Terminal_move f = move_terminal(flat, -2.9);
+  BOOST_TEST(f.distance_before < 0.5); // the region's mean is near the flat end
+  BOOST_TEST(f.moved == 1u);
+  BOOST_TEST(std::abs(f.after_z - (-3.)) < 0.1, "flat end: node at z = " << f.after_z << ", expected -3");
+  BOOST_TEST(f.axis_distance < 1e-9);
+  BOOST_TEST(f.distance_after > 0.9);
+
+  // round end: a hemisphere of centre (0, 0, -4) from z = -5
+  std::vector<std::pair<double, double> > round;
+  for(int k = 0; k <= 16; ++k)
+  {
+    const double t = -0.5 * pi + 0.5 * pi * k / 16.;
+    round.emplace_back(k == 0 ? 0. : std::cos(t), -4. + std::sin(t));
+  }
+  for(int k = 1; k <= 40; ++k)
+    round.emplace_back(1., -4. + 0.2 * k);
+  for(double rho : {0.75, 0.5, 0.25, 0.})
+    round.emplace_back(rho, 4.);
+  const Terminal_move r = move_terminal(round, -3.5);
+  BOOST_TEST(r.before_z < -4.2); // the cap's mean is below its centre
+  BOOST_TEST(r.moved == 1u);
+  BOOST_TEST(std::abs(r.after_z - (-4.)) < 0.1, "round end: node at z = " << r.after_z << ", expected -4");
+  BOOST_TEST(r.distance_after > 0.9);
+
+  // slowly tapering end: a cone from its tip at z = -6 to radius 1 at z = -2
+  std::vector<std::pair<double, double> > cone = {{0., -6.}};
+  for(int k = 1; k <= 20; ++k)
+    cone.emplace_back(0.05 * k, -6. + 0.2 * k);
+  for(int k = 1; k <= 30; ++k)
+    cone.emplace_back(1., -2. + 0.2 * k);
+  for(double rho : {0.75, 0.5, 0.25, 0.})
+    cone.emplace_back(rho, 4.);
+  const Terminal_move c = move_terminal(cone, -3.);
+  BOOST_TEST(c.moved == 0u, "cone end: moved from z = " << c.before_z << " to " << c.after_z);
+  BOOST_TEST(c.after_z == c.before_z);
+}
+
 // Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
 // C shape, one node each (every vertex in the region of the nearer tip), joined straight across the
 // C's opening. split_edges_leaving_the_mesh() must turn that edge into a path that leaves the shape
@@ -923,6 +1010,47 @@ BOOST_DATA_TEST_CASE(refinement_improves_centredness, bdata::make(std::vector<st
   const Pipeline& p = pipeline(name);
   const double before = mean_relative_sigma(p.unrefined, *p.mesh), after = mean_relative_sigma(p.refined, *p.mesh);
   BOOST_TEST(after <= before, name << ": mean relative sigma " << before << " before refinement, " << after << " after");
+}
+
+// Terminal centring in the pipeline (centre_terminal_nodes()): on real meshes, the terminal nodes'
+// depth relative to their thickness (distance to the surface / radius, the quality evaluation's
+// centredness) is higher on average than without it, and no terminal leaves the mesh.
+double mean_terminal_depth(const Skeleton& s, const CGAL::Mesh_contraction_internal::Inside_oracle& oracle, std::size_t& outside)
+{
+  double total = 0.;
+  std::size_t terminals = 0;
+  for(auto n : CGAL::make_range(boost::vertices(s)))
+    if(boost::degree(n, s) == 1)
+    {
+      const Eigen::RowVector3d p(s[n].point.x(), s[n].point.y(), s[n].point.z());
+      outside += oracle.is_inside(p) ? 0 : 1;
+      total += oracle.distance_to_surface(p) / s[n].radius;
+      ++terminals;
+    }
+  return total / double(terminals);
+}
+
+BOOST_DATA_TEST_CASE(terminal_centring_makes_terminals_deeper, bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "camel.off"}), name)
+{
+  const Pipeline& p = pipeline(name);
+  Skeletonization& s = *p.skeletonization;
+  const internal::Indexed_mesh indexed = indexed_mesh(*p.mesh);
+  const internal::Inside_oracle oracle(indexed);
+  BOOST_TEST(s.number_of_centred_terminal_nodes() > 0u);
+  std::size_t outside = 0, outside_before = 0;
+  const double with_centring = mean_terminal_depth(p.refined, oracle, outside);
+  s.set_centre_terminal_nodes(false);
+  Skeleton without;
+  s.refine_embedding(without);
+  s.set_centre_terminal_nodes(true);
+  BOOST_TEST(s.number_of_centred_terminal_nodes() == 0u);
+  const double without_centring = mean_terminal_depth(without, oracle, outside_before);
+  BOOST_TEST(with_centring > without_centring, name << ": terminal depth / radius " << without_centring << " without, " << with_centring << " with");
+  BOOST_TEST(outside == 0u);
+  // the same nodes and regions: only terminal positions differ
+  BOOST_TEST_REQUIRE(num_vertices(without) == num_vertices(p.refined));
+  for(std::size_t k = 0; k < num_vertices(without); ++k)
+    BOOST_TEST(without[k].vertices == p.refined[k].vertices);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -22,9 +22,11 @@
 // skeleton, i.e. change its topology.
 //
 // Finally (our addition, the paper leaves such nodes outside, Section 6 last paragraph) a node that is
-// outside the input mesh is moved inside: see `move_nodes_inside()`; an edge that leaves the mesh is
-// split at an inside point (`split_edges_leaving_the_mesh()`); and every node gets its local
-// thickness r_k, the mean distance from the node to the vertices of Pi_k.
+// outside the input mesh is moved inside: see `move_nodes_inside()`; a terminal node goes to the centre
+// of the ball at its limb's end (`centre_terminal_nodes()`); an edge that leaves the mesh is split at
+// an inside point (`split_edges_leaving_the_mesh()`); and every node gets its local thickness r_k,
+// the mean distance from the node to the vertices of Pi_k. (Long regions are cut into slices before
+// the nodes are moved inside: `slice_long_regions()`.)
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
@@ -395,6 +397,20 @@ inline void region_distances(const std::vector<int>& sources, int k, const std::
   }
 }
 
+/// Width of a loop of vertices (a tube's radius where the loop goes round it): the mean distance from
+/// the loop's vertices to their mean. `loop` must not be empty.
+inline double loop_width(const Positions& points, const std::vector<int>& loop)
+{
+  Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
+  for(int v : loop)
+    centre += points.row(v);
+  centre /= static_cast<double>(loop.size());
+  double w = 0.;
+  for(int v : loop)
+    w += (points.row(v) - centre).norm();
+  return w / static_cast<double>(loop.size());
+}
+
 /// Our addition to Section 6: long regions are cut into slices, one node each, so that the skeleton
 /// samples a limb every local radius whatever the resolution the surgery ran at.
 ///
@@ -431,17 +447,6 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
   const Positions& points = mesh.points;
   const double infinity = std::numeric_limits<double>::infinity();
   std::vector<double> distance(n, infinity), other(n, infinity);
-  // loop width: mean distance from the loop's vertices to their mean
-  const auto width_of = [&points](const std::vector<int>& loop) {
-    Eigen::RowVector3d centre = Eigen::RowVector3d::Zero();
-    for(int v : loop)
-      centre += points.row(v);
-    centre /= static_cast<double>(loop.size());
-    double w = 0.;
-    for(int v : loop)
-      w += (points.row(v) - centre).norm();
-    return w / static_cast<double>(loop.size());
-  };
 
   // chain[k]: the nodes that replace node k, from its first neighbour's side on (k alone if not cut)
   std::vector<std::vector<int> > chain(m);
@@ -475,7 +480,7 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
       continue;
     double width = 0.;
     for(const std::vector<int>& b : boundary)
-      width += width_of(b) / static_cast<double>(boundary.size());
+      width += loop_width(points, b) / static_cast<double>(boundary.size());
 
     region_distances(boundary[0], kk, node, adjacency, points, distance);
     if(!terminal)
@@ -632,6 +637,79 @@ inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, cons
   for(int v : region)
     sum += (points.row(v) - skeleton.positions.row(static_cast<Eigen::Index>(k))).norm();
   return region.empty() ? 0. : sum / static_cast<double>(region.size());
+}
+
+/// Our addition to Section 6: a terminal node goes to the centre of the largest ball inside the shape
+/// that touches the limb's end.
+///
+/// Why: the paper puts a terminal at the mean of its region (so do the slices of
+/// `slice_long_regions()`). At a flat end (an elephant's sole) that mean lies on the surface, and at a
+/// rounded end between the cap's centre and its tip, so the end node was the least centred of its
+/// branch. On the proxy of a large mesh the end regions are larger (about 11% of the vertices of
+/// elephant, Loop 2, against 1% with the direct solve), and their off-centre nodes were most of the
+/// proxy's loss of centredness there.
+///
+/// How: from the node p towards its neighbour a, the distance to the surface d(q) grows as fast as q
+/// moves (slope 1) until the ball at q touches the limb's sides, and then stops growing: at a flat end
+/// that point is one limb radius in, at a round end it is the cap's centre, where the medial axis of
+/// such a shape ends. The node moves to the point q = p + s (a - p) / |a - p| that maximises
+/// d(q) - s / 2 over 33 evenly spaced s in [0, reach] (the first maximum), if q is inside. The slope
+/// 1/2 leaves ends that widen slowly where they are (a cone of half-angle below 30 degrees: d grows
+/// at less than half the speed of the move). reach = min(3/4 |a - p|, w), w the width of the region's
+/// boundary loop (`loop_width()` of its vertices that have a mesh edge into another region: the limb's
+/// radius where the end region begins): a short end off a thick part (a nose on a head) goes no
+/// deeper than its own radius instead of into the head, and the node stays apart from its neighbour.
+/// The regions are unchanged. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)`
+/// (Inside_oracle.h). Returns the number of nodes moved.
+template <class Oracle>
+std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh,
+                                  const Vertex_adjacency& adjacency, const Oracle& oracle)
+{
+  const int steps = 32;
+  const double slope = 0.5;
+  const std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
+  const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
+  std::size_t moved = 0;
+  for(std::size_t k = 0; k < adjacent.size(); ++k)
+  {
+    if(adjacent[k].size() != 1)
+      continue;
+    std::vector<int> boundary;
+    for(int v : skeleton.regions[k])
+      for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
+        if(node[static_cast<std::size_t>(*it)] != static_cast<int>(k))
+        {
+          boundary.push_back(v);
+          break;
+        }
+    if(boundary.empty())
+      continue;
+    const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(k));
+    const Eigen::RowVector3d a = skeleton.positions.row(adjacent[k][0]);
+    const double length = (a - p).norm();
+    const double reach = std::min(0.75 * length, loop_width(mesh.points, boundary));
+    if(!(reach > 0.))
+      continue;
+    const Eigen::RowVector3d direction = (a - p) / length;
+    double best = oracle.distance_to_surface(p);
+    int best_step = 0;
+    for(int i = 1; i <= steps; ++i)
+    {
+      const double s = reach * double(i) / steps;
+      const double score = oracle.distance_to_surface(p + s * direction) - slope * s;
+      if(score > best)
+      {
+        best = score;
+        best_step = i;
+      }
+    }
+    const Eigen::RowVector3d q = p + (reach * double(best_step) / steps) * direction;
+    if(best_step == 0 || !oracle.is_inside(q))
+      continue;
+    skeleton.positions.row(static_cast<Eigen::Index>(k)) = q;
+    ++moved;
+  }
+  return moved;
 }
 
 /// Distance from `q` to the segment [a, b].
