@@ -397,6 +397,25 @@ inline void region_distances(const std::vector<int>& sources, int k, const std::
   }
 }
 
+/// The vertices of `region` (node k's) that have a mesh edge into node `other`'s region, or into
+/// any other region if `other` is -1; in the order of `region`. `node`: `node_of_each_vertex()`.
+inline std::vector<int> region_boundary(const std::vector<int>& region, int k, int other, const std::vector<int>& node,
+                                        const Vertex_adjacency& adjacency)
+{
+  std::vector<int> boundary;
+  for(int v : region)
+    for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
+    {
+      const int owner = node[static_cast<std::size_t>(*it)];
+      if(owner != k && (other < 0 || owner == other))
+      {
+        boundary.push_back(v);
+        break;
+      }
+    }
+  return boundary;
+}
+
 /// Width of a loop of vertices (a tube's radius where the loop goes round it): the mean distance from
 /// the loop's vertices to their mean. `loop` must not be empty.
 inline double loop_width(const Positions& points, const std::vector<int>& loop)
@@ -462,17 +481,8 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     // other region)
     const bool terminal = adjacent[k].size() == 1;
     std::vector<std::vector<int> > boundary(terminal ? 1 : 2);
-    for(int v : region)
-      for(std::size_t j = 0; j < boundary.size(); ++j)
-        for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
-        {
-          const int owner = node[static_cast<std::size_t>(*it)];
-          if(owner != kk && (terminal || owner == adjacent[k][j]))
-          {
-            boundary[j].push_back(v);
-            break;
-          }
-        }
+    for(std::size_t j = 0; j < boundary.size(); ++j)
+      boundary[j] = region_boundary(region, kk, terminal ? -1 : adjacent[k][j], node, adjacency);
     bool usable = true;
     for(const std::vector<int>& b : boundary)
       usable = usable && !b.empty();
@@ -674,14 +684,7 @@ std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& 
   {
     if(adjacent[k].size() != 1)
       continue;
-    std::vector<int> boundary;
-    for(int v : skeleton.regions[k])
-      for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
-        if(node[static_cast<std::size_t>(*it)] != static_cast<int>(k))
-        {
-          boundary.push_back(v);
-          break;
-        }
+    const std::vector<int> boundary = region_boundary(skeleton.regions[k], static_cast<int>(k), -1, node, adjacency);
     if(boundary.empty())
       continue;
     const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(k));
