@@ -76,6 +76,8 @@ void usage(std::ostream& out)
       << "                            \"converged\": false and a warning is printed\n"
       << "  --proxy-vertices N        meshes above 2N vertices are contracted on a topology-preserving\n"
       << "                            proxy of about N vertices (default 20000); 0: full resolution\n"
+      << "  --uniform-proxy           a proxy of uniform edge lengths (default: parts thinner than\n"
+      << "                            4 proxy edges, such as fingers, are kept finer)\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
       << "Input repair (on by default):\n"
@@ -117,6 +119,7 @@ struct Options
   double attraction_weight = 1.;
   std::size_t proxy_vertices = 20000;
   std::size_t max_iterations = 30;
+  bool uniform_proxy = false;
   bool skip_refinement = false, quiet = false, fill_holes = false, repair = true, help = false;
 };
 
@@ -158,6 +161,7 @@ Options parse(int argc, char** argv)
     if(arg == "--help" || arg == "-h") o.help = flag();
     else if(arg == "--quiet" || arg == "-q") o.quiet = flag();
     else if(arg == "--skip-refinement") o.skip_refinement = flag();
+    else if(arg == "--uniform-proxy") o.uniform_proxy = flag();
     else if(arg == "--fill-holes") o.fill_holes = flag();
     else if(arg == "--no-repair") o.repair = !flag();
     else if(arg == "--json") o.json = next();
@@ -345,6 +349,7 @@ int run(const Options& o)
   skeletonization.set_attraction_weight(o.attraction_weight);
   skeletonization.set_max_iterations(o.max_iterations);
   skeletonization.set_proxy_vertex_count(o.proxy_vertices);
+  skeletonization.set_proxy_adapts_to_thickness(!o.uniform_proxy);
 
   Result r;
   auto step_start = std::chrono::steady_clock::now();

@@ -34,6 +34,7 @@
 //                          refinement (to see which step a difference comes from)
 //   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
 //                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
+//   --uniform-proxy        a proxy of uniform edge lengths (default: thin parts kept finer)
 //   --skeleton-dir DIR     write every skeleton compared (ours and MCF, input and transformed runs,
 //                          the latter mapped back to the input's frame) as an OBJ polyline file
 //                          DIR/MESH_METHOD[_TRANSFORMATION].obj, to look at where two differ
@@ -298,7 +299,7 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count)
+Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count, bool uniform_proxy)
 {
   Run r;
   try
@@ -307,6 +308,7 @@ Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count)
     Mcs skeletonization(mesh);
     if(proxy_vertex_count != std::size_t(-1))
       skeletonization.set_proxy_vertex_count(proxy_vertex_count);
+    skeletonization.set_proxy_adapts_to_thickness(!uniform_proxy);
     Mcs::Skeleton skeleton;
     skeletonization(skeleton);
     r.seconds = seconds_since(start);
@@ -489,7 +491,7 @@ std::string change_cell(const std::optional<Change>& c, std::size_t reference_no
 
 struct Options
 {
-  bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false;
+  bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false, uniform_proxy = false;
   std::size_t per_edge = 20;
   std::size_t proxy_vertex_count = std::size_t(-1); // the package's default; 0: no proxy
   unsigned seed = 1;
@@ -585,7 +587,7 @@ Mesh_result evaluate(const std::string& path, const Options& options)
   tree.accelerate_distance_queries();
 
   std::cerr << result.name << " (" << result.vertices << " vertices): ours" << std::flush;
-  const auto ours = [&options](const Mesh& m) { return run_ours(m, options.unrefined, options.proxy_vertex_count); };
+  const auto ours = [&options](const Mesh& m) { return run_ours(m, options.unrefined, options.proxy_vertex_count, options.uniform_proxy); };
   result.ours.run = ours(mesh);
   if(!result.ours.run.ok)
   {
@@ -825,7 +827,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--csv FILE]"
-               " [--unrefined] [--proxy-vertex-count N] [--skeleton-dir DIR]"
+               " [--unrefined] [--proxy-vertex-count N] [--uniform-proxy] [--skeleton-dir DIR]"
                " mesh.off [mesh.off ...]\n";
   return 2;
 }
@@ -847,6 +849,7 @@ int main(int argc, char** argv)
     else if(a == "--csv" && has_value) options.csv = argv[++i];
     else if(a == "--unrefined") options.unrefined = true;
     else if(a == "--proxy-vertex-count" && has_value) options.proxy_vertex_count = std::stoul(argv[++i]);
+    else if(a == "--uniform-proxy") options.uniform_proxy = true;
     else if(a == "--skeleton-dir" && has_value) options.skeleton_dir = argv[++i];
     else if(!a.empty() && a[0] == '-') return usage(argv[0]);
     else options.meshes.push_back(a);

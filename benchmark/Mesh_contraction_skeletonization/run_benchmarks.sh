@@ -114,17 +114,19 @@ if [ "$run_scaling" = 1 ]; then
 
   # Fast path vs direct solve (issue 5): the quality evaluation of our pipeline on the series' meshes
   # that are large enough for the proxy (above 40k vertices) and small enough for a direct solve,
-  # once with the default proxy and once without (--proxy-vertex-count 0).
+  # with the default proxy, with a uniform proxy (--uniform-proxy) and without (--proxy-vertex-count 0).
   proxy_meshes=()
-  for m in elephant_loop2 armadillo_loop1; do
+  for m in elephant_loop2 man_loop1 armadillo_loop1; do
     [ -f "$build/benchmark_cache/$m.off" ] && proxy_meshes+=("$build/benchmark_cache/$m.off")
   done
   if [ ${#proxy_meshes[@]} -gt 0 ]; then
     echo "== proxy vs direct solve on ${#proxy_meshes[@]} meshes" >&2
     load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
     {
-      echo "#### With the proxy (default: contraction and surgery on a 20000-vertex proxy)"
+      echo "#### With the proxy (default: contraction and surgery on a 20000-vertex proxy, thin parts kept finer)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      echo "#### With a uniform proxy (--uniform-proxy)"
+      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --uniform-proxy "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
       echo "#### Direct solve (--proxy-vertex-count 0)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --proxy-vertex-count 0 "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
     } > "$results/proxy.md.partial" || true
@@ -242,7 +244,8 @@ $(section "$results/scaling.md" "$results/scaling.date")
 ## Fast path vs direct solve (issue 5)
 
 Our pipeline on the scaling series' meshes above the proxy threshold (40000 vertices), evaluated as
-in the quality section, with the default proxy and with the direct solve on the full mesh.
+in the quality section, with the default proxy (thin parts kept finer), with a uniform proxy and
+with the direct solve on the full mesh.
 
 $(section "$results/proxy.md" "$results/proxy.date")
 EOF

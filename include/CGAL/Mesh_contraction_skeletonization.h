@@ -297,6 +297,21 @@ public:
     reset_contraction();
   }
 
+  /// Whether the proxy (see `proxy_vertex_count()`) keeps thin parts finer: the simplification first
+  /// runs uniformly to 4 times the proxy size, measures the local diameter there by ray casting, and
+  /// then keeps about 12 edges around the circumference of every part thinner than 4 uniform edge
+  /// lengths (fingers, tails), taking the vertices from the rest (see the user manual, "Thin parts on
+  /// the proxy").
+  /// false: a uniform proxy, where a part a few edges thick may lose its branch. Default: true.
+  bool proxy_adapts_to_thickness() const { return proxy_adapts_to_thickness_; }
+  /// Sets whether the proxy keeps thin parts finer; resets the contraction.
+  void set_proxy_adapts_to_thickness(bool adapt)
+  {
+    proxy_adapts_to_thickness_ = adapt;
+    proxy_.reset();
+    reset_contraction();
+  }
+
   /// Whether a second thread builds the refinement's inside test (a search tree over the input's
   /// faces) while the contraction runs. The result is the same either way, bit for bit; only the time
   /// differs (about 1 s saved at 832k faces). Default: true.
@@ -589,7 +604,7 @@ private:
     start_building_inside_oracle();
     if(uses_proxy() && !proxy_)
     {
-      Mesh_contraction_internal::Proxy_simplification simplification(mesh_, proxy_vertex_count_);
+      Mesh_contraction_internal::Proxy_simplification simplification(mesh_, proxy_vertex_count_, proxy_adapts_to_thickness_);
       proxy_ = std::make_unique<Mesh_contraction_internal::Proxy_mesh>(simplification.run());
     }
     contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(work_mesh(), parameters_);
@@ -690,6 +705,7 @@ private:
   std::unique_ptr<Mesh_contraction_internal::Inside_oracle> oracle_;
   std::future<std::unique_ptr<Mesh_contraction_internal::Inside_oracle> > pending_oracle_;
   std::size_t proxy_vertex_count_ = 20000;
+  bool proxy_adapts_to_thickness_ = true;
   bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;

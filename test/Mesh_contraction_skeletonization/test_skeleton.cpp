@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -1122,6 +1123,60 @@ BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping, bdata::make(std::vector<s
   const Hausdorff_result h = skeleton_hausdorff(skeleton, direct.refined, 0.005 * diagonal);
   BOOST_TEST_MESSAGE(name << ": proxy " << s.str() << ", direct " << d.str() << ", Hausdorff "
                           << h.distance / diagonal * 100. << "% of the diagonal");
+}
+
+// Issue 5: the proxy must keep the branches the direct solve finds. A uniform proxy whose edges
+// are as long as a finger is thick loses the finger (man x4 on a 20000-vertex proxy: 15-16
+// terminals against 27-30). Forced here at a quarter of the vertices on CGAL's man (fingers) and
+// armadillo (fingers, toes, ears): a terminal of the direct solve is kept if the proxy's skeleton has
+// a terminal within 3% of the diagonal. The thickness-aware proxy (the default) must keep at least
+// 85% of them and more than the uniform proxy (measured: man 22 of 25 against 19, armadillo 18 of
+// 18 against 15); both must keep the topology.
+BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std::vector<std::string>{"man.off", "armadillo.off"}), name)
+{
+  const Pipeline& direct = pipeline(name);
+  const double diagonal = bbox_diagonal(*direct.mesh);
+  const auto terminals = [](const Skeleton& g) {
+    std::vector<Point> points;
+    for(auto n : CGAL::make_range(boost::vertices(g)))
+      if(boost::out_degree(n, g) == 1)
+        points.push_back(g[n].point);
+    return points;
+  };
+  const std::vector<Point> reference = terminals(direct.refined);
+  BOOST_REQUIRE(reference.size() >= 10u);
+  const auto kept = [&](const Skeleton& g) {
+    const std::vector<Point> found = terminals(g);
+    std::size_t count = 0;
+    for(const Point& r : reference)
+    {
+      double nearest = std::numeric_limits<double>::infinity();
+      for(const Point& f : found)
+        nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(r, f)));
+      if(nearest < 0.03 * diagonal)
+        ++count;
+    }
+    return count;
+  };
+  std::size_t kept_by[2] = {0, 0};
+  for(bool adapt : {false, true})
+  {
+    Skeletonization skeletonization(*direct.mesh);
+    skeletonization.set_proxy_vertex_count(direct.mesh->number_of_vertices() / 4);
+    skeletonization.set_proxy_adapts_to_thickness(adapt);
+    BOOST_TEST(skeletonization.uses_proxy());
+    Skeleton skeleton;
+    skeletonization(skeleton);
+    const Skeleton_invariants s = invariants(skeleton);
+    BOOST_TEST(s.components == 1u, name << ": " << s.str());
+    BOOST_TEST(s.cycles == 0, name << ": " << s.str());
+    BOOST_TEST(check_partition(skeleton, *direct.mesh) == "", name);
+    kept_by[adapt] = kept(skeleton);
+    BOOST_TEST_MESSAGE(name << (adapt ? ": thickness-aware proxy keeps " : ": uniform proxy keeps ") << kept_by[adapt]
+                            << " of the direct solve's " << reference.size() << " terminals, " << s.str());
+  }
+  BOOST_TEST(double(kept_by[1]) >= 0.85 * double(reference.size()), name << ": " << kept_by[1] << " of " << reference.size());
+  BOOST_TEST(kept_by[1] > kept_by[0], name << ": thickness-aware " << kept_by[1] << ", uniform " << kept_by[0]);
 }
 
 // Issue 5: the second thread (inside-test tree built during the contraction) changes nothing.

@@ -29,7 +29,7 @@ faces_of() { "$PY" -c "import sys; t=[l.split('#')[0].split() for l in open(sys.
 case "$CASE" in
 help)
   run 0 --help
-  for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --quiet \
+  for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --quiet \
                 --help --contraction-strength --attraction-weight --max-iterations --fill-holes --no-repair; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
@@ -197,6 +197,19 @@ open("two.off", "w").write("OFF\n12 16 0\n" + "\n".join(v + w + f + g) + "\n")
 EOF
   run 0 two.off --json two.json --correspondence two.csv
   check two.json 12 --components 2 --cycles 0 --csv two.csv
+  ;;
+uniform_proxy)
+  # A proxy forced on CGAL's elephant (2775 vertices, proxy of 1000): the default keeps thin parts
+  # finer, --uniform-proxy does not. Both keep the topology; they are different proxies, so the
+  # skeletons differ.
+  [ -f "$MESHES/elephant.off" ] || fail "CGAL's data set is missing ($MESHES/elephant.off)"
+  run 0 "$MESHES/elephant.off" --proxy-vertices 1000 --json a.json --obj a.obj
+  check a.json "$(vertices_of "$MESHES/elephant.off")" --components 1 --cycles 3 --obj a.obj
+  run 0 "$MESHES/elephant.off" --proxy-vertices 1000 --uniform-proxy --json u.json --obj u.obj
+  check u.json "$(vertices_of "$MESHES/elephant.off")" --components 1 --cycles 3 --obj u.obj
+  cmp -s a.obj u.obj && fail "--uniform-proxy gave the same skeleton"
+  run 2 "$MESHES/elephant.off" --uniform-proxy=1
+  stderr_has "takes no value"
   ;;
 default_mesh)
   # No INPUT: CGAL's elephant (genus 3: three cycles).

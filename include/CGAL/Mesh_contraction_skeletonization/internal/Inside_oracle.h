@@ -39,7 +39,9 @@ class Inside_oracle
   typedef CGAL::AABB_tree<Traits> Tree;
 
 public:
-  explicit Inside_oracle(const Indexed_mesh& mesh)
+  /// `distance_queries`: whether `distance_to_surface()` and `inside_point_near()` will be called (they
+  /// need a k-d tree on top of the hierarchy; ray queries alone do not).
+  explicit Inside_oracle(const Indexed_mesh& mesh, bool distance_queries = true)
   {
     std::vector<Mesh::Vertex_index> vertices;
     vertices.reserve(mesh.number_of_vertices());
@@ -68,7 +70,8 @@ public:
       // the refinement (0.9 s at 416k vertices). The k-d tree first: it takes the primitives in their
       // current order, which build() then permutes, and that order breaks ties between equally
       // close points (the other order moved femur.off's skeleton: 93.58% -> 94.05% samples inside).
-      tree_->accelerate_distance_queries();
+      if(distance_queries)
+        tree_->accelerate_distance_queries();
       tree_->build();
     }
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;

@@ -19,14 +19,30 @@
 // adaptive proxy with large flat triangles; on armadillo x4 it lost the tail and the ears: 11
 // terminals instead of 17.) Vertices keep their input positions, so the proxy's vertices are a subset
 // of the input's.
+//
+// Thin parts: a uniform proxy of 20000 vertices has edges too long for a finger (man x4: 15-16
+// terminals where the direct solve finds 27-30). With `thickness_aware`, the simplification first
+// runs uniformly down to `thickness_stage_factor * target` vertices, measures the local diameter t
+// there (the chord along each vertex's inward normal, ray casting, smoothed over two one-rings), and
+// then goes on with the cost divided by s_i s_j, s = clamp(t / (K l), 1/8, 1): K = 4 and l the edge
+// length of a uniform proxy of `target` vertices (equilateral triangles of the same total area).
+// Parts thicker than K l keep the uniform cost; a thinner tube keeps edges of about t / K, i.e. about
+// pi K = 12 edges around its circumference, down to 1/8 of l (a spike thinner than that is not worth
+// the vertices it would take from the rest). Measured on man x4: 20-23 terminals; armadillo x4 and
+// elephant x16 the same centredness as the uniform proxy (benchmark/RESULTS.md). A scale of t over a
+// median thickness instead (every part relative to the others) made armadillo's torso too coarse.
+// The first stage is the same as the uniform order, and the diameters are measured on the
+// 4 * target vertex mesh, not the input, so that the rays cost 0.1 s, not 1 s, at 416k vertices.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 
 #include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h> // queue order, collapse_root, erase_value
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <queue>
 #include <utility>
@@ -45,6 +61,46 @@ struct Proxy_mesh
 };
 
 constexpr std::size_t minimum_component_size = 8;
+constexpr std::size_t thickness_stage_factor = 4;
+constexpr double thin_part_edges_per_diameter = 4.;  // K above
+constexpr double smallest_thin_part_scale = 1. / 8.;
+
+/// The local diameter at every vertex: the length of the chord from the vertex along its inward
+/// vertex normal, averaged twice over the one-ring (a single ray is noisy: it may hit a nearby bump);
+/// -1 where no chord was found in the vertex's two-ring.
+inline std::vector<double> local_diameters(const Indexed_mesh& mesh)
+{
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<double> diameter(n, -1.);
+  {
+    const Inside_oracle oracle(mesh, false);
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      Eigen::RowVector3d middle;
+      if(oracle.inside_point_from_vertex(static_cast<int>(v), middle))
+        diameter[v] = 2. * (middle - mesh.points.row(static_cast<Eigen::Index>(v))).norm();
+    }
+  }
+  std::vector<double> sum(n), count(n);
+  for(int round = 0; round < 2; ++round)
+  {
+    std::fill(sum.begin(), sum.end(), 0.);
+    std::fill(count.begin(), count.end(), 0.);
+    // over the faces: a vertex and each neighbour count once per face they share (twice on a
+    // closed manifold), the vertex itself once per face
+    for(const Triangle& t : mesh.faces)
+      for(int a : t)
+        for(int b : t)
+          if(diameter[static_cast<std::size_t>(b)] >= 0.)
+          {
+            sum[static_cast<std::size_t>(a)] += diameter[static_cast<std::size_t>(b)];
+            count[static_cast<std::size_t>(a)] += 1.;
+          }
+    for(std::size_t v = 0; v < n; ++v)
+      diameter[v] = count[v] > 0. ? sum[v] / count[v] : -1.;
+  }
+  return diameter;
+}
 
 // The proxy's input is a validated closed 2-manifold and every collapse keeps it one, so the
 // simplification keeps its own light connectivity (per-vertex face lists, no hash tables): the
@@ -54,8 +110,8 @@ constexpr std::size_t minimum_component_size = 8;
 class Proxy_simplification
 {
 public:
-  Proxy_simplification(const Indexed_mesh& mesh, std::size_t target)
-    : mesh_(mesh), target_(target), faces_(mesh.faces), face_alive_(mesh.faces.size(), 1),
+  Proxy_simplification(const Indexed_mesh& mesh, std::size_t target, bool thickness_aware)
+    : mesh_(mesh), target_(target), thickness_aware_(thickness_aware), faces_(mesh.faces), face_alive_(mesh.faces.size(), 1),
       vertex_faces_(mesh.number_of_vertices()), alive_(mesh.number_of_vertices(), 1),
       parent_(mesh.number_of_vertices()), mark_(mesh.number_of_vertices(), 0)
   {
@@ -100,7 +156,32 @@ public:
 
   Proxy_mesh run()
   {
-    std::size_t alive = mesh_.number_of_vertices();
+    alive_count_ = mesh_.number_of_vertices();
+    if(!thickness_aware_)
+      collapse_down_to(target_);
+    else
+    {
+      collapse_down_to(std::max(target_, thickness_stage_factor * target_));
+      if(alive_count_ > target_)
+      {
+        scale_by_thickness();
+        collapse_down_to(target_);
+      }
+    }
+    return make_result();
+  }
+
+private:
+  struct Entry
+  {
+    double cost;
+    int source, target;
+  };
+  typedef std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> Queue;
+
+  // Collapses edges, cheapest first, until at most `limit` vertices are alive or no collapse is valid.
+  void collapse_down_to(std::size_t limit)
+  {
     // Costs never change, so the initial edges are sorted once and only the edges that collapses
     // create go through a heap; taking the smaller of the two heads gives the order of a single
     // priority queue (a heap of all 2.5M entries at 416k vertices spent 0.7 s in cache misses).
@@ -114,15 +195,22 @@ public:
     // larger (on a closed surface from a halfedge graph there is exactly one such face).
     const Collapse_entry_greater greater;
     const auto before = [&greater](const Entry& a, const Entry& b) { return greater(b, a); };
+    // A later call (with new costs) starts from the edges of the current mesh and an empty heap.
+    queue_ = Queue();
     std::vector<Entry> initial;
     initial.reserve(faces_.size() * 3 / 2);
-    for(const Triangle& t : faces_)
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      if(!face_alive_[f])
+        continue;
+      const Triangle& t = faces_[f];
       for(std::size_t k = 0; k < 3; ++k)
         if(t[k] < t[(k + 1) % 3])
           initial.push_back(entry(t[k], t[(k + 1) % 3]));
+    }
     std::sort(initial.begin(), initial.end(), before);
     std::size_t next_initial = 0;
-    while(alive > target_ && (next_initial < initial.size() || !queue_.empty()))
+    while(alive_count_ > limit && (next_initial < initial.size() || !queue_.empty()))
     {
       Entry e;
       if(queue_.empty() || (next_initial < initial.size() && !greater(initial[next_initial], queue_.top())))
@@ -141,21 +229,42 @@ public:
         continue;
       }
       collapse(e.source, e.target);
-      --alive;
+      --alive_count_;
     }
-    return make_result();
   }
 
-private:
-  struct Entry
+  // The second stage's costs (see the top of this file): the local diameters of the current mesh.
+  void scale_by_thickness()
   {
-    double cost;
-    int source, target;
-  };
-  typedef std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> Queue;
+    Indexed_mesh current;
+    std::vector<int> input_of_current, index;
+    current_mesh(current, input_of_current, index);
+    const std::vector<double> diameter = local_diameters(current);
+    double area = 0.;
+    for(const Triangle& t : current.faces)
+    {
+      const Eigen::RowVector3d a = current.points.row(t[0]), b = current.points.row(t[1]), c = current.points.row(t[2]);
+      area += 0.5 * (b - a).cross(c - a).norm();
+    }
+    const double uniform_edge = std::sqrt(2. * area / (std::sqrt(3.) * static_cast<double>(target_)));
+    const double thin = thin_part_edges_per_diameter * uniform_edge;
+    scale_.assign(mesh_.number_of_vertices(), 1.);
+    for(std::size_t p = 0; p < input_of_current.size(); ++p)
+      if(diameter[p] >= 0. && thin > 0.)
+        scale_[static_cast<std::size_t>(input_of_current[p])] =
+          std::clamp(diameter[p] / thin, smallest_thin_part_scale, 1.);
+  }
 
-  // an edge's length never changes (vertices keep their positions): entries never go stale
-  Entry entry(int i, int j) const { return Entry{(points_.row(i) - points_.row(j)).squaredNorm(), i, j}; }
+  // Vertices keep their positions and the scales are fixed within a stage: entries never go stale.
+  // (Points are in the canonical frame divided by the diagonal, where the diameters are measured in
+  // input units: only their ratio to the uniform edge length matters.)
+  Entry entry(int i, int j) const
+  {
+    double cost = (points_.row(i) - points_.row(j)).squaredNorm();
+    if(!scale_.empty())
+      cost /= scale_[static_cast<std::size_t>(i)] * scale_[static_cast<std::size_t>(j)];
+    return Entry{cost, i, j};
+  }
 
   static bool contains(const Triangle& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
 
@@ -262,29 +371,39 @@ private:
         queue_.push(entry(std::min(j, k), std::max(j, k)));
   }
 
-  Proxy_mesh make_result()
+  // The alive vertices (in increasing input order, so the mesh stays canonical) and faces; `index`:
+  // input vertex -> its index here, -1 if collapsed.
+  void current_mesh(Indexed_mesh& mesh, std::vector<int>& input_of_current, std::vector<int>& index) const
   {
-    Proxy_mesh proxy;
     const std::size_t n = mesh_.number_of_vertices();
-    std::vector<int> index(n, -1);
+    index.assign(n, -1);
+    input_of_current.clear();
     for(std::size_t i = 0; i < n; ++i)
       if(alive_[i])
       {
-        index[i] = static_cast<int>(proxy.input_of_proxy.size());
-        proxy.input_of_proxy.push_back(static_cast<int>(i));
+        index[i] = static_cast<int>(input_of_current.size());
+        input_of_current.push_back(static_cast<int>(i));
       }
-    proxy.mesh.points.resize(static_cast<Eigen::Index>(proxy.input_of_proxy.size()), 3);
-    for(std::size_t p = 0; p < proxy.input_of_proxy.size(); ++p)
-      proxy.mesh.points.row(static_cast<Eigen::Index>(p)) = mesh_.points.row(proxy.input_of_proxy[p]);
+    mesh.points.resize(static_cast<Eigen::Index>(input_of_current.size()), 3);
+    for(std::size_t p = 0; p < input_of_current.size(); ++p)
+      mesh.points.row(static_cast<Eigen::Index>(p)) = mesh_.points.row(input_of_current[p]);
+    mesh.faces.clear();
     for(std::size_t f = 0; f < faces_.size(); ++f)
       if(face_alive_[f])
       {
         const Triangle& t = faces_[f];
-        proxy.mesh.faces.push_back({index[static_cast<std::size_t>(t[0])], index[static_cast<std::size_t>(t[1])],
-                                    index[static_cast<std::size_t>(t[2])]});
+        mesh.faces.push_back({index[static_cast<std::size_t>(t[0])], index[static_cast<std::size_t>(t[1])],
+                              index[static_cast<std::size_t>(t[2])]});
       }
-    // indices are increasing in the input's canonical order, so the proxy is canonical too
-    std::sort(proxy.mesh.faces.begin(), proxy.mesh.faces.end());
+    std::sort(mesh.faces.begin(), mesh.faces.end());
+  }
+
+  Proxy_mesh make_result()
+  {
+    Proxy_mesh proxy;
+    std::vector<int> index;
+    current_mesh(proxy.mesh, proxy.input_of_proxy, index);
+    const std::size_t n = mesh_.number_of_vertices();
     proxy.proxy_of_vertex.resize(n);
     for(std::size_t i = 0; i < n; ++i)
       proxy.proxy_of_vertex[i] = index[static_cast<std::size_t>(collapse_root(parent_, static_cast<int>(i)))];
@@ -294,6 +413,9 @@ private:
 
   const Indexed_mesh& mesh_;
   std::size_t target_;
+  bool thickness_aware_;
+  std::size_t alive_count_ = 0;
+  std::vector<double> scale_;  // per input vertex, in the second stage (empty: uniform)
   std::vector<Triangle> faces_;
   std::vector<char> face_alive_;
   std::vector<std::vector<int> > vertex_faces_;
