@@ -32,7 +32,9 @@
 // elephant x16 the same centredness as the uniform proxy (benchmark/RESULTS.md). A scale of t over a
 // median thickness instead (every part relative to the others) made armadillo's torso too coarse.
 // The first stage is the same as the uniform order, and the diameters are measured on the
-// 4 * target vertex mesh, not the input, so that the rays cost 0.1 s, not 1 s, at 416k vertices.
+// 4 * target vertex mesh, not the input, so that the rays cost the same (about 0.5 s with their
+// search tree) at any size; the second stage then starts from a sorted list instead of a large heap,
+// which pays part of it back (simplification at 416k vertices: 0.23 s more than uniform).
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
