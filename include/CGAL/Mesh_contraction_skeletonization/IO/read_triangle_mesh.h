@@ -852,6 +852,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   typedef Surface_mesh<Point> Mesh;
   typedef typename Mesh::Vertex_index Vertex_index;
   typedef typename Mesh::Halfedge_index Halfedge_index;
+  typedef typename Mesh::Edge_index Edge_index;
   typedef typename Mesh::Face_index Face_index;
   const std::size_t npos = Triangle_mesh_repair_report::npos;
   using parameters::choose_parameter;
@@ -1202,7 +1203,18 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     if(CGAL::collinear(tm.point(tm.source(h)), tm.point(tm.target(h)), tm.point(tm.target(tm.next(h)))))
       ++zero_area;
   }
-  if(zero_area > 0 && repair)
+  // CGAL 5.5's remove_degenerate_faces() first collapses the edges of length 0, and on some meshes
+  // that collapse leaves an invalid halfedge structure: with assertions it throws (caught below),
+  // without them (release builds) it reads out of bounds and crashes (found by our fuzzer: a cube
+  // with two pairs of coincident corners joined by edges and a filled hole). So a mesh with an edge
+  // of length 0 keeps its zero-area faces, as when the removal fails.
+  bool zero_length_edge = false;
+  for(Edge_index e : tm.edges())
+  {
+    const Halfedge_index h = tm.halfedge(e);
+    zero_length_edge = zero_length_edge || tm.point(tm.source(h)) == tm.point(tm.target(h));
+  }
+  if(zero_area > 0 && repair && !zero_length_edge)
   {
     Mesh repaired = tm;
     bool ok = false;
@@ -1294,6 +1306,11 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       report.kept_zero_area_faces = zero_area;
       notice(zero_area, "zero-area faces kept (removing them would break the surface)");
     }
+  }
+  else if(zero_area > 0 && repair)
+  {
+    report.kept_zero_area_faces = zero_area;
+    notice(zero_area, "zero-area faces kept (the mesh has edges of length 0, which the removal cannot handle)");
   }
   else if(zero_area > 0)
     report.kept_zero_area_faces = zero_area;
