@@ -828,7 +828,8 @@ void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange&
 /// 5. count boundary loops: an error, or, with `fill_holes(true)`, each is closed by
 ///    `triangulate_and_refine_hole()`;
 /// 6. remove zero-area faces with `remove_degenerate_faces()` when the result is still a closed
-///    triangle mesh, else keep them (the contraction guards degenerate triangles) with a notice.
+///    triangle mesh, else keep them (the contraction guards degenerate triangles) with a notice; a
+///    mesh with an edge of length 0 keeps them too (CGAL 5.5's removal can corrupt such a mesh).
 ///
 /// \tparam Point a CGAL point type
 /// \param points the vertices (e.g. from `read_polygon_soup_for_skeletonization()`); not modified
