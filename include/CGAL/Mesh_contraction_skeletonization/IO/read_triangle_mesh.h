@@ -1204,31 +1204,34 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     if(CGAL::collinear(tm.point(tm.source(h)), tm.point(tm.target(h)), tm.point(tm.target(tm.next(h)))))
       ++zero_area;
   }
-  // CGAL 5.5's remove_degenerate_faces() first collapses the edges of length 0, and on some meshes
-  // that collapse leaves an invalid halfedge structure: with assertions it throws (caught below),
-  // without them (release builds) it reads out of bounds and crashes (found by our fuzzer: a cube
-  // with two pairs of coincident corners joined by edges and a filled hole). So a mesh with an edge
-  // of length 0 keeps its zero-area faces, as when the removal fails.
-  bool zero_length_edge = false;
-  for(Edge_index e : tm.edges())
+  if(zero_area > 0 && repair)
   {
-    const Halfedge_index h = tm.halfedge(e);
-    zero_length_edge = zero_length_edge || tm.point(tm.source(h)) == tm.point(tm.target(h));
-  }
-  if(zero_area > 0 && repair && !zero_length_edge)
-  {
+    // CGAL 5.5's remove_degenerate_faces() first collapses the edges of length 0, and on some meshes
+    // that collapse leaves an invalid halfedge structure: with assertions it throws (caught below),
+    // without them (release builds) it reads out of bounds and crashes (found by our fuzzer: a cube
+    // with two pairs of coincident corners joined by edges and a filled hole). So a mesh with an
+    // edge of length 0 keeps its zero-area faces, as when the removal fails.
+    bool zero_length_edge = false;
+    for(Edge_index e : tm.edges())
+    {
+      const Halfedge_index h = tm.halfedge(e);
+      zero_length_edge = zero_length_edge || tm.point(tm.source(h)) == tm.point(tm.target(h));
+    }
     Mesh repaired = tm;
     bool ok = false;
-    try
+    if(!zero_length_edge)
     {
-      ok = PMP::remove_degenerate_faces(repaired)
-           && Mesh_contraction_internal::is_walkable_closed_triangle_mesh(repaired) && repaired.is_valid(false)
-           // the vertex maps below are indexed by the input's vertices: the removal must add none
-           && repaired.number_of_vertices() + repaired.number_of_removed_vertices() <= tm.number_of_vertices();
-    }
-    catch(const std::exception&)
-    {
-      ok = false;
+      try
+      {
+        ok = PMP::remove_degenerate_faces(repaired)
+             && Mesh_contraction_internal::is_walkable_closed_triangle_mesh(repaired) && repaired.is_valid(false)
+             // the vertex maps below are indexed by the input's vertices: the removal must add none
+             && repaired.number_of_vertices() + repaired.number_of_removed_vertices() <= tm.number_of_vertices();
+      }
+      catch(const std::exception&)
+      {
+        ok = false;
+      }
     }
     if(ok)
     {
@@ -1305,13 +1308,9 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     if(!ok)
     {
       report.kept_zero_area_faces = zero_area;
-      notice(zero_area, "zero-area faces kept (removing them would break the surface)");
+      notice(zero_area, zero_length_edge ? "zero-area faces kept (the mesh has edges of length 0, which the removal cannot handle)"
+                                         : "zero-area faces kept (removing them would break the surface)");
     }
-  }
-  else if(zero_area > 0 && repair)
-  {
-    report.kept_zero_area_faces = zero_area;
-    notice(zero_area, "zero-area faces kept (the mesh has edges of length 0, which the removal cannot handle)");
   }
   else if(zero_area > 0)
     report.kept_zero_area_faces = zero_area;

@@ -42,10 +42,12 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h> // queue order, collapse_root, erase_value
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/cotangent_laplacian.h> // face_areas
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <numeric>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -242,12 +244,9 @@ private:
     std::vector<int> input_of_current, index;
     current_mesh(current, input_of_current, index);
     const std::vector<double> diameter = local_diameters(current);
-    double area = 0.;
-    for(const Triangle& t : current.faces)
-    {
-      const Eigen::RowVector3d a = current.points.row(t[0]), b = current.points.row(t[1]), c = current.points.row(t[2]);
-      area += 0.5 * (b - a).cross(c - a).norm();
-    }
+    std::vector<double> areas;
+    face_areas(current.faces, current.points, areas);
+    const double area = std::accumulate(areas.begin(), areas.end(), 0.);
     const double uniform_edge = std::sqrt(2. * area / (std::sqrt(3.) * static_cast<double>(target_)));
     const double thin = thin_part_edges_per_diameter * uniform_edge;
     scale_.assign(mesh_.number_of_vertices(), 1.);
