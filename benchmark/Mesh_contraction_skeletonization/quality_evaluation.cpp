@@ -17,8 +17,9 @@
 //     weighted by its region's size: the per-node mean depends on how many nodes a method puts in thin
 //     and in thick parts (more nodes in a thick part raise it), the per-vertex mean much less;
 //   - robustness: the change of the skeleton under a random rotation, uniform scaling by 1e-3 and 1e3,
-//     a random vertex and face order, and Gaussian noise (standard deviation 0.5 mean edge length)
-//     along the vertex normals. Change = symmetric Hausdorff distance between the sampled edges of
+//     a random vertex and face order, coordinates rounded to single precision (what an STL or a
+//     float PLY file stores: a relative change of at most 6e-8), and Gaussian noise (standard
+//     deviation 0.5 mean edge length) along the vertex normals. Change = symmetric Hausdorff distance between the sampled edges of
 //     the two skeletons (each sample to the closest point of the other skeleton's segments) after the
 //     transformation is undone, divided by the bounding-box diagonal of the input mesh.
 // and a summary of issue 4's targets.
@@ -443,7 +444,7 @@ struct Method_result
   Topology topo;
   Quality qual;
   // Changes in units of the bounding-box diagonal; empty when not measured.
-  std::optional<Change> rotation, scale_small, scale_large, order, noise;
+  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, noise;
 };
 
 struct Mesh_result
@@ -549,6 +550,10 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
   }
   std::mt19937 shuffle_rng(options.seed + 1);
   out.order = change("order", runner(shuffled(mesh, shuffle_rng)), [](const Vec3& p) { return p; });
+  out.float_rounding = change("float", runner(map_points(mesh, [](const Vec3& p) {
+                                return Vec3{double(float(p[0])), double(float(p[1])), double(float(p[2]))};
+                              })),
+                              [](const Vec3& p) { return p; });
   std::mt19937 noise_rng(options.seed + 2);
   out.noise = change("noise", runner(noisy(mesh, 0.5 * mean_edge_length(mesh), noise_rng)), [](const Vec3& p) { return p; });
 }
@@ -666,8 +671,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "\n### Robustness: skeleton change in % of the bounding-box diagonal\n\n"
         << "Each cell: symmetric Hausdorff distance (mean sample distance in parentheses); n = the transformed "
            "run's node count where it differs.\n\n"
-        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | noise 0.5 edge |\n"
-        << "|---|---|---:|---:|---:|---:|---:|\n";
+        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | noise 0.5 edge |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|\n";
     for(const Mesh_result& r : results)
     {
       if(!r.error.empty())
@@ -678,7 +683,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
         const std::size_t n = m.topo.nodes;
         out << "| " << r.name << " | " << method << " | " << change_cell(m.rotation, n) << " | "
             << change_cell(m.scale_small, n) << " | " << change_cell(m.scale_large, n) << " | "
-            << change_cell(m.order, n) << " | " << change_cell(m.noise, n) << " |\n";
+            << change_cell(m.order, n) << " | " << change_cell(m.float_rounding, n) << " | " << change_cell(m.noise, n) << " |\n";
       };
       row("ours", r.ours);
       if(r.mcf_run)
@@ -691,6 +696,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
                              std::make_pair("scale x1e-3", &method.second->scale_small),
                              std::make_pair("scale x1e3", &method.second->scale_large),
                              std::make_pair("vertex order", &method.second->order),
+                             std::make_pair("float coordinates", &method.second->float_rounding),
                              std::make_pair("noise", &method.second->noise)})
           if(*t.second && !(*t.second)->ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", " + t.first + ": " + (*t.second)->error + "\n";
@@ -794,7 +800,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
   std::ofstream out(file);
   out << "mesh,vertices,genus,method,ok,seconds,iterations,converged,nodes,terminals,junctions,cycles,components,"
          "inside_fraction,centredness,vertex_centredness";
-  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "noise"})
+  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "noise"})
     out << ",hausdorff_" << t << ",mean_change_" << t << ",nodes_" << t;
   out << "\n";
   const auto opt = [](const std::optional<Change>& c) {
@@ -815,7 +821,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
           << m.topo.nodes << ',' << m.topo.terminals << ',' << m.topo.junctions << ',' << m.topo.cycles << ','
           << m.topo.components << ',' << std::setprecision(9) << m.qual.inside_fraction << ',' << m.qual.centredness
           << ',' << m.qual.vertex_centredness << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
-          << ',' << opt(m.noise) << '\n';
+          << ',' << opt(m.float_rounding) << ',' << opt(m.noise) << '\n';
     };
     row("ours", r.ours);
     if(r.mcf_run)
