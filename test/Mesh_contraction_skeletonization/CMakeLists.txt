@@ -31,6 +31,17 @@ mcs_add_boost_test(test_contraction
   SOURCES test_contraction.cpp
   SUITES laplacian convergence invariance resolution degenerate mesh_types api)
 
+# OpenMesh (Debian's libopenmesh-dev, installed by scripts/install_dependencies.sh): the mesh_types
+# suite then also checks that an OpenMesh TriMesh gives the Surface_mesh result.
+find_package(OpenMesh CONFIG QUIET)
+if(TARGET OpenMeshCore)
+  target_compile_definitions(test_contraction PRIVATE MCS_TEST_OPENMESH)
+  target_link_libraries(test_contraction PRIVATE OpenMeshCore)
+  message(STATUS "OpenMesh found: test_contraction checks OpenMesh meshes too")
+else()
+  message(STATUS "OpenMesh not found (apt-get install libopenmesh-dev): OpenMesh is not tested")
+endif()
+
 # Sections 5 and 6: the skeleton's topology, mapping, determinism, refinement and radii.
 mcs_add_boost_test(test_skeleton
   SOURCES test_skeleton.cpp

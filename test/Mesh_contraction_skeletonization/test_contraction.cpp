@@ -11,6 +11,10 @@
 // qualified, which only finds the overloads declared before it (reported to the package's owner).
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#ifdef MCS_TEST_OPENMESH
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#endif
 
 #include <boost/test/data/monomorphic.hpp>
 #include <boost/test/data/test_case.hpp>
@@ -524,6 +528,48 @@ BOOST_DATA_TEST_CASE(polyhedron_and_surface_mesh_agree, bdata::make(std::vector<
   const Canonical_skeleton a = canonical(poly_skeleton, poly), b = canonical(mesh_skeleton, mesh);
   BOOST_TEST((a == b), name << ": " << first_difference(a, b));
 }
+
+#ifdef MCS_TEST_OPENMESH
+// OpenMesh's default traits keep float coordinates (and its OFF reader reads floats whatever the
+// traits): a mesh that went through them is another input, rounded to single precision. With double
+// coordinates and the same vertices and faces, OpenMesh must give the Surface_mesh result bit for bit.
+struct Openmesh_double_traits : public OpenMesh::DefaultTraits
+{
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+};
+typedef OpenMesh::TriMesh_ArrayKernelT<Openmesh_double_traits> Open_mesh;
+
+BOOST_DATA_TEST_CASE(openmesh_and_surface_mesh_agree, bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
+{
+  const Mesh& mesh = cached_mesh(name);
+  Open_mesh om;
+  std::map<Vertex, Open_mesh::VertexHandle> handle;
+  for(Vertex v : mesh.vertices())
+    handle[v] = om.add_vertex(Open_mesh::Point(mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()));
+  for(auto f : mesh.faces())
+  {
+    std::vector<Open_mesh::VertexHandle> corners;
+    for(Vertex v : vertices_around_face(mesh.halfedge(f), mesh))
+      corners.push_back(handle.at(v));
+    om.add_face(corners);
+  }
+  BOOST_TEST_REQUIRE(om.n_faces() == mesh.number_of_faces());
+
+  typedef CGAL::Mesh_contraction_skeletonization<Open_mesh> Om_skeletonization;
+  Om_skeletonization os(om);
+  Skeletonization ss(mesh);
+  Om_skeletonization::Skeleton om_skeleton;
+  Skeleton mesh_skeleton;
+  os(om_skeleton);
+  ss(mesh_skeleton);
+  BOOST_TEST(os.iterations() == ss.iterations());
+  BOOST_TEST(os.volume_ratio() == ss.volume_ratio());
+  BOOST_TEST(check_partition(om_skeleton, om) == "");
+  const Canonical_skeleton a = canonical(om_skeleton, om), b = canonical(mesh_skeleton, mesh);
+  BOOST_TEST((a == b), name << ": " << first_difference(a, b));
+}
+#endif
 
 BOOST_AUTO_TEST_SUITE_END()
 
