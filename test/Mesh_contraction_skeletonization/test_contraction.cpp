@@ -7,8 +7,8 @@
 // the public API (visitor, parameters, errors).
 
 #define BOOST_TEST_MODULE Mesh_contraction_skeletonization contraction
-// Polyhedron_3's graph traits come first: the package's input validation calls CGAL::vertices(tm)
-// qualified, which only finds the overloads declared before it (reported to the package's owner).
+// The other mesh types of the mesh_types suite: Polyhedron_3 and (if CMake found it) OpenMesh. Their
+// graph traits may come before or after the package's header (both orders compile).
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #ifdef MCS_TEST_OPENMESH
