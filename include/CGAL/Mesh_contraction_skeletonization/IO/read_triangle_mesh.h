@@ -1132,9 +1132,9 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       ++report.triangulated_polygons;
   if(report.triangulated_polygons > 0)
   {
-    // CGAL 5.5's triangulate_faces() can report success and leave an invalid halfedge structure (found
-    // by our fuzzer: a pentagon with two coincident corners next to each other, which the hole
-    // filling's walk along the border then left through a null halfedge), so the result is checked.
+    // CGAL 5.5's triangulate_faces() can report success and leave an invalid halfedge structure
+    // (found by our fuzzer: a pentagon with two coincident neighbouring corners; the walk along the
+    // border below then followed a null halfedge out of bounds), so the result is checked.
     if(!triangulate_polygons() || !tm.is_valid(false))
       throw Error(Error::NOT_TRIANGLE_MESH, name + ": a face with more than 3 vertices could not be triangulated");
     notice(report.triangulated_polygons, "faces with more than 3 vertices triangulated");
