@@ -57,6 +57,15 @@ missing_empty_garbage)
   run 3 m/no_faces.off; stderr_has "no faces"
   run 3 m; stderr_has "m: is a folder"
   run 3 m/truncated_binary.off; stderr_has "m/truncated_binary.off: truncated binary OFF"; one_line
+  # PLY headers that CGAL 5.5's reader accepts and then crashes on (null pointer; found by fuzzing)
+  body='0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n'
+  faces='element face 4\nproperty list uchar int vertex_indices\n'
+  printf "ply\nformat ascii 1.0\nproperty float x\nelement vertex 4\nproperty float y\nproperty float z\n${faces}end_header\n$body" > early_property.ply
+  printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty int x\nproperty int y\nproperty int z\n${faces}end_header\n$body" > int_coordinates.ply
+  printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n${faces}element halfedge 1\nproperty float source\nproperty float target\nend_header\n${body}0 1\n" > float_halfedge.ply
+  run 3 early_property.ply; stderr_has "early_property.ply: not a valid ply mesh \(header line 3: a property before any element\)"; one_line
+  run 3 int_coordinates.ply; stderr_has "int_coordinates.ply: .*vertex coordinate x of type int"; one_line
+  run 3 float_halfedge.ply; stderr_has "float_halfedge.ply: .*halfedge source of type float"; one_line
   ;;
 unknown_extension)
   run 3 m/tetrahedron.xyz; stderr_has "m/tetrahedron.xyz.*unknown file extension"; one_line

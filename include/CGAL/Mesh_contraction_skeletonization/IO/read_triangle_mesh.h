@@ -148,6 +148,52 @@ inline std::string lowercase_extension(const std::string& fname)
   return ext;
 }
 
+// CGAL 5.5's PLY reader goes wrong on some headers it accepts (found by fuzzing the tool's PLY
+// input): a property line before any element line (it adds the property to the last element of an
+// empty list: a crash), and vertex coordinates x, y or z of a type other than float or double, or a
+// halfedge element whose source or target is not a uint (it casts the property to the type it
+// expects, and only an assertion checks the result: in release builds it then reads through a null
+// pointer; the tool crashed on a PLY file with int coordinates). This scan of the header finds those
+// cases first; it returns "" or what is wrong. Everything else is left to CGAL's reader.
+inline std::string ply_header_problem(std::istream& in)
+{
+  std::string line, element;
+  std::size_t line_number = 0;
+  while(std::getline(in, line))
+  {
+    ++line_number;
+    std::istringstream words(line);
+    std::string keyword;
+    if(line_number <= 2 || !(words >> keyword))
+      continue; // the signature and the format line, which CGAL checks; an empty line
+    if(keyword == "end_header")
+      return std::string();
+    if(keyword == "element")
+    {
+      words >> element;
+      continue;
+    }
+    if(keyword != "property")
+      continue;
+    const std::string where = "header line " + std::to_string(line_number);
+    if(element.empty())
+      return where + ": a property before any element";
+    std::string type, name;
+    words >> type >> name;
+    if(type == "list")
+    {
+      std::string index_type;
+      words >> index_type >> name;
+    }
+    if((element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z")
+       && type != "float" && type != "float32" && type != "double" && type != "float64")
+      return where + ": vertex coordinate " + name + " of type " + type + " (float or double expected)";
+    if(element == "halfedge" && (name == "source" || name == "target") && type != "uint" && type != "uint32")
+      return where + ": halfedge " + name + " of type " + type + " (uint expected)";
+  }
+  return std::string();
+}
+
 // A token that strtod reads as NaN or infinity ("nan", "-inf", "1e999", ...). std::istream, which
 // CGAL's readers use, rejects most of them, so without this scan a NaN in a file would only give a
 // vague "cannot parse" message.
@@ -789,6 +835,13 @@ void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange&
     read_OFF_polygon_soup_for_skeletonization(in, fname, points, polygons);
     return;
   }
+  if(ext == "ply")
+  {
+    std::ifstream header(fname, std::ios::binary);
+    const std::string problem = Mesh_contraction_internal::ply_header_problem(header);
+    if(!problem.empty())
+      throw Error(Error::EMPTY_MESH, fname + ": not a valid ply mesh (" + problem + ")");
+  }
   bool ok = false;
   try
   {
@@ -1135,7 +1188,10 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     // CGAL 5.5's triangulate_faces() can report success and leave an invalid halfedge structure
     // (found by our fuzzer: a pentagon with two coincident neighbouring corners; the walk along the
     // border below then followed a null halfedge out of bounds), so the result is checked.
-    if(!triangulate_polygons() || !tm.is_valid(false))
+    bool triangulated = triangulate_polygons() && tm.is_valid(false);
+    for(Face_index f : tm.faces())
+      triangulated = triangulated && tm.degree(f) == 3;
+    if(!triangulated)
       throw Error(Error::NOT_TRIANGLE_MESH, name + ": a face with more than 3 vertices could not be triangulated");
     notice(report.triangulated_polygons, "faces with more than 3 vertices triangulated");
   }
@@ -1162,16 +1218,34 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     throw Error(Error::OPEN_MESH, name + ": the mesh is not closed: it has " + std::to_string(loops.size())
                                     + " boundary loop" + (loops.size() > 1 ? "s" : "")
                                     + " (fill them with the fill_holes option)");
+  const auto hole_filling_failed = [&]() {
+    return Error(Error::OPEN_MESH, name + ": hole filling failed on one of the " + std::to_string(loops.size())
+                                     + " boundary loops");
+  };
   for(Halfedge_index h : loops)
   {
     std::vector<Face_index> patch;
     std::vector<Vertex_index> added;
-    PMP::triangulate_and_refine_hole(tm, h, std::back_inserter(patch), std::back_inserter(added));
+    try
+    {
+      PMP::triangulate_and_refine_hole(tm, h, std::back_inserter(patch), std::back_inserter(added));
+    }
+    catch(const std::exception&)
+    {
+      throw hole_filling_failed(); // a CGAL precondition, in builds that check them
+    }
     if(patch.empty() || !tm.is_valid(false))
-      throw Error(Error::OPEN_MESH, name + ": hole filling failed on one of the " + std::to_string(loops.size())
-                                      + " boundary loops");
+      throw hole_filling_failed();
     ++report.filled_holes;
     report.hole_vertices += added.size();
+    // The next hole needs a triangle mesh (a precondition of triangulate_and_refine_hole(), found by
+    // fuzzing the OBJ input), but a hole whose border has coincident points can be closed by one
+    // polygon (see below): triangulate it now.
+    bool patch_of_triangles = true;
+    for(Face_index f : patch)
+      patch_of_triangles = patch_of_triangles && tm.degree(f) == 3;
+    if(!patch_of_triangles && (!triangulate_polygons() || !tm.is_valid(false)))
+      throw hole_filling_failed();
   }
   report.mesh_to_input.resize(tm.number_of_vertices(), npos);
   if(report.filled_holes > 0)
