@@ -1179,19 +1179,26 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   // Quads are split along a diagonal; larger polygons by PMP's hole-filling triangulation (the one
   // step 5 uses), not by its default 2D constrained Delaunay triangulation in the polygon's plane:
   // that one never returned on a non-planar, self-overlapping octagon (found by our fuzzer).
-  auto triangulate_polygons = [&tm]() { return PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)); };
+  // CGAL 5.5's triangulate_faces() can report success and leave an invalid halfedge structure
+  // (found by our fuzzer: a pentagon with two coincident neighbouring corners; the walk along the
+  // border below then followed a null halfedge out of bounds), so the result is checked: a valid
+  // structure with triangles only.
+  auto all_triangles = [&tm]() {
+    for(Face_index f : tm.faces())
+      if(tm.degree(f) != 3)
+        return false;
+    return true;
+  };
+  auto triangulate_polygons = [&tm, &all_triangles]() {
+    return PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)) && tm.is_valid(false)
+           && all_triangles();
+  };
   for(Face_index f : tm.faces())
     if(tm.degree(f) > 3)
       ++report.triangulated_polygons;
   if(report.triangulated_polygons > 0)
   {
-    // CGAL 5.5's triangulate_faces() can report success and leave an invalid halfedge structure
-    // (found by our fuzzer: a pentagon with two coincident neighbouring corners; the walk along the
-    // border below then followed a null halfedge out of bounds), so the result is checked.
-    bool triangulated = triangulate_polygons() && tm.is_valid(false);
-    for(Face_index f : tm.faces())
-      triangulated = triangulated && tm.degree(f) == 3;
-    if(!triangulated)
+    if(!triangulate_polygons())
       throw Error(Error::NOT_TRIANGLE_MESH, name + ": a face with more than 3 vertices could not be triangulated");
     notice(report.triangulated_polygons, "faces with more than 3 vertices triangulated");
   }
@@ -1244,7 +1251,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     bool patch_of_triangles = true;
     for(Face_index f : patch)
       patch_of_triangles = patch_of_triangles && tm.degree(f) == 3;
-    if(!patch_of_triangles && (!triangulate_polygons() || !tm.is_valid(false)))
+    if(!patch_of_triangles && !triangulate_polygons())
       throw hole_filling_failed();
   }
   report.mesh_to_input.resize(tm.number_of_vertices(), npos);
@@ -1258,17 +1265,8 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       throw Error(Error::OPEN_MESH, name + ": hole filling left " + std::to_string(still_open) + " boundary edges");
     // A hole whose border has coincident points can be closed by one face of the whole loop instead
     // of triangles (found by our fuzzer); the next steps need triangles, so it is triangulated now.
-    bool all_triangles = true;
-    for(Face_index f : tm.faces())
-      all_triangles = all_triangles && tm.degree(f) == 3;
-    if(!all_triangles)
-    {
-      bool triangulated = triangulate_polygons() && tm.is_valid(false);
-      for(Face_index f : tm.faces())
-        triangulated = triangulated && tm.degree(f) == 3;
-      if(!triangulated)
-        throw Error(Error::OPEN_MESH, name + ": hole filling left a face that is not a triangle");
-    }
+    if(!all_triangles() && !triangulate_polygons())
+      throw Error(Error::OPEN_MESH, name + ": hole filling left a face that is not a triangle");
     report.notices.push_back(std::to_string(report.filled_holes) + " holes filled with "
                              + std::to_string(report.hole_vertices) + " new vertices");
   }
