@@ -496,37 +496,48 @@ BOOST_AUTO_TEST_SUITE_END()
 // =====================================================================================================
 BOOST_AUTO_TEST_SUITE(mesh_types)
 
-// Issue 2: the package works with Surface_mesh and Polyhedron_3, and the two give the same result
-// (the package copies positions into its canonical order, so it must be bit for bit the same).
+// Runs the package on `other`, another halfedge graph holding the same vertices and faces as the
+// Surface_mesh `mesh`, and on `mesh`, and checks that the results are the same bit for bit (the
+// package copies positions into its canonical order): iterations, volume ratio, the partition of the
+// other graph's vertices, and the skeleton (nodes, edges, regions, radii). `more` gets both
+// skeletonizations for checks of its own.
+template <class OtherMesh, class MoreChecks>
+void check_same_result_as_surface_mesh(const OtherMesh& other, const Mesh& mesh, const std::string& name,
+                                       const MoreChecks& more)
+{
+  typedef CGAL::Mesh_contraction_skeletonization<OtherMesh> Other_skeletonization;
+  Other_skeletonization os(other);
+  Skeletonization ss(mesh);
+  typename Other_skeletonization::Skeleton other_skeleton;
+  Skeleton mesh_skeleton;
+  os(other_skeleton);
+  ss(mesh_skeleton);
+  BOOST_TEST(os.iterations() == ss.iterations());
+  BOOST_TEST(os.volume_ratio() == ss.volume_ratio());
+  BOOST_TEST(check_partition(other_skeleton, other) == "");
+  const Canonical_skeleton a = canonical(other_skeleton, other), b = canonical(mesh_skeleton, mesh);
+  BOOST_TEST((a == b), name << ": " << first_difference(a, b));
+  more(os, ss);
+}
+
+// Issue 2: the package works with Surface_mesh and Polyhedron_3, and the two give the same result.
 BOOST_DATA_TEST_CASE(polyhedron_and_surface_mesh_agree, bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
 {
   typedef CGAL::Polyhedron_3<K> Polyhedron;
-  typedef CGAL::Mesh_contraction_skeletonization<Polyhedron> Poly_skeletonization;
   Polyhedron poly;
   BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(mesh_path(name), poly));
   const Mesh& mesh = cached_mesh(name);
-
-  Poly_skeletonization ps(poly);
-  Skeletonization ss(mesh);
-  Poly_skeletonization::Skeleton poly_skeleton;
-  Skeleton mesh_skeleton;
-  ps(poly_skeleton);
-  ss(mesh_skeleton);
-  BOOST_TEST(ps.iterations() == ss.iterations());
-  BOOST_TEST(ps.volume_ratio() == ss.volume_ratio());
-
-  // contracted positions, matched through the input positions (unique in these meshes)
-  std::map<Key, Point> by_position;
-  for(Vertex v : mesh.vertices())
-    by_position[key(mesh.point(v))] = ss.contracted_point(v);
-  std::size_t different = 0;
-  for(auto v : vertices(poly))
-    if(by_position.at(key(v->point())) != ps.contracted_point(v))
-      ++different;
-  BOOST_TEST(different == 0u, name << ": " << different << " vertices contract differently in Polyhedron_3");
-
-  const Canonical_skeleton a = canonical(poly_skeleton, poly), b = canonical(mesh_skeleton, mesh);
-  BOOST_TEST((a == b), name << ": " << first_difference(a, b));
+  check_same_result_as_surface_mesh(poly, mesh, name, [&](const auto& ps, const Skeletonization& ss) {
+    // contracted positions, matched through the input positions (unique in these meshes)
+    std::map<Key, Point> by_position;
+    for(Vertex v : mesh.vertices())
+      by_position[key(mesh.point(v))] = ss.contracted_point(v);
+    std::size_t different = 0;
+    for(auto v : vertices(poly))
+      if(by_position.at(key(v->point())) != ps.contracted_point(v))
+        ++different;
+    BOOST_TEST(different == 0u, name << ": " << different << " vertices contract differently in Polyhedron_3");
+  });
 }
 
 #ifdef MCS_TEST_OPENMESH
@@ -555,19 +566,7 @@ BOOST_DATA_TEST_CASE(openmesh_and_surface_mesh_agree, bdata::make(std::vector<st
     om.add_face(corners);
   }
   BOOST_TEST_REQUIRE(om.n_faces() == mesh.number_of_faces());
-
-  typedef CGAL::Mesh_contraction_skeletonization<Open_mesh> Om_skeletonization;
-  Om_skeletonization os(om);
-  Skeletonization ss(mesh);
-  Om_skeletonization::Skeleton om_skeleton;
-  Skeleton mesh_skeleton;
-  os(om_skeleton);
-  ss(mesh_skeleton);
-  BOOST_TEST(os.iterations() == ss.iterations());
-  BOOST_TEST(os.volume_ratio() == ss.volume_ratio());
-  BOOST_TEST(check_partition(om_skeleton, om) == "");
-  const Canonical_skeleton a = canonical(om_skeleton, om), b = canonical(mesh_skeleton, mesh);
-  BOOST_TEST((a == b), name << ": " << first_difference(a, b));
+  check_same_result_as_surface_mesh(om, mesh, name, [](const auto&, const Skeletonization&) {});
 }
 #endif
 

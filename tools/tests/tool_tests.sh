@@ -66,6 +66,9 @@ missing_empty_garbage)
   run 3 early_property.ply; stderr_has "early_property.ply: not a valid ply mesh \(header line 3: a property before any element\)"; one_line
   run 3 int_coordinates.ply; stderr_has "int_coordinates.ply: .*vertex coordinate x of type int"; one_line
   run 3 float_halfedge.ply; stderr_has "float_halfedge.ply: .*halfedge source of type float"; one_line
+  # a face element CGAL cannot read faces from: one line of ours, not CGAL's line on stderr before it
+  printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar ushort vertex_indices\nend_header\n$body" > ushort_faces.ply
+  run 3 ushort_faces.ply; stderr_has "ushort_faces.ply: .*header line 7: a face element without a list of int or uint vertex_indices"; one_line
   ;;
 unknown_extension)
   run 3 m/tetrahedron.xyz; stderr_has "m/tetrahedron.xyz.*unknown file extension"; one_line
@@ -270,8 +273,9 @@ fuzz_regressions)
   files=("$HERE"/../../test/Mesh_contraction_skeletonization/fuzz/regressions/* m/*.off)
   [ ${#files[@]} -gt 0 ] || fail "no regression inputs"
   for f in "${files[@]}"; do
-    cp "$f" in.off
-    timeout 60 "$TOOL" in.off --quiet --max-iterations 10 --fill-holes --json r.json >/dev/null 2>err.txt
+    input=in.${f##*.} # the extension picks the reader (off, obj, ply, stl)
+    cp "$f" "$input"
+    timeout 60 "$TOOL" "$input" --quiet --max-iterations 10 --fill-holes --json r.json >/dev/null 2>err.txt
     status=$?
     [ $status -ne 124 ] || fail "$f: no answer within 60 s (a hang)"
     [ $status -eq 0 ] || [ $status -eq 3 ] || { cat err.txt; fail "$f: exit status $status"; }

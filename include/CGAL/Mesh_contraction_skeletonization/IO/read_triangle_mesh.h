@@ -154,11 +154,22 @@ inline std::string lowercase_extension(const std::string& fname)
 // halfedge element whose source or target is not a uint (it casts the property to the type it
 // expects, and only an assertion checks the result: in release builds it then reads through a null
 // pointer; the tool crashed on a PLY file with int coordinates). This scan of the header finds those
-// cases first; it returns "" or what is wrong. Everything else is left to CGAL's reader.
+// cases first; it returns "" or what is wrong. It also rejects a face element without the list that
+// CGAL reads the faces from (vertex_indices or vertex_index, of int or uint indices): CGAL would print
+// its own line on stderr before failing, and the user would get two messages. Everything else is left
+// to CGAL's reader.
 inline std::string ply_header_problem(std::istream& in)
 {
   std::string line, element;
-  std::size_t line_number = 0;
+  std::size_t line_number = 0, face_element_line = 0;
+  bool face_has_indices = false;
+  // called where an element's property list ends (at the next element and at end_header)
+  auto face_problem = [&]() -> std::string {
+    if(face_element_line == 0 || face_has_indices)
+      return std::string();
+    return "header line " + std::to_string(face_element_line)
+           + ": a face element without a list of int or uint vertex_indices";
+  };
   while(std::getline(in, line))
   {
     ++line_number;
@@ -167,10 +178,15 @@ inline std::string ply_header_problem(std::istream& in)
     if(line_number <= 2 || !(words >> keyword))
       continue; // the signature and the format line, which CGAL checks; an empty line
     if(keyword == "end_header")
-      return std::string();
+      return face_problem();
     if(keyword == "element")
     {
+      const std::string problem = face_problem();
+      if(!problem.empty())
+        return problem;
       words >> element;
+      face_element_line = (element == "face" || element == "faces") ? line_number : 0;
+      face_has_indices = false;
       continue;
     }
     if(keyword != "property")
@@ -182,8 +198,11 @@ inline std::string ply_header_problem(std::istream& in)
     words >> type >> name;
     if(type == "list")
     {
-      std::string index_type;
-      words >> index_type >> name;
+      std::string entry_type; // "property list <count type> <entry type> <name>"
+      words >> entry_type >> name;
+      if(face_element_line != 0 && (name == "vertex_indices" || name == "vertex_index")
+         && (entry_type == "int" || entry_type == "int32" || entry_type == "uint" || entry_type == "uint32"))
+        face_has_indices = true;
     }
     if((element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z")
        && type != "float" && type != "float32" && type != "double" && type != "float64")
