@@ -2,7 +2,7 @@
 # The README's second command: install what is missing, build, and run every test: unit tests,
 # examples, the command-line tool's tests, the documentation (warnings are errors), the same tests
 # under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/), and a bounded libFuzzer run
-# (build-fuzz/, about a minute).
+# (build-fuzz/, two targets: OFF, then OBJ/PLY/STL input; about three minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh

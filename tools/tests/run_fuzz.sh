@@ -9,15 +9,16 @@
 #
 # The default run is reproducible, so that the test command gives the same verdict on every
 # machine: a fixed seed (FUZZ_SEED, default 1), a fixed number of inputs (FUZZ_RUNS, default 60000,
-# about a minute; FUZZ_FORMAT_RUNS, default 30000, for the second target) and a fresh corpus. (A time-bounded random run in CI found a new crash on one run
-# and not on the next.) To explore, pass a new seed and a time budget, e.g.
+# about two minutes; FUZZ_FORMAT_RUNS for the second target, default 60000, about one minute) and a
+# fresh corpus. (A time-bounded random run in CI found a new crash on one run and not on the next.)
+# To explore, pass a new seed and a time budget, e.g.
 #   FUZZ_SEED=0 FUZZ_RUNS=-1 FUZZ_SECONDS=3600 tools/tests/run_fuzz.sh    (seed 0: random)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}
 SECONDS_TO_RUN=${FUZZ_SECONDS:-600}
 RUNS=${FUZZ_RUNS:-60000}
-FORMAT_RUNS=${FUZZ_FORMAT_RUNS:-30000}
+FORMAT_RUNS=${FUZZ_FORMAT_RUNS:-60000}
 SEED=${FUZZ_SEED:-1}
 REGRESSIONS=$ROOT/test/Mesh_contraction_skeletonization/fuzz/regressions
 
