@@ -207,6 +207,53 @@ Options parse(int argc, char** argv)
   return o;
 }
 
+// CGAL's PLY reader writes its complaints about a header to std::cerr, whatever it is asked (the OBJ
+// and STL readers only when asked to be verbose), and then fails; our reader then throws its own
+// error. Without this the user got two lines for one problem, the first without the program's name.
+// While it lives, std::cerr goes into `text`; the tool is single-threaded, so swapping the global
+// stream is safe here (the library's reader cannot do it for its callers).
+struct Stderr_capture
+{
+  std::ostringstream text;
+  std::streambuf* saved;
+  Stderr_capture() : saved(std::cerr.rdbuf(text.rdbuf())) {}
+  ~Stderr_capture() { std::cerr.rdbuf(saved); }
+
+  // The captured lines as one: the first, and how many more.
+  std::string summary() const
+  {
+    std::istringstream lines(text.str());
+    std::string line, first;
+    std::size_t count = 0;
+    while(std::getline(lines, line))
+      if(line.find_first_not_of(" \t\r") != std::string::npos && count++ == 0)
+        first = line;
+    if(count == 0)
+      return std::string();
+    return first + (count > 1 ? " (and " + std::to_string(count - 1) + " more lines)" : std::string());
+  }
+};
+
+// read_polygon_soup_for_skeletonization() with CGAL's own stderr lines folded into our message: on
+// failure, appended to the error; on success, returned as `cgal_output` for a notice.
+void read_input(const std::string& input, std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons,
+                std::string& cgal_output)
+{
+  Stderr_capture capture;
+  try
+  {
+    CGAL::read_polygon_soup_for_skeletonization(input, points, polygons);
+  }
+  catch(const CGAL::Mesh_contraction_skeletonization_error& e)
+  {
+    const std::string said = capture.summary();
+    if(said.empty())
+      throw;
+    throw CGAL::Mesh_contraction_skeletonization_error(e.kind(), std::string(e.what()) + "; CGAL's reader said: " + said);
+  }
+  cgal_output = capture.summary();
+}
+
 // Two names of the same file? Canonical paths catch "./a.off" vs "a.off" and symbolic links;
 // equivalent() catches hard links.
 bool same_file(const std::string& a, const std::string& b)
@@ -337,12 +384,17 @@ int run(const Options& o)
   std::vector<std::vector<std::size_t> > polygons;
   Mesh mesh;
   Report report;
-  CGAL::read_polygon_soup_for_skeletonization(o.input, points, polygons);
+  std::string cgal_output;
+  read_input(o.input, points, polygons, cgal_output);
   CGAL::repair_triangle_mesh(points, polygons, mesh, report, o.input,
                              CGAL::parameters::fill_holes(o.fill_holes).repair_polygon_soup(o.repair));
   if(!o.quiet)
+  {
+    if(!cgal_output.empty())
+      std::cerr << program << ": notice: " << o.input << ": CGAL's reader said: " << cgal_output << "\n";
     for(const std::string& line : report.notices)
       std::cerr << program << ": notice: " << o.input << ": " << line << "\n";
+  }
 
   // --- The three steps.
   Skeletonization skeletonization(mesh);

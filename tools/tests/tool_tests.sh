@@ -69,6 +69,9 @@ missing_empty_garbage)
   # a face element CGAL cannot read faces from: one line of ours, not CGAL's line on stderr before it
   printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar ushort vertex_indices\nend_header\n$body" > ushort_faces.ply
   run 3 ushort_faces.ply; stderr_has "ushort_faces.ply: .*header line 7: a face element without a list of int or uint vertex_indices"; one_line
+  # CGAL's reader writes its own complaint on stderr: it becomes part of our one line
+  printf "ply\nformat ascii_or_not 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n${faces}end_header\n$body" > bad_format.ply
+  run 3 bad_format.ply; stderr_has "^skeletonize: error: bad_format.ply: not a valid ply mesh .*; CGAL's reader said: Error: unknown file format \"ascii_or_not\""; one_line
   ;;
 unknown_extension)
   run 3 m/tetrahedron.xyz; stderr_has "m/tetrahedron.xyz.*unknown file extension"; one_line
