@@ -69,6 +69,11 @@ missing_empty_garbage)
   # a face element CGAL cannot read faces from: one line of ours, not CGAL's line on stderr before it
   printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar ushort vertex_indices\nend_header\n$body" > ushort_faces.ply
   run 3 ushort_faces.ply; stderr_has "ushort_faces.ply: .*header line 7: a face element without a list of int or uint vertex_indices"; one_line
+  # element counts CGAL reads wrongly (-4 as 2^64 - 4) or loops over without reading (found by fuzzing)
+  printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n${faces}element extra -4\nend_header\n$body" > negative_count.ply
+  printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n${faces}element extra 99999999999\nend_header\n$body" > huge_count.ply
+  run 3 negative_count.ply; stderr_has "negative_count.ply: .*header line 9: element extra with count '-4'"; one_line
+  run 3 huge_count.ply; stderr_has "huge_count.ply: .*header line 9: element extra with count '99999999999'"; one_line
   # CGAL's reader writes its own complaint on stderr: it becomes part of our one line
   printf "ply\nformat ascii_or_not 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n${faces}end_header\n$body" > bad_format.ply
   run 3 bad_format.ply; stderr_has "^skeletonize: error: bad_format.ply: not a valid ply mesh .*; CGAL's reader said: Error: unknown file format \"ascii_or_not\""; one_line

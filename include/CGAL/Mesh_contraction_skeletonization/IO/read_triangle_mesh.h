@@ -156,10 +156,17 @@ inline std::string lowercase_extension(const std::string& fname)
 // pointer; the tool crashed on a PLY file with int coordinates). This scan of the header finds those
 // cases first; it returns "" or what is wrong. It also rejects a face element without the list that
 // CGAL reads the faces from (vertex_indices or vertex_index, of int or uint indices): CGAL would print
-// its own line on stderr before failing, and the user would get two messages. Everything else is left
-// to CGAL's reader.
+// its own line on stderr before failing, and the user would get two messages. And it rejects an
+// element count that is not a plain number or that exceeds the file's size in bytes (every item of
+// an element with properties takes at least one byte): CGAL reads "-4" as 2^64 - 4 and then loops
+// over the items, and over an element without properties it loops without reading anything, which
+// only an optimising compiler removes (a hang in builds at -O1, found by fuzzing). Everything else is
+// left to CGAL's reader.
 inline std::string ply_header_problem(std::istream& in)
 {
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_size = in.tellg();
+  in.seekg(0, std::ios::beg);
   std::string line, element;
   std::size_t line_number = 0, face_element_line = 0;
   bool face_has_indices = false;
@@ -184,7 +191,13 @@ inline std::string ply_header_problem(std::istream& in)
       const std::string problem = face_problem();
       if(!problem.empty())
         return problem;
-      words >> element;
+      std::string count;
+      words >> element >> count;
+      const bool digits = !count.empty() && count.size() <= 18
+                          && count.find_first_not_of("0123456789") == std::string::npos;
+      if(!digits || (file_size >= 0 && std::stoll(count) > static_cast<long long>(file_size)))
+        return "header line " + std::to_string(line_number) + ": element " + element + " with count '" + count
+               + "' (a number of items that the file can hold expected)";
       face_element_line = (element == "face" || element == "faces") ? line_number : 0;
       face_has_indices = false;
       continue;
