@@ -39,13 +39,12 @@ shopt -s nullglob
 # Seeds: the tool tests' small meshes (tetrahedron, cube with quads, octahedron, open, duplicated,
 # non-manifold, zero-area, NaN, truncated, garbage ...), plus the known regressions. The second
 # target's seeds and regressions get their format's letter in front.
-MESHES=$BUILD/fuzz_meshes
-rm -rf "$MESHES" "$BUILD/fuzz_seeds" "$BUILD/fuzz_corpus" "$BUILD/fuzz_artifacts" "$BUILD"/fuzz_format_*
+MESHES=$BUILD/fuzz_meshes OFF_SEEDS=$BUILD/fuzz_seeds FORMAT_SEEDS=$BUILD/fuzz_format_seeds
+OFF_REGRESSIONS=$BUILD/fuzz_regressions FORMAT_REGRESSIONS=$BUILD/fuzz_format_regressions
+rm -rf "$MESHES" "$OFF_SEEDS" "$FORMAT_SEEDS" "$OFF_REGRESSIONS" "$FORMAT_REGRESSIONS"
+mkdir -p "$OFF_SEEDS" "$FORMAT_SEEDS" "$OFF_REGRESSIONS" "$FORMAT_REGRESSIONS"
 python3 "$ROOT/tools/tests/make_meshes.py" "$MESHES" >/dev/null
 format_letter() { case "$1" in *.obj) echo o ;; *.ply) echo p ;; *.stl) echo s ;; esac; }
-OFF_SEEDS=$BUILD/fuzz_seeds FORMAT_SEEDS=$BUILD/fuzz_format_seeds
-OFF_REGRESSIONS=$BUILD/fuzz_regressions FORMAT_REGRESSIONS=$BUILD/fuzz_format_regressions
-rm -rf "$OFF_REGRESSIONS" && mkdir -p "$OFF_SEEDS" "$FORMAT_SEEDS" "$OFF_REGRESSIONS" "$FORMAT_REGRESSIONS"
 find "$MESHES" -name '*.off' -size -4k -exec cp {} "$OFF_SEEDS" \;
 for f in "$REGRESSIONS"/*.off; do cp "$f" "$OFF_SEEDS/" && cp "$f" "$OFF_REGRESSIONS/"; done
 for f in $(find "$MESHES" \( -name '*.obj' -o -name '*.ply' -o -name '*.stl' \) -size -4k) "$REGRESSIONS"/*.obj "$REGRESSIONS"/*.ply "$REGRESSIONS"/*.stl; do

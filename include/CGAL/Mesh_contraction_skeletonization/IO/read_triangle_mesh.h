@@ -184,6 +184,7 @@ inline std::string ply_header_problem(std::istream& in)
     std::string keyword;
     if(line_number <= 2 || !(words >> keyword))
       continue; // the signature and the format line, which CGAL checks; an empty line
+    const std::string where = "header line " + std::to_string(line_number);
     if(keyword == "end_header")
       return face_problem();
     if(keyword == "element")
@@ -196,7 +197,7 @@ inline std::string ply_header_problem(std::istream& in)
       const bool digits = !count.empty() && count.size() <= 18
                           && count.find_first_not_of("0123456789") == std::string::npos;
       if(!digits || (file_size >= 0 && std::stoll(count) > static_cast<long long>(file_size)))
-        return "header line " + std::to_string(line_number) + ": element " + element + " with count '" + count
+        return where + ": element " + element + " with count '" + count
                + "' (a number of items that the file can hold expected)";
       face_element_line = (element == "face" || element == "faces") ? line_number : 0;
       face_has_indices = false;
@@ -204,7 +205,6 @@ inline std::string ply_header_problem(std::istream& in)
     }
     if(keyword != "property")
       continue;
-    const std::string where = "header line " + std::to_string(line_number);
     if(element.empty())
       return where + ": a property before any element";
     std::string type, name;
@@ -1215,15 +1215,15 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   // (found by our fuzzer: a pentagon with two coincident neighbouring corners; the walk along the
   // border below then followed a null halfedge out of bounds), so the result is checked: a valid
   // structure with triangles only.
-  auto all_triangles = [&tm]() {
-    for(Face_index f : tm.faces())
+  auto all_triangles = [&tm](const auto& faces) {
+    for(Face_index f : faces)
       if(tm.degree(f) != 3)
         return false;
     return true;
   };
   auto triangulate_polygons = [&tm, &all_triangles]() {
     return PMP::triangulate_faces(tm, parameters::use_delaunay_triangulation(false)) && tm.is_valid(false)
-           && all_triangles();
+           && all_triangles(tm.faces());
   };
   for(Face_index f : tm.faces())
     if(tm.degree(f) > 3)
@@ -1280,10 +1280,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     // The next hole needs a triangle mesh (a precondition of triangulate_and_refine_hole(), found by
     // fuzzing the OBJ input), but a hole whose border has coincident points can be closed by one
     // polygon (see below): triangulate it now.
-    bool patch_of_triangles = true;
-    for(Face_index f : patch)
-      patch_of_triangles = patch_of_triangles && tm.degree(f) == 3;
-    if(!patch_of_triangles && !triangulate_polygons())
+    if(!all_triangles(patch) && !triangulate_polygons())
       throw hole_filling_failed();
   }
   report.mesh_to_input.resize(tm.number_of_vertices(), npos);
@@ -1297,7 +1294,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
       throw Error(Error::OPEN_MESH, name + ": hole filling left " + std::to_string(still_open) + " boundary edges");
     // A hole whose border has coincident points can be closed by one face of the whole loop instead
     // of triangles (found by our fuzzer); the next steps need triangles, so it is triangulated now.
-    if(!all_triangles() && !triangulate_polygons())
+    if(!all_triangles(tm.faces()) && !triangulate_polygons())
       throw Error(Error::OPEN_MESH, name + ": hole filling left a face that is not a triangle");
     report.notices.push_back(std::to_string(report.filled_holes) + " holes filled with "
                              + std::to_string(report.hole_vertices) + " new vertices");
