@@ -272,6 +272,14 @@ public:
   /// Sets whether long regions are cut into slices.
   void set_slice_long_regions(bool slice) { slice_regions_ = slice; }
 
+  /// Whether `refine_embedding()` first merges each terminal node whose region has fewer than 4 input
+  /// vertices into its neighbour (repeatedly): such a node is a vertex the surgery left dangling, not
+  /// the end of a protrusion, and the refinement would put it on the surface (our addition to
+  /// Section 6, see the user manual, "Spurs"). Default: true.
+  bool merges_small_terminal_nodes() const { return merge_small_terminals_; }
+  /// Sets whether terminal nodes of fewer than 4 vertices are merged into their neighbour.
+  void set_merge_small_terminal_nodes(bool merge) { merge_small_terminals_ = merge; }
+
   /// Whether `refine_embedding()` moves each terminal node from its region's mean towards its
   /// neighbour, to the centre of the largest inside ball that touches the limb's end (one limb radius
   /// in from a flat end, the cap's centre of a round one; our addition to Section 6, see the user
@@ -495,6 +503,7 @@ public:
       throw Mesh_contraction_skeletonization_error(Mesh_contraction_skeletonization_error::WRONG_STEP_ORDER,
                                                    "refine_embedding() needs connectivity_surgery() first");
     Mesh_contraction_internal::Index_skeleton refined = unrefined_;
+    number_of_merged_terminals_ = merge_small_terminals_ ? Mesh_contraction_internal::merge_small_terminals(refined) : 0;
     // the mesh's edges at each vertex, for the boundary loops of the centring and the slices
     const Mesh_contraction_internal::Vertex_adjacency adjacency(mesh_.faces, mesh_.number_of_vertices());
     Mesh_contraction_internal::centre_nodes(refined, mesh_, adjacency, contracted_positions(), centre_at_loops_);
@@ -510,6 +519,9 @@ public:
     to_skeleton(refined, skeleton);
   }
 
+  /// Terminal nodes that the last `refine_embedding()` merged into their neighbour because their region
+  /// had fewer than 4 input vertices (see `set_merge_small_terminal_nodes()`).
+  std::size_t number_of_merged_terminal_nodes() const { return number_of_merged_terminals_; }
   /// Junction merges done by the last `refine_embedding()`.
   std::size_t number_of_junction_merges() const { return number_of_merges_; }
   /// Nodes that the last `refine_embedding()` found outside the mesh and moved inside.
@@ -696,6 +708,7 @@ private:
   bool split_edges_ = true;
   bool slice_regions_ = true;
   bool centre_terminals_ = true;
+  bool merge_small_terminals_ = true;
   bool centre_at_loops_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
@@ -710,7 +723,7 @@ private:
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0,
-              number_of_centred_terminals_ = 0;
+              number_of_centred_terminals_ = 0, number_of_merged_terminals_ = 0;
   Mesh_contraction_internal::Vertex_numbering<vertex_descriptor> canonical_of_vertex_; // vertices that faces use
 };
 

@@ -302,16 +302,17 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
   BOOST_TEST(survivor_node.size() >= num_vertices(p.unrefined));
 }
 
-// Junction merging (Section 6) only unites whole regions: with the edge splits and the terminal
-// slices off, each refined node's vertices are the union of some unrefined nodes' vertices, and the
-// node count drops by the number of merges. With them on (the default), each split and each slice
-// adds one node.
+// Junction merging (Section 6) and the merging of small terminals only unite whole regions: with the
+// edge splits and the terminal slices off, each refined node's vertices are the union of some
+// unrefined nodes' vertices, and the node count drops by the number of merges. With them on (the
+// default), each split and each slice adds one node.
 BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshes()), name)
 {
   const Pipeline& p = pipeline(name);
   Skeletonization& s = *p.skeletonization;
   const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_region_slices();
-  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() == num_vertices(p.unrefined) + splits + slices, name);
+  const std::size_t spurs = s.number_of_merged_terminal_nodes();
+  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() + spurs == num_vertices(p.unrefined) + splits + slices, name);
   s.set_split_edges_leaving_the_mesh(false);
   s.set_slice_long_regions(false);
   Skeleton merged_only;
@@ -333,9 +334,10 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
     }
   BOOST_TEST(split == 0u, name << ": an unrefined region is split between refined nodes");
   BOOST_TEST(s.number_of_edge_splits() == 0u);
-  BOOST_TEST(num_vertices(merged_only) + s.number_of_junction_merges() == num_vertices(p.unrefined),
+  BOOST_TEST(num_vertices(merged_only) + s.number_of_junction_merges() + s.number_of_merged_terminal_nodes() == num_vertices(p.unrefined),
              name << ": " << num_vertices(p.unrefined) << " nodes, " << s.number_of_junction_merges()
-                  << " merges, " << num_vertices(merged_only) << " refined nodes");
+                  << " merges, " << s.number_of_merged_terminal_nodes() << " small terminals merged, "
+                  << num_vertices(merged_only) << " refined nodes");
   // refining again with the splits gives the pipeline's skeleton back
   Skeleton again;
   s.refine_embedding(again);
@@ -393,6 +395,75 @@ BOOST_DATA_TEST_CASE(star_has_k_terminals, bdata::make(std::vector<std::size_t>{
     BOOST_TEST(i.cycles == 0);
     BOOST_TEST(i.components == 1u);
   }
+}
+
+// A ball with 24 thin arms (a soma with its neurites, or a vessel tree's junction): the arms
+// collapse long before the ball. Every arm ends in a terminal near its tip, no terminal region is
+// too small to enclose a volume (a spur: see small_terminal_regions_are_merged), few terminals are
+// left over, and the skeleton is a tree.
+BOOST_AUTO_TEST_CASE(thin_arms_on_a_ball_end_in_terminals)
+{
+  const std::size_t k = 24;
+  const double arm_radius = 0.06, arm_length = 3.;
+  const Mesh mesh = make_ball_with_thin_arms(k, arm_radius, arm_length, 0.04);
+  Skeletonization s(mesh);
+  Skeleton skeleton;
+  s(skeleton);
+  const Skeleton_invariants i = invariants(skeleton);
+  BOOST_TEST(i.cycles == 0);
+  BOOST_TEST(i.components == 1u);
+  std::vector<Point> terminals;
+  for(std::size_t n = 0; n < num_vertices(skeleton); ++n)
+    if(degree(n, skeleton) == 1)
+    {
+      terminals.push_back(skeleton[n].point);
+      BOOST_TEST(skeleton[n].vertices.size() >= 4u, "terminal " << n << " holds " << skeleton[n].vertices.size() << " vertices");
+    }
+  for(const Point& tip : thin_arm_tips(k, arm_length))
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const Point& t : terminals)
+      nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(t, tip)));
+    BOOST_TEST(nearest < 4. * arm_radius, "arm tip " << tip << ": nearest terminal at " << nearest);
+  }
+  BOOST_TEST(terminals.size() <= k + k / 4, i.str());
+}
+
+// The rule itself, on a hand-made skeleton: a terminal node of fewer than 4 vertices goes into its
+// neighbour (here a spur of one vertex on the centre, and a chain of two small nodes that goes
+// away node by node); a terminal of 4 or more stays, and so does a component of two nodes.
+BOOST_AUTO_TEST_CASE(small_terminal_regions_are_merged)
+{
+  internal::Index_skeleton skeleton;
+  const std::vector<std::size_t> sizes = {10, 20, 4, 1, 2, 1, 1, 2};
+  int next_vertex = 0;
+  for(std::size_t k = 0; k < sizes.size(); ++k)
+  {
+    std::vector<int> region;
+    for(std::size_t j = 0; j < sizes[k]; ++j)
+      region.push_back(next_vertex++);
+    skeleton.add_node(Eigen::RowVector3d(double(k), 0., 0.), region);
+  }
+  // 2 - 1 - 0 - 3, 0 - 4 - 5, and the separate pair 6 - 7
+  skeleton.edges = {{0, 1}, {0, 3}, {0, 4}, {1, 2}, {4, 5}, {6, 7}};
+  const std::size_t merged = internal::merge_small_terminals(skeleton);
+  BOOST_TEST(merged == 3u);
+  BOOST_TEST_REQUIRE(skeleton.number_of_nodes() == 5u);
+  // the survivors keep their order and positions: old nodes 0, 1, 2, 6, 7
+  const std::vector<double> x = {0., 1., 2., 6., 7.};
+  for(std::size_t k = 0; k < 5; ++k)
+    BOOST_TEST(skeleton.positions(static_cast<Eigen::Index>(k), 0) == x[k]);
+  BOOST_TEST(skeleton.regions[0].size() == 10u + 1u + 2u + 1u);
+  BOOST_TEST(skeleton.regions[2].size() == 4u);
+  BOOST_TEST(skeleton.regions[3].size() == 1u);
+  const std::vector<std::pair<int, int> > edges = {{0, 1}, {1, 2}, {3, 4}};
+  BOOST_TEST((skeleton.edges == edges));
+  std::vector<int> all;
+  for(const auto& r : skeleton.regions)
+    all.insert(all.end(), r.begin(), r.end());
+  std::sort(all.begin(), all.end());
+  BOOST_TEST(all.size() == static_cast<std::size_t>(next_vertex));
+  BOOST_TEST(static_cast<int>(std::unique(all.begin(), all.end()) - all.begin()) == next_vertex);
 }
 
 // The skeleton of a torus is its core circle: every node and edge sample near it (within a quarter

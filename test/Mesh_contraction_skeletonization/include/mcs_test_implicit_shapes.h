@@ -107,6 +107,35 @@ inline Mesh make_star(std::size_t k, double arm_radius = 0.25, double arm_length
   return mesh_implicit(f, CGAL::ORIGIN, arm_length + arm_radius + 0.2, 0.06, 0.006);
 }
 
+/// Arm ends of `make_ball_with_thin_arms()`: k points at distance `arm_length` from the origin,
+/// spread over the sphere (Fibonacci lattice).
+inline std::vector<Point> thin_arm_tips(std::size_t k, double arm_length)
+{
+  std::vector<Point> tips;
+  const double golden = pi * (3. - std::sqrt(5.));
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const double z = 1. - 2. * (double(i) + 0.5) / double(k), ring = std::sqrt(1. - z * z), a = golden * double(i);
+    tips.emplace_back(arm_length * ring * std::cos(a), arm_length * ring * std::sin(a), arm_length * z);
+  }
+  return tips;
+}
+
+/// A ball of radius 1 with k thin arms (radius `arm_radius`, from the centre to the points of
+/// `thin_arm_tips()`) in all directions: a soma with its neurites, or a vessel junction. The arms
+/// collapse long before the ball does. `size`: about the edge length.
+inline Mesh make_ball_with_thin_arms(std::size_t k, double arm_radius, double arm_length, double size)
+{
+  const std::vector<Point> tips = thin_arm_tips(k, arm_length);
+  const auto f = [tips, arm_radius](const Point& p) {
+    double d = std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1.;
+    for(const Point& t : tips)
+      d = smooth_min(d, distance_to_segment(p, CGAL::ORIGIN, t) - arm_radius, 0.1);
+    return d;
+  };
+  return mesh_implicit(f, CGAL::ORIGIN, arm_length + arm_radius + 0.2, size, size / 10.);
+}
+
 /// Tube of radius `tube_radius` around the arc of radius 1 in the xy plane, angles in
 /// [-135, 135] degrees, with round ends. Its centre of mass is near (0.3, 0, 0), outside the tube.
 inline Mesh make_c_shape(double tube_radius = 0.3)

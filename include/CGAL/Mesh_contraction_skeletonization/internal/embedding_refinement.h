@@ -362,6 +362,74 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
   return merges;
 }
 
+/// Regions of fewer input vertices than this span no volume (three points span at most a triangle).
+constexpr std::size_t smallest_terminal_region = 4;
+
+/// Spur removal (our addition; the paper keeps every edge the surgery leaves). The surgery ends when
+/// no face is left, and a vertex whose faces were all collapsed into others can survive as a node of
+/// degree 1 holding itself and at most a couple of neighbours. The refinement then puts that node at
+/// the mean of those surface points, i.e. on the surface: a spur from a junction to the surface that
+/// is no protrusion of the shape (a ball with 24 thin arms got 65 terminals; `femur.off` has 13 such
+/// terminals of 19). A branch that ends in a real protrusion owns the protrusion's cap, at least a
+/// few vertices around the tip (4 enclose a volume). So a terminal node whose region has fewer than
+/// `smallest_terminal_region` vertices is merged into its neighbour: its vertices join the
+/// neighbour's region and the neighbour keeps its position; repeated while the new terminal is as
+/// small. Removing a node of degree 1 changes neither the cycles nor the components; a component of
+/// two nodes is left as it is. Returns the number of nodes removed.
+inline std::size_t merge_small_terminals(Index_skeleton& skeleton)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
+  std::vector<char> alive(m, 1);
+  std::size_t merges = 0;
+  std::vector<int> pending;
+  for(std::size_t k = 0; k < m; ++k)
+    pending.push_back(static_cast<int>(k));
+  while(!pending.empty())
+  {
+    const std::size_t k = static_cast<std::size_t>(pending.back());
+    pending.pop_back();
+    if(!alive[k] || adjacency[k].size() != 1 || skeleton.regions[k].size() >= smallest_terminal_region)
+      continue;
+    const std::size_t nb = static_cast<std::size_t>(adjacency[k][0]);
+    if(adjacency[nb].size() < 2) // two nodes alone: keep the component's two ends
+      continue;
+    std::vector<int>& region = skeleton.regions[nb];
+    region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
+    std::sort(region.begin(), region.end());
+    skeleton.regions[k].clear();
+    adjacency[nb].erase(std::find(adjacency[nb].begin(), adjacency[nb].end(), static_cast<int>(k)));
+    adjacency[k].clear();
+    alive[k] = 0;
+    ++merges;
+    pending.push_back(static_cast<int>(nb)); // it may now be a small terminal itself
+  }
+  if(merges == 0)
+    return 0;
+  std::vector<int> new_index(m, -1);
+  int next = 0;
+  for(std::size_t k = 0; k < m; ++k)
+    if(alive[k])
+      new_index[k] = next++;
+  Index_skeleton compact;
+  compact.positions.resize(next, 3);
+  compact.anchors.resize(next, 3);
+  compact.regions.resize(static_cast<std::size_t>(next));
+  for(std::size_t k = 0; k < m; ++k)
+    if(alive[k])
+    {
+      compact.positions.row(new_index[k]) = skeleton.positions.row(static_cast<Eigen::Index>(k));
+      compact.anchors.row(new_index[k]) = skeleton.anchors.row(static_cast<Eigen::Index>(k));
+      compact.regions[static_cast<std::size_t>(new_index[k])] = std::move(skeleton.regions[k]);
+    }
+  for(const auto& e : skeleton.edges)
+    if(alive[static_cast<std::size_t>(e.first)] && alive[static_cast<std::size_t>(e.second)])
+      compact.edges.emplace_back(new_index[static_cast<std::size_t>(e.first)], new_index[static_cast<std::size_t>(e.second)]);
+  std::sort(compact.edges.begin(), compact.edges.end());
+  skeleton = std::move(compact);
+  return merges;
+}
+
 /// Geodesic distance from `sources` to every vertex of the region of node `k`, along mesh edges that
 /// stay in the region (Dijkstra). `distance` is indexed by vertex and must hold infinity on the
 /// region; the caller reads it and resets it.
