@@ -400,7 +400,9 @@ BOOST_DATA_TEST_CASE(star_has_k_terminals, bdata::make(std::vector<std::size_t>{
 // A ball with 24 thin arms (a soma with its neurites, or a vessel tree's junction): the arms
 // collapse long before the ball. Every arm ends in a terminal near its tip, no terminal region is
 // too small to enclose a volume (a spur: see small_terminal_regions_are_merged), few terminals are
-// left over, and the skeleton is a tree.
+// left over, and the skeleton is a tree. (The mesher's output depends on the order of memory
+// addresses, so the mesh differs slightly with what ran before: in a process of its own it has 20698
+// vertices and 15 spurs merged, 41 -> 26 terminals; after the other generated shapes 20725 and none.)
 BOOST_AUTO_TEST_CASE(thin_arms_on_a_ball_end_in_terminals)
 {
   const std::size_t k = 24;

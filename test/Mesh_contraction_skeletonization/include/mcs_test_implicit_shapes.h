@@ -49,7 +49,10 @@ inline Mesh mesh_implicit(const std::function<double(const Point&)>& f, const Po
                   GT::Sphere_3(GT::Point_3(centre.x(), centre.y(), centre.z()), radius * radius), 1e-6);
   CGAL::Surface_mesh_default_criteria_3<Tr> criteria(25., size, distance);
   // the mesher draws its initial points from CGAL's default random generator, a global whose state
-  // depends on what ran before: reseed it, so that a shape is the same mesh in every test order
+  // depends on what ran before: reseed it. (Its refinement queue also orders ties by cell addresses,
+  // so a shape can still come out a few vertices different after other allocations: a ball with 24
+  // arms had 20698 vertices in a process of its own and 20725 after the other generated shapes.
+  // Tests on these shapes assert properties, not exact counts.)
   CGAL::get_default_random() = CGAL::Random(0);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag());
   Mesh mesh;
