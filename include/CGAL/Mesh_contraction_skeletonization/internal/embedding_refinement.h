@@ -262,6 +262,35 @@ inline double centredness(const Eigen::RowVector3d& p, const Positions& points,
   return std::sqrt(std::max(0., sum2 / static_cast<double>(count) - mean * mean));
 }
 
+/// Drops the nodes that are not `alive`, keeping the order of the others; the edges are rebuilt from
+/// `adjacency` (node neighbours, already updated for the merges).
+inline void remove_dead_nodes(Index_skeleton& skeleton, const std::vector<char>& alive,
+                              const std::vector<std::vector<int> >& adjacency)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<int> new_index(m, -1);
+  int next = 0;
+  for(std::size_t k = 0; k < m; ++k)
+    if(alive[k])
+      new_index[k] = next++;
+  Index_skeleton compact;
+  compact.positions.resize(next, 3);
+  compact.anchors.resize(next, 3);
+  compact.regions.resize(static_cast<std::size_t>(next));
+  for(std::size_t k = 0; k < m; ++k)
+    if(alive[k])
+    {
+      compact.positions.row(new_index[k]) = skeleton.positions.row(static_cast<Eigen::Index>(k));
+      compact.anchors.row(new_index[k]) = skeleton.anchors.row(static_cast<Eigen::Index>(k));
+      compact.regions[static_cast<std::size_t>(new_index[k])] = std::move(skeleton.regions[k]);
+      for(int x : adjacency[k])
+        if(static_cast<int>(k) < x)
+          compact.edges.emplace_back(new_index[k], new_index[static_cast<std::size_t>(x)]);
+    }
+  std::sort(compact.edges.begin(), compact.edges.end());
+  skeleton = std::move(compact);
+}
+
 /// Junction merging of Section 6 with ratio `merge_ratio` (paper: 0.9). Returns the number of merges.
 inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& points, double merge_ratio)
 {
@@ -332,33 +361,8 @@ inline std::size_t merge_junctions(Index_skeleton& skeleton, const Positions& po
     }
   }
 
-  if(merges == 0)
-    return 0;
-  // compact: drop the merged-away nodes, keep the order of the others
-  std::vector<int> new_index(m, -1);
-  int next = 0;
-  for(std::size_t k = 0; k < m; ++k)
-    if(alive[k])
-      new_index[k] = next++;
-  Index_skeleton compact;
-  compact.positions.resize(next, 3);
-  compact.anchors.resize(next, 3);
-  compact.regions.resize(static_cast<std::size_t>(next));
-  for(std::size_t k = 0; k < m; ++k)
-    if(alive[k])
-    {
-      compact.positions.row(new_index[k]) = skeleton.positions.row(static_cast<Eigen::Index>(k));
-      compact.anchors.row(new_index[k]) = skeleton.anchors.row(static_cast<Eigen::Index>(k));
-      compact.regions[static_cast<std::size_t>(new_index[k])] = std::move(skeleton.regions[k]);
-      for(int x : adjacency[k])
-        if(static_cast<int>(k) < x)
-          compact.edges.emplace_back(new_index[k], new_index[static_cast<std::size_t>(x)]);
-    }
-  for(auto& e : compact.edges)
-    if(e.first > e.second)
-      std::swap(e.first, e.second);
-  std::sort(compact.edges.begin(), compact.edges.end());
-  skeleton = std::move(compact);
+  if(merges > 0)
+    remove_dead_nodes(skeleton, alive, adjacency);
   return merges;
 }
 
@@ -404,29 +408,8 @@ inline std::size_t merge_small_terminals(Index_skeleton& skeleton)
     ++merges;
     pending.push_back(static_cast<int>(nb)); // it may now be a small terminal itself
   }
-  if(merges == 0)
-    return 0;
-  std::vector<int> new_index(m, -1);
-  int next = 0;
-  for(std::size_t k = 0; k < m; ++k)
-    if(alive[k])
-      new_index[k] = next++;
-  Index_skeleton compact;
-  compact.positions.resize(next, 3);
-  compact.anchors.resize(next, 3);
-  compact.regions.resize(static_cast<std::size_t>(next));
-  for(std::size_t k = 0; k < m; ++k)
-    if(alive[k])
-    {
-      compact.positions.row(new_index[k]) = skeleton.positions.row(static_cast<Eigen::Index>(k));
-      compact.anchors.row(new_index[k]) = skeleton.anchors.row(static_cast<Eigen::Index>(k));
-      compact.regions[static_cast<std::size_t>(new_index[k])] = std::move(skeleton.regions[k]);
-    }
-  for(const auto& e : skeleton.edges)
-    if(alive[static_cast<std::size_t>(e.first)] && alive[static_cast<std::size_t>(e.second)])
-      compact.edges.emplace_back(new_index[static_cast<std::size_t>(e.first)], new_index[static_cast<std::size_t>(e.second)]);
-  std::sort(compact.edges.begin(), compact.edges.end());
-  skeleton = std::move(compact);
+  if(merges > 0)
+    remove_dead_nodes(skeleton, alive, adjacency);
   return merges;
 }
 
