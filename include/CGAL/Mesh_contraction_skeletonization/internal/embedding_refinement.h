@@ -373,7 +373,7 @@ constexpr std::size_t smallest_terminal_region = 4;
 /// no face is left, and a vertex whose faces were all collapsed into others can survive as a node of
 /// degree 1 holding itself and at most a couple of neighbours. The refinement then puts that node at
 /// the mean of those surface points, i.e. on the surface: a spur from a junction to the surface that
-/// is no protrusion of the shape (a ball with 24 thin arms got 65 terminals; `femur.off` has 13 such
+/// is no protrusion of the shape (a ball with 24 thin arms got 41 terminals; `femur.off` had 13 such
 /// terminals of 19). A branch that ends in a real protrusion owns the protrusion's cap, at least a
 /// few vertices around the tip (4 enclose a volume). So a terminal node whose region has fewer than
 /// `smallest_terminal_region` vertices is merged into its neighbour: its vertices join the
