@@ -91,6 +91,21 @@ inline Mesh make_double_torus()
   return mesh_implicit(f, Point(1., 0., 0.), 1.3, 0.02, 0.002);
 }
 
+/// A ball of radius 1 at the origin united with capsule arms of radius `arm_radius` from the origin to
+/// each of `tips` (at most `arm_length` away), with fillets of width `fillet` where they meet;
+/// meshed with edges of about `size`.
+inline Mesh mesh_ball_with_arms(const std::vector<Point>& tips, double arm_radius, double arm_length,
+                                double fillet, double size)
+{
+  const auto f = [tips, arm_radius, fillet](const Point& p) {
+    double d = std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1.;
+    for(const Point& t : tips)
+      d = smooth_min(d, distance_to_segment(p, CGAL::ORIGIN, t) - arm_radius, fillet);
+    return d;
+  };
+  return mesh_implicit(f, CGAL::ORIGIN, arm_length + arm_radius + 0.2, size, size / 10.);
+}
+
 /// A ball of radius 1 with k capsule arms of radius `arm_radius` reaching `arm_length` from the
 /// centre, evenly spaced in the xy plane: a skeleton with exactly k terminal nodes.
 inline Mesh make_star(std::size_t k, double arm_radius = 0.25, double arm_length = 2.5)
@@ -101,13 +116,7 @@ inline Mesh make_star(std::size_t k, double arm_radius = 0.25, double arm_length
     const double a = 2. * pi * double(i) / double(k) + 0.1; // off-axis, so no symmetry plane is a grid plane
     tips.emplace_back(arm_length * std::cos(a), arm_length * std::sin(a), 0.);
   }
-  const auto f = [tips, arm_radius](const Point& p) {
-    double d = std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1.;
-    for(const Point& t : tips)
-      d = smooth_min(d, distance_to_segment(p, CGAL::ORIGIN, t) - arm_radius, 0.15);
-    return d;
-  };
-  return mesh_implicit(f, CGAL::ORIGIN, arm_length + arm_radius + 0.2, 0.06, 0.006);
+  return mesh_ball_with_arms(tips, arm_radius, arm_length, 0.15, 0.06);
 }
 
 /// Arm ends of `make_ball_with_thin_arms()`: k points at distance `arm_length` from the origin,
@@ -129,14 +138,7 @@ inline std::vector<Point> thin_arm_tips(std::size_t k, double arm_length)
 /// collapse long before the ball does. `size`: about the edge length.
 inline Mesh make_ball_with_thin_arms(std::size_t k, double arm_radius, double arm_length, double size)
 {
-  const std::vector<Point> tips = thin_arm_tips(k, arm_length);
-  const auto f = [tips, arm_radius](const Point& p) {
-    double d = std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1.;
-    for(const Point& t : tips)
-      d = smooth_min(d, distance_to_segment(p, CGAL::ORIGIN, t) - arm_radius, 0.1);
-    return d;
-  };
-  return mesh_implicit(f, CGAL::ORIGIN, arm_length + arm_radius + 0.2, size, size / 10.);
+  return mesh_ball_with_arms(thin_arm_tips(k, arm_length), arm_radius, arm_length, 0.1, size);
 }
 
 /// Tube of radius `tube_radius` around the arc of radius 1 in the xy plane, angles in
