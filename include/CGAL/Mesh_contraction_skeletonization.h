@@ -288,6 +288,14 @@ public:
   /// Sets whether terminal nodes are moved to the centre of the ball at their limb's end.
   void set_centre_terminal_nodes(bool centre) { centre_terminals_ = centre; }
 
+  /// Whether `refine_embedding()` merges each terminal branch (the nodes from a terminal to the first
+  /// junction) that stays inside the largest ball centred at its junction that fits in the shape
+  /// into that junction: a protrusion leaves that ball, a nub of the surgery does not (our addition
+  /// to Section 6, see the user manual, "Spurs"). Default: true.
+  bool merges_branches_inside_junction_balls() const { return merge_inside_branches_; }
+  /// Sets whether terminal branches inside their junction's ball are merged into the junction.
+  void set_merge_branches_inside_junction_balls(bool merge) { merge_inside_branches_ = merge; }
+
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
   /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
@@ -494,7 +502,8 @@ public:
 
   /// Recentres the skeleton of the last `connectivity_surgery()` (equation 9), merges junctions,
   /// cuts long regions into slices, moves nodes that lie outside the input mesh back inside, moves
-  /// terminal nodes to the centre of the ball at their limb's end, splits edges that leave the mesh,
+  /// terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
+  /// inside their junction's ball into the junction, splits edges that leave the mesh,
   /// computes the radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
   void refine_embedding(Skeleton& skeleton)
@@ -514,6 +523,10 @@ public:
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
     number_moved_inside_ = Mesh_contraction_internal::move_nodes_inside(refined, *oracle_, mesh_.points);
     number_of_centred_terminals_ = centre_terminals_ ? Mesh_contraction_internal::centre_terminal_nodes(refined, mesh_, adjacency, *oracle_) : 0;
+    number_of_merged_branch_nodes_ = 0;
+    number_of_merged_branches_ = merge_inside_branches_ ? Mesh_contraction_internal::merge_branches_inside_junction_balls(
+                                                            refined, *oracle_, number_of_merged_branch_nodes_)
+                                                        : 0;
     number_of_edge_splits_ = split_edges_ ? Mesh_contraction_internal::split_edges_leaving_the_mesh(refined, *oracle_, mesh_.points) : 0;
     Mesh_contraction_internal::compute_radii(refined, mesh_.points);
     to_skeleton(refined, skeleton);
@@ -522,6 +535,11 @@ public:
   /// Terminal nodes that the last `refine_embedding()` merged into their neighbour because their region
   /// had fewer than 4 input vertices (see `set_merge_small_terminal_nodes()`).
   std::size_t number_of_merged_terminal_nodes() const { return number_of_merged_terminals_; }
+  /// Terminal branches that the last `refine_embedding()` merged into their junction because they
+  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`).
+  std::size_t number_of_merged_branches() const { return number_of_merged_branches_; }
+  /// The nodes those branches had.
+  std::size_t number_of_merged_branch_nodes() const { return number_of_merged_branch_nodes_; }
   /// Junction merges done by the last `refine_embedding()`.
   std::size_t number_of_junction_merges() const { return number_of_merges_; }
   /// Nodes that the last `refine_embedding()` found outside the mesh and moved inside.
@@ -709,6 +727,7 @@ private:
   bool slice_regions_ = true;
   bool centre_terminals_ = true;
   bool merge_small_terminals_ = true;
+  bool merge_inside_branches_ = true;
   bool centre_at_loops_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;
@@ -723,7 +742,8 @@ private:
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0,
-              number_of_centred_terminals_ = 0, number_of_merged_terminals_ = 0;
+              number_of_centred_terminals_ = 0, number_of_merged_terminals_ = 0, number_of_merged_branches_ = 0,
+              number_of_merged_branch_nodes_ = 0;
   Mesh_contraction_internal::Vertex_numbering<vertex_descriptor> canonical_of_vertex_; // vertices that faces use
 };
 

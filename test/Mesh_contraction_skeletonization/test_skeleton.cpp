@@ -302,16 +302,17 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
   BOOST_TEST(survivor_node.size() >= num_vertices(p.unrefined));
 }
 
-// Junction merging (Section 6) and the merging of small terminals only unite whole regions: with the
-// edge splits and the terminal slices off, each refined node's vertices are the union of some
-// unrefined nodes' vertices, and the node count drops by the number of merges. With them on (the
-// default), each split and each slice adds one node.
+// Junction merging (Section 6), the merging of small terminals and of branches inside their
+// junction's ball only unite whole regions: with the edge splits and the terminal slices off, each
+// refined node's vertices are the union of some unrefined nodes' vertices, and the node count drops by
+// the number of nodes merged away. With them on (the default), each split and each slice adds one node.
 BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshes()), name)
 {
   const Pipeline& p = pipeline(name);
   Skeletonization& s = *p.skeletonization;
   const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_region_slices();
-  const std::size_t spurs = s.number_of_merged_terminal_nodes();
+  const std::size_t spurs = s.number_of_merged_terminal_nodes() + s.number_of_merged_branch_nodes();
+  BOOST_TEST(s.number_of_merged_branch_nodes() >= s.number_of_merged_branches());
   BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() + spurs == num_vertices(p.unrefined) + splits + slices, name);
   s.set_split_edges_leaving_the_mesh(false);
   s.set_slice_long_regions(false);
@@ -334,10 +335,12 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
     }
   BOOST_TEST(split == 0u, name << ": an unrefined region is split between refined nodes");
   BOOST_TEST(s.number_of_edge_splits() == 0u);
-  BOOST_TEST(num_vertices(merged_only) + s.number_of_junction_merges() + s.number_of_merged_terminal_nodes() == num_vertices(p.unrefined),
+  BOOST_TEST(num_vertices(merged_only) + s.number_of_junction_merges() + s.number_of_merged_terminal_nodes()
+                 + s.number_of_merged_branch_nodes() == num_vertices(p.unrefined),
              name << ": " << num_vertices(p.unrefined) << " nodes, " << s.number_of_junction_merges()
                   << " merges, " << s.number_of_merged_terminal_nodes() << " small terminals merged, "
-                  << num_vertices(merged_only) << " refined nodes");
+                  << s.number_of_merged_branch_nodes() << " branch nodes merged, " << num_vertices(merged_only)
+                  << " refined nodes");
   // refining again with the splits gives the pipeline's skeleton back
   Skeleton again;
   s.refine_embedding(again);
@@ -402,7 +405,8 @@ BOOST_DATA_TEST_CASE(star_has_k_terminals, bdata::make(std::vector<std::size_t>{
 // too small to enclose a volume (a spur: see small_terminal_regions_are_merged), few terminals are
 // left over, and the skeleton is a tree. (The mesher's output depends on the order of memory
 // addresses, so the mesh differs slightly with what ran before: in a process of its own it has 20698
-// vertices and 15 spurs merged, 41 -> 26 terminals; after the other generated shapes 20725 and none.)
+// vertices, 15 spurs merged and 2 branches inside their junction's ball, 41 -> 24 terminals; after
+// the other generated shapes 20725 and none.)
 BOOST_AUTO_TEST_CASE(thin_arms_on_a_ball_end_in_terminals)
 {
   const std::size_t k = 24;
@@ -459,6 +463,99 @@ BOOST_AUTO_TEST_CASE(small_terminal_regions_are_merged)
   BOOST_TEST(skeleton.regions[2].size() == 4u);
   BOOST_TEST(skeleton.regions[3].size() == 1u);
   const std::vector<std::pair<int, int> > edges = {{0, 1}, {1, 2}, {3, 4}};
+  BOOST_TEST((skeleton.edges == edges));
+  std::vector<int> all;
+  for(const auto& r : skeleton.regions)
+    all.insert(all.end(), r.begin(), r.end());
+  std::sort(all.begin(), all.end());
+  BOOST_TEST(all.size() == static_cast<std::size_t>(next_vertex));
+  BOOST_TEST(static_cast<int>(std::unique(all.begin(), all.end()) - all.begin()) == next_vertex);
+}
+
+// A protrusion leaves the largest ball centred at its junction that fits in the shape: after the
+// refinement no terminal branch (the nodes from a terminal to the first junction) stays inside its
+// junction's ball (merge_branches_inside_junction_balls()), on every mesh.
+BOOST_DATA_TEST_CASE(no_terminal_branch_inside_its_junction_ball, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  const Skeleton& s = p.refined;
+  const internal::Indexed_mesh indexed = indexed_mesh(*p.mesh);
+  const internal::Inside_oracle oracle(indexed);
+  const auto position = [&](std::size_t n) {
+    return Eigen::RowVector3d(s[n].point.x(), s[n].point.y(), s[n].point.z());
+  };
+  std::size_t branches = 0;
+  for(std::size_t t = 0; t < num_vertices(s); ++t)
+  {
+    if(degree(t, s) != 1)
+      continue;
+    std::vector<std::size_t> path(1, t);
+    std::size_t previous = t, current = *boost::adjacent_vertices(t, s).first;
+    while(degree(current, s) == 2)
+    {
+      path.push_back(current);
+      auto a = boost::adjacent_vertices(current, s).first;
+      const std::size_t next = *a != previous ? *a : *std::next(a);
+      previous = current;
+      current = next;
+    }
+    if(degree(current, s) < 3 || !oracle.is_inside(position(current)))
+      continue;
+    const double ball = oracle.distance_to_surface(position(current));
+    double reach = 0.;
+    for(std::size_t k : path)
+      reach = std::max(reach, (position(k) - position(current)).norm());
+    BOOST_TEST(reach >= (1. - 1e-9) * ball, name << ": the branch of terminal " << t << " reaches " << reach
+                                                  << " from junction " << current << ", whose ball has radius " << ball);
+    ++branches;
+  }
+  BOOST_TEST_MESSAGE(name << ": " << branches << " terminal branches checked");
+}
+
+// The rule itself, on a hand-made skeleton with a made-up shape: a ball of radius 10 at the origin
+// and a thin arm of radius 2 where z > 25. From junction 0 at the origin: a branch that leaves the
+// ball (kept), a nub inside it (merged, two nodes), and the arm to junction 7; from junction 7 two nubs
+// inside the arm's ball: the shorter merges, then 7 has two edges left and the other nub is the arm's
+// end (its branch now reaches back to the origin). A junction outside the shape merges nothing, nor
+// does a path without a junction.
+BOOST_AUTO_TEST_CASE(branches_inside_their_junction_ball_are_merged)
+{
+  struct Made_up_shape
+  {
+    bool is_inside(const Eigen::RowVector3d& p) const { return p(1) > -50.; }
+    double distance_to_surface(const Eigen::RowVector3d& p) const { return p(2) > 25. ? 2. : std::max(0., 10. - p.norm()); }
+  };
+  const std::vector<Eigen::RowVector3d> positions = {
+    {0, 0, 0},                                             // 0: junction
+    {3, 0, 0}, {6, 0, 0}, {12, 0, 0},                      // 1-3: leaves the ball
+    {0, 2, 0}, {0, 4, 0},                                  // 4-5: nub
+    {0, 0, 15}, {0, 0, 30},                                // 6, 7: the arm, junction 7
+    {1, 0, 30}, {0, 1.5, 30},                              // 8, 9: nubs of 7
+    {0, -60, 0}, {0.1, -60, 0}, {-0.1, -60, 0}, {0, -60.1, 0}, // 10-13: junction outside, nubs
+    {5, 5, 5}, {5.1, 5, 5}};                               // 14-15: a path
+  internal::Index_skeleton skeleton;
+  int next_vertex = 0;
+  for(const Eigen::RowVector3d& p : positions)
+  {
+    std::vector<int> region;
+    for(int j = 0; j < 5; ++j)
+      region.push_back(next_vertex++);
+    skeleton.add_node(p, region);
+  }
+  skeleton.edges = {{0, 1}, {0, 4}, {0, 6}, {1, 2}, {2, 3}, {4, 5}, {6, 7}, {7, 8}, {7, 9}, {10, 11}, {10, 12}, {10, 13}, {14, 15}};
+  std::size_t nodes_removed = 0;
+  const std::size_t merged = internal::merge_branches_inside_junction_balls(skeleton, Made_up_shape(), nodes_removed);
+  BOOST_TEST(merged == 2u);
+  BOOST_TEST(nodes_removed == 3u);
+  // survivors in their order (old 0-3, 6, 7, 9-15), at their positions
+  const std::vector<int> kept = {0, 1, 2, 3, 6, 7, 9, 10, 11, 12, 13, 14, 15};
+  BOOST_TEST_REQUIRE(skeleton.number_of_nodes() == kept.size());
+  for(std::size_t k = 0; k < kept.size(); ++k)
+    BOOST_TEST((skeleton.positions.row(static_cast<Eigen::Index>(k)) == positions[static_cast<std::size_t>(kept[k])]), "node " << k);
+  BOOST_TEST(skeleton.regions[0].size() == 15u); // the junction took the nub's two regions
+  BOOST_TEST(skeleton.regions[5].size() == 10u); // junction 7 took one nub
+  BOOST_TEST(skeleton.regions[6].size() == 5u);  // the other nub is the arm's end
+  const std::vector<std::pair<int, int> > edges = {{0, 1}, {0, 4}, {1, 2}, {2, 3}, {4, 5}, {5, 6}, {7, 8}, {7, 9}, {7, 10}, {11, 12}};
   BOOST_TEST((skeleton.edges == edges));
   std::vector<int> all;
   for(const auto& r : skeleton.regions)
@@ -1113,10 +1210,14 @@ BOOST_DATA_TEST_CASE(terminal_centring_makes_terminals_deeper, bdata::make(std::
   BOOST_TEST(s.number_of_centred_terminal_nodes() > 0u);
   std::size_t outside = 0, outside_before = 0;
   const double with_centring = mean_terminal_depth(p.refined, oracle, outside);
+  // without centring other terminals could stay inside their junction's ball: compare the same nodes
+  BOOST_TEST_REQUIRE(s.number_of_merged_branches() == 0u, name << ": the comparison needs a skeleton without branch merges");
   s.set_centre_terminal_nodes(false);
+  s.set_merge_branches_inside_junction_balls(false);
   Skeleton without;
   s.refine_embedding(without);
   s.set_centre_terminal_nodes(true);
+  s.set_merge_branches_inside_junction_balls(true);
   BOOST_TEST(s.number_of_centred_terminal_nodes() == 0u);
   const double without_centring = mean_terminal_depth(without, oracle, outside_before);
   BOOST_TEST(with_centring > without_centring, name << ": terminal depth / radius " << without_centring << " without, " << with_centring << " with");

@@ -23,10 +23,11 @@
 //
 // Finally (our addition, the paper leaves such nodes outside, Section 6 last paragraph) a node that is
 // outside the input mesh is moved inside: see `move_nodes_inside()`; a terminal node goes to the centre
-// of the ball at its limb's end (`centre_terminal_nodes()`); an edge that leaves the mesh is split at
-// an inside point (`split_edges_leaving_the_mesh()`); and every node gets its local thickness r_k,
-// the mean distance from the node to the vertices of Pi_k. (Long regions are cut into slices before
-// the nodes are moved inside: `slice_long_regions()`.)
+// of the ball at its limb's end (`centre_terminal_nodes()`); a terminal branch that stays inside the
+// ball of its junction is merged into it (`merge_branches_inside_junction_balls()`); an edge that
+// leaves the mesh is split at an inside point (`split_edges_leaving_the_mesh()`); and every node gets
+// its local thickness r_k, the mean distance from the node to the vertices of Pi_k. (Long regions are
+// cut into slices before the nodes are moved inside: `slice_long_regions()`.)
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
@@ -764,6 +765,117 @@ std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& 
     ++moved;
   }
   return moved;
+}
+
+/// Our addition, after `centre_terminal_nodes()`: a terminal branch (the path from a node of degree 1
+/// to the first node of degree 3 or more) whose nodes all lie inside the largest ball centred at that
+/// junction that fits in the shape, i.e. closer to the junction than the junction is to the surface,
+/// is merged into the junction: its vertices join the junction's region, the junction keeps its
+/// position.
+///
+/// Why: a protrusion of the shape leaves that ball, by definition: a limb, a finger or a horn reaches
+/// past the surface around its junction. A branch that stays inside is a nub of the surgery (a node
+/// that ended next to a junction with a few faces' worth of vertices) moved by the refinement; the
+/// vertex count of `merge_small_terminals()` misses nubs of 4 or more vertices, whose number grows
+/// with the mesh's resolution. On a ball with 24 thin arms the two nubs that rule left (6 and 8
+/// vertices, 0.2 and 0.3 arm radii long) go, leaving one terminal per arm; on `homer.off` a 29-vertex
+/// nub at the mouth, inside the head's ball. The test uses the shape's own length (the ball's radius),
+/// so it means the same at every resolution and scale.
+///
+/// Branches are taken shortest first (by reach over the ball's radius); a junction always keeps two
+/// edges or more (after a merge the next branch through it reaches on to a farther junction), so no
+/// terminal disappears without its limb and neither the cycles nor the components change. A junction
+/// outside the mesh (none after `move_nodes_inside()`, unless no inside point was found) merges
+/// nothing. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h). Returns
+/// the number of branches merged and adds the number of nodes they had to `nodes_removed`.
+template <class Oracle>
+std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const Oracle& oracle,
+                                                 std::size_t& nodes_removed)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
+  std::vector<char> alive(m, 1);
+  std::vector<double> ball(m, -1.); // the junction's distance to the surface, 0 if outside; computed once
+  const auto ball_radius = [&](std::size_t j) {
+    if(ball[j] < 0.)
+    {
+      const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(j));
+      ball[j] = oracle.is_inside(p) ? oracle.distance_to_surface(p) : 0.;
+    }
+    return ball[j];
+  };
+  struct Branch
+  {
+    double ratio; // reach / ball radius
+    int tip;
+    std::vector<int> path; // tip first, junction last
+    bool operator<(const Branch& other) const
+    {
+      return ratio != other.ratio ? ratio < other.ratio : tip < other.tip;
+    }
+  };
+
+  std::size_t merged = 0;
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<Branch> candidates;
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      if(!alive[t] || adjacency[t].size() != 1)
+        continue;
+      std::vector<int> path(1, static_cast<int>(t));
+      int previous = static_cast<int>(t), current = adjacency[t][0];
+      while(adjacency[static_cast<std::size_t>(current)].size() == 2)
+      {
+        path.push_back(current);
+        const std::vector<int>& a = adjacency[static_cast<std::size_t>(current)];
+        const int next = a[0] != previous ? a[0] : a[1];
+        previous = current;
+        current = next;
+      }
+      const std::size_t j = static_cast<std::size_t>(current);
+      if(adjacency[j].size() < 3) // a path between two terminals: no junction
+        continue;
+      const double radius = ball_radius(j);
+      if(!(radius > 0.))
+        continue;
+      const Eigen::RowVector3d pj = skeleton.positions.row(current);
+      double reach = 0.;
+      for(int k : path)
+        reach = std::max(reach, (skeleton.positions.row(k) - pj).norm());
+      if(reach < radius)
+      {
+        path.push_back(current);
+        candidates.push_back(Branch{reach / radius, static_cast<int>(t), std::move(path)});
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    for(const Branch& branch : candidates)
+    {
+      const std::size_t j = static_cast<std::size_t>(branch.path.back());
+      if(adjacency[j].size() < 3) // an earlier merge left it two edges: its branches reach farther now
+        continue;
+      std::vector<int>& region = skeleton.regions[j];
+      for(std::size_t i = 0; i + 1 < branch.path.size(); ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(branch.path[i]);
+        region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
+        skeleton.regions[k].clear();
+        adjacency[k].clear();
+        alive[k] = 0;
+        ++nodes_removed;
+      }
+      std::sort(region.begin(), region.end());
+      const int last = branch.path[branch.path.size() - 2];
+      adjacency[j].erase(std::find(adjacency[j].begin(), adjacency[j].end(), last));
+      ++merged;
+      changed = true;
+    }
+  }
+  if(merged > 0)
+    remove_dead_nodes(skeleton, alive, adjacency);
+  return merged;
 }
 
 /// Distance from `q` to the segment [a, b].
