@@ -36,6 +36,10 @@
 //   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
 //                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
 //   --uniform-proxy        a proxy of uniform edge lengths (default: thin parts kept finer)
+//   --perturb S            evaluate each mesh with Gaussian noise of S mean edge lengths along its
+//                          vertex normals (seed N + 100) instead of the mesh itself: copies of a
+//                          mesh under invisible noise (S = 0.02) tell how much a figure varies by
+//                          chance, the yardstick of "the same figures within noise" (issue 5)
 //   --skeleton-dir DIR     write every skeleton compared (ours and MCF, input and transformed runs,
 //                          the latter mapped back to the input's frame) as an OBJ polyline file
 //                          DIR/MESH_METHOD[_TRANSFORMATION].obj, to look at where two differ
@@ -494,6 +498,7 @@ struct Options
 {
   bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false, uniform_proxy = false;
   std::size_t per_edge = 20;
+  double perturb = 0.; // > 0: noise of that many mean edge lengths on the input before everything
   std::size_t proxy_vertex_count = std::size_t(-1); // the package's default; 0: no proxy
   unsigned seed = 1;
   std::string csv;
@@ -574,6 +579,11 @@ Mesh_result evaluate(const std::string& path, const Options& options)
   {
     result.error = path + " is not closed";
     return result;
+  }
+  if(options.perturb > 0.)
+  {
+    std::mt19937 perturb_rng(options.seed + 100);
+    mesh = noisy(mesh, options.perturb * mean_edge_length(mesh), perturb_rng);
   }
   result.vertices = num_vertices(mesh);
   result.faces = num_faces(mesh);
@@ -833,7 +843,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--csv FILE]"
-               " [--unrefined] [--proxy-vertex-count N] [--uniform-proxy] [--skeleton-dir DIR]"
+               " [--unrefined] [--proxy-vertex-count N] [--uniform-proxy] [--perturb S] [--skeleton-dir DIR]"
                " mesh.off [mesh.off ...]\n";
   return 2;
 }
@@ -856,6 +866,13 @@ int main(int argc, char** argv)
     else if(a == "--unrefined") options.unrefined = true;
     else if(a == "--proxy-vertex-count" && has_value) options.proxy_vertex_count = std::stoul(argv[++i]);
     else if(a == "--uniform-proxy") options.uniform_proxy = true;
+    else if(a == "--perturb" && has_value)
+    {
+      char* end = nullptr;
+      options.perturb = std::strtod(argv[++i], &end);
+      if(*end != '\0' || !(options.perturb >= 0. && options.perturb < 1e3))
+        return usage(argv[0]);
+    }
     else if(a == "--skeleton-dir" && has_value) options.skeleton_dir = argv[++i];
     else if(!a.empty() && a[0] == '-') return usage(argv[0]);
     else options.meshes.push_back(a);

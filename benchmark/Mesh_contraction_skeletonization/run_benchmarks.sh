@@ -129,6 +129,57 @@ if [ "$run_scaling" = 1 ]; then
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --uniform-proxy "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
       echo "#### Direct solve (--proxy-vertex-count 0)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --proxy-vertex-count 0 "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      # "The same figures within noise": how much each figure varies by chance, from copies of each
+      # mesh under noise too small to see, with the proxy and with the direct solve.
+      echo "#### Within noise: 5 copies under invisible noise (0.02 mean edge lengths along the normals, seeds 1-5)"
+      echo
+      echo "Each cell: the mean over the 5 copies, in parentheses the smallest and largest value."
+      echo
+      rm -f "$results"/spread_*.csv
+      for seed in 1 2 3 4 5; do
+        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" \
+          --csv "$results/spread_proxy_$seed.csv" "${proxy_meshes[@]}" > /dev/null
+        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --proxy-vertex-count 0 \
+          --csv "$results/spread_direct_$seed.csv" "${proxy_meshes[@]}" > /dev/null
+      done
+      awk -F, '
+        FNR == 1 { next }
+        $4 != "ours" { next }
+        {
+          mode = FILENAME ~ /spread_direct_/ ? "direct solve" : "proxy"
+          key = $1 SUBSEP mode
+          if(!(key in count)) { order[++keys] = key }
+          count[key]++
+          split("9 10 11 14 15 16", columns, " ")
+          for(c = 1; c <= 6; c++) {
+            v = $(columns[c]) + 0
+            if(columns[c] == 14) v *= 100
+            sum[key, c] += v
+            if(count[key] == 1 || v < low[key, c]) low[key, c] = v
+            if(count[key] == 1 || v > high[key, c]) high[key, c] = v
+          }
+        }
+        END {
+          print "| mesh | method | nodes | terminals | junctions | samples inside (%) | centredness | centredness per vertex |"
+          print "|---|---|---:|---:|---:|---:|---:|---:|"
+          n = asort_keys()
+          for(i = 1; i <= n; i++) {
+            key = sorted[i]; split(key, part, SUBSEP)
+            line = "| " part[1] " | " part[2]
+            for(c = 1; c <= 6; c++) {
+              f = c <= 3 ? "%.1f (%d-%d)" : (c == 4 ? "%.2f (%.2f-%.2f)" : "%.3f (%.3f-%.3f)")
+              line = line " | " sprintf(f, sum[key, c] / count[key], low[key, c], high[key, c])
+            }
+            print line " |"
+          }
+        }
+        # rows by mesh, then method
+        function asort_keys(   i, j, t, m) {
+          m = 0
+          for(i = 1; i <= keys; i++) sorted[++m] = order[i]
+          for(i = 2; i <= m; i++) for(j = i; j > 1 && sorted[j - 1] > sorted[j]; j--) { t = sorted[j]; sorted[j] = sorted[j - 1]; sorted[j - 1] = t }
+          return m
+        }' "$results"/spread_proxy_*.csv "$results"/spread_direct_*.csv
     } > "$results/proxy.md.partial" || true
     mv "$results/proxy.md.partial" "$results/proxy.md"
     echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/proxy.date"
@@ -246,7 +297,9 @@ $(section "$results/scaling.md" "$results/scaling.date")
 
 Our pipeline on the scaling series' meshes above the proxy threshold (40000 vertices), evaluated as
 in the quality section, with the default proxy (thin parts kept finer), with a uniform proxy and
-with the direct solve on the full mesh.
+with the direct solve on the full mesh; then the spread of each figure over copies of each mesh under
+noise too small to see (\`mcs_quality_evaluation --perturb 0.02\`), the yardstick for "the same
+figures within noise".
 
 $(section "$results/proxy.md" "$results/proxy.date")
 EOF
