@@ -25,6 +25,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -129,6 +130,18 @@ std::string same_up_to_rounding(const Skeleton& a, const Skeleton& b, double tol
 
 /// Exact comparison: same nodes in the same order, same edges, same regions and radii.
 std::string identical(const Skeleton& a, const Skeleton& b) { return same_up_to_rounding(a, b, 0.); }
+
+/// Whether the regions of a hand-made skeleton hold each of the vertices 0, ..., count - 1 exactly once.
+bool regions_hold_each_vertex_once(const internal::Index_skeleton& skeleton, int count)
+{
+  std::vector<int> all;
+  for(const auto& r : skeleton.regions)
+    all.insert(all.end(), r.begin(), r.end());
+  std::sort(all.begin(), all.end());
+  std::vector<int> expected(static_cast<std::size_t>(count));
+  std::iota(expected.begin(), expected.end(), 0);
+  return all == expected;
+}
 
 } // namespace
 
@@ -464,12 +477,7 @@ BOOST_AUTO_TEST_CASE(small_terminal_regions_are_merged)
   BOOST_TEST(skeleton.regions[3].size() == 1u);
   const std::vector<std::pair<int, int> > edges = {{0, 1}, {1, 2}, {3, 4}};
   BOOST_TEST((skeleton.edges == edges));
-  std::vector<int> all;
-  for(const auto& r : skeleton.regions)
-    all.insert(all.end(), r.begin(), r.end());
-  std::sort(all.begin(), all.end());
-  BOOST_TEST(all.size() == static_cast<std::size_t>(next_vertex));
-  BOOST_TEST(static_cast<int>(std::unique(all.begin(), all.end()) - all.begin()) == next_vertex);
+  BOOST_TEST(regions_hold_each_vertex_once(skeleton, next_vertex));
 }
 
 // A protrusion leaves the largest ball centred at its junction that fits in the shape: after the
@@ -557,12 +565,7 @@ BOOST_AUTO_TEST_CASE(branches_inside_their_junction_ball_are_merged)
   BOOST_TEST(skeleton.regions[6].size() == 5u);  // the other nub is the arm's end
   const std::vector<std::pair<int, int> > edges = {{0, 1}, {0, 4}, {1, 2}, {2, 3}, {4, 5}, {5, 6}, {7, 8}, {7, 9}, {7, 10}, {11, 12}};
   BOOST_TEST((skeleton.edges == edges));
-  std::vector<int> all;
-  for(const auto& r : skeleton.regions)
-    all.insert(all.end(), r.begin(), r.end());
-  std::sort(all.begin(), all.end());
-  BOOST_TEST(all.size() == static_cast<std::size_t>(next_vertex));
-  BOOST_TEST(static_cast<int>(std::unique(all.begin(), all.end()) - all.begin()) == next_vertex);
+  BOOST_TEST(regions_hold_each_vertex_once(skeleton, next_vertex));
 }
 
 // The skeleton of a torus is its core circle: every node and edge sample near it (within a quarter
