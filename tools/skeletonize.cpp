@@ -60,8 +60,11 @@ void usage(std::ostream& out)
       << "\n"
       << "Outputs (each written to a temporary file in the same folder, then renamed; never over INPUT):\n"
       << "  --json FILE            result document: input, contraction, skeleton (nodes with id, position,\n"
-      << "                         input vertices and radius; edges), surgery, refinement, topology\n"
-      << "                         (tunnels = genus, skeleton cycles, homotopic), total_seconds\n"
+      << "                         input vertices and radius; edges), surgery, refinement (seconds and\n"
+      << "                         what it changed: merged_spurs, junction_merges, region_slices,\n"
+      << "                         nodes_moved_inside, centred_terminals, merged_branches and their\n"
+      << "                         merged_branch_nodes, edge_splits; all 0 with --skip-refinement),\n"
+      << "                         topology (tunnels = genus, skeleton cycles, homotopic), total_seconds\n"
       << "  --obj FILE             skeleton as OBJ 'v' and 'l' lines\n"
       << "  --polylines FILE       skeleton as polylines, one line '2 x1 y1 z1 x2 y2 z2' per edge\n"
       << "  --correspondence FILE  CSV 'vertex,node': the skeleton node of every input vertex\n"
@@ -357,6 +360,9 @@ struct Result
   double volume_ratio = 1.;
   bool converged = false;
   double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
+  // what the refinement changed, in its order (all 0 with --skip-refinement)
+  std::size_t merged_spurs = 0, junction_merges = 0, region_slices = 0, nodes_moved_inside = 0,
+              centred_terminals = 0, merged_branches = 0, merged_branch_nodes = 0, edge_splits = 0;
   std::size_t tunnels = 0, cycles = 0;
   std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
   std::vector<long long> node_of_input;                       // per input vertex
@@ -430,6 +436,14 @@ int run(const Options& o)
     step_start = std::chrono::steady_clock::now();
     skeletonization.refine_embedding(skeleton);
     r.refinement_seconds = seconds_since(step_start);
+    r.merged_spurs = skeletonization.number_of_merged_terminal_nodes();
+    r.junction_merges = skeletonization.number_of_junction_merges();
+    r.region_slices = skeletonization.number_of_region_slices();
+    r.nodes_moved_inside = skeletonization.number_of_nodes_moved_inside();
+    r.centred_terminals = skeletonization.number_of_centred_terminal_nodes();
+    r.merged_branches = skeletonization.number_of_merged_branches();
+    r.merged_branch_nodes = skeletonization.number_of_merged_branch_nodes();
+    r.edge_splits = skeletonization.number_of_edge_splits();
   }
 
   // --- Topology: the surgery can close a tunnel (see the user manual); never let that pass silently.
@@ -574,7 +588,12 @@ int run(const Options& o)
       for(std::size_t j = 0; j < edges.size(); ++j)
         out << (j ? ", " : "") << '[' << edges[j].first << ", " << edges[j].second << ']';
       out << "]\n  },\n  \"surgery\": {\"seconds\": " << json_number(r.surgery_seconds) << "},\n"
-          << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds) << "},\n"
+          << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
+          << ", \"merged_spurs\": " << r.merged_spurs << ", \"junction_merges\": " << r.junction_merges
+          << ", \"region_slices\": " << r.region_slices << ", \"nodes_moved_inside\": " << r.nodes_moved_inside
+          << ", \"centred_terminals\": " << r.centred_terminals << ", \"merged_branches\": " << r.merged_branches
+          << ", \"merged_branch_nodes\": " << r.merged_branch_nodes << ", \"edge_splits\": " << r.edge_splits
+          << "},\n"
           << "  \"topology\": {\"tunnels\": " << r.tunnels << ", \"cycles\": " << r.cycles
           << ", \"homotopic\": " << (r.cycles == r.tunnels ? "true" : "false") << "},\n"
           << "  \"total_seconds\": " << json_number(seconds_since(start)) << "\n}\n";

@@ -14,7 +14,8 @@ KEYS = {
     "contraction": {"iterations", "volume_ratio", "converged", "seconds"},
     "skeleton": {"nodes", "edges"},
     "surgery": {"seconds"},
-    "refinement": {"seconds"},
+    "refinement": {"seconds", "merged_spurs", "junction_merges", "region_slices", "nodes_moved_inside",
+                   "centred_terminals", "merged_branches", "merged_branch_nodes", "edge_splits"},
     "topology": {"tunnels", "cycles", "homotopic"},
 }
 NODE_KEYS = {"id", "position", "vertices", "radius"}
@@ -61,6 +62,9 @@ def main(argv):
     for x in (c["volume_ratio"], c["seconds"], doc["surgery"]["seconds"], doc["refinement"]["seconds"], doc["total_seconds"]):
         if not finite(x) or x < 0:
             fail("non-finite or negative number %r" % x)
+    counts = {k: v for k, v in doc["refinement"].items() if k != "seconds"}
+    if not all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in counts.values()):
+        fail("bad refinement counts %s" % counts)
     nodes = doc["skeleton"]["nodes"]
     if not nodes:
         fail("no skeleton node")
@@ -123,6 +127,16 @@ def main(argv):
         elif o == "--refined":
             if (doc["refinement"]["seconds"] > 0) != (opts[i + 1] == "true"):
                 fail("refinement seconds %s" % doc["refinement"]["seconds"])
+            if opts[i + 1] != "true" and any(counts.values()):
+                fail("refinement counts %s without a refinement" % counts)
+            i += 2
+        elif o == "--unrefined":
+            # the counts account for every node the refinement removed or added
+            before = len(json.load(open(opts[i + 1]))["skeleton"]["nodes"])
+            expected = (before - counts["merged_spurs"] - counts["junction_merges"] + counts["region_slices"]
+                        - counts["merged_branch_nodes"] + counts["edge_splits"])
+            if len(nodes) != expected or counts["merged_branch_nodes"] < counts["merged_branches"]:
+                fail("%d nodes after the refinement, %d before, counts %s" % (len(nodes), before, counts))
             i += 2
         elif o == "--same-node":
             a, b = int(opts[i + 1]), int(opts[i + 2])

@@ -174,7 +174,7 @@ skip_refinement)
   run 0 m/ellipsoid.off --skip-refinement --json s.json --obj s.obj
   check s.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0 --refined false --obj s.obj
   run 0 m/ellipsoid.off --json r.json
-  check r.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0 --refined true
+  check r.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0 --refined true --unrefined s.json
   ;;
 not_converged)
   run 0 m/ellipsoid.off --max-iterations 1 --json n.json
@@ -241,6 +241,9 @@ default_mesh)
     --obj e.obj --polylines e.txt --contracted e.off "$(faces_of "$MESHES/elephant.off")" --svg e.svg \
     --tunnels 3 --homotopic true
   grep -q "not homotopic" err.txt && fail "warning about topology on the elephant"
+  # the refinement's counts account for its nodes (the elephant has merges, slices, centred terminals)
+  run 0 --skip-refinement --json u.json
+  check e.json "$(vertices_of "$MESHES/elephant.off")" --unrefined u.json
   ;;
 cad_part_tunnels)
   # CGAL's joint.off (a CAD part, genus 2: one large and one small hole through thick walls) is
