@@ -806,12 +806,11 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
   };
   struct Branch
   {
-    double ratio; // reach / ball radius
-    int tip;
+    double ratio;          // reach / ball radius
     std::vector<int> path; // tip first, junction last
     bool operator<(const Branch& other) const
     {
-      return ratio != other.ratio ? ratio < other.ratio : tip < other.tip;
+      return ratio != other.ratio ? ratio < other.ratio : path.front() < other.path.front();
     }
   };
 
@@ -847,7 +846,7 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
       if(reach < radius)
       {
         path.push_back(current);
-        candidates.push_back(Branch{reach / radius, static_cast<int>(t), std::move(path)});
+        candidates.push_back(Branch{reach / radius, std::move(path)});
       }
     }
     std::sort(candidates.begin(), candidates.end());
