@@ -142,13 +142,15 @@ if [ "$run_scaling" = 1 ]; then
         "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --proxy-vertex-count 0 \
           --csv "$results/spread_direct_$seed.csv" "${proxy_meshes[@]}" > /dev/null
       done
+      echo "| mesh | method | nodes | terminals | junctions | samples inside (%) | centredness | centredness per vertex |"
+      echo "|---|---|---:|---:|---:|---:|---:|---:|"
+      # one row per mesh and method, sorted by mesh, then method
       awk -F, '
         FNR == 1 { next }
         $4 != "ours" { next }
         {
           mode = FILENAME ~ /spread_direct_/ ? "direct solve" : "proxy"
           key = $1 SUBSEP mode
-          if(!(key in count)) { order[++keys] = key }
           count[key]++
           split("9 10 11 14 15 16", columns, " ")
           for(c = 1; c <= 6; c++) {
@@ -160,11 +162,8 @@ if [ "$run_scaling" = 1 ]; then
           }
         }
         END {
-          print "| mesh | method | nodes | terminals | junctions | samples inside (%) | centredness | centredness per vertex |"
-          print "|---|---|---:|---:|---:|---:|---:|---:|"
-          n = asort_keys()
-          for(i = 1; i <= n; i++) {
-            key = sorted[i]; split(key, part, SUBSEP)
+          for(key in count) {
+            split(key, part, SUBSEP)
             line = "| " part[1] " | " part[2]
             for(c = 1; c <= 6; c++) {
               f = c <= 3 ? "%.1f (%d-%d)" : (c == 4 ? "%.2f (%.2f-%.2f)" : "%.3f (%.3f-%.3f)")
@@ -172,14 +171,7 @@ if [ "$run_scaling" = 1 ]; then
             }
             print line " |"
           }
-        }
-        # rows by mesh, then method
-        function asort_keys(   i, j, t, m) {
-          m = 0
-          for(i = 1; i <= keys; i++) sorted[++m] = order[i]
-          for(i = 2; i <= m; i++) for(j = i; j > 1 && sorted[j - 1] > sorted[j]; j--) { t = sorted[j]; sorted[j] = sorted[j - 1]; sorted[j - 1] = t }
-          return m
-        }' "$results"/spread_proxy_*.csv "$results"/spread_direct_*.csv
+        }' "$results"/spread_proxy_*.csv "$results"/spread_direct_*.csv | LC_ALL=C sort
     } > "$results/proxy.md.partial" || true
     mv "$results/proxy.md.partial" "$results/proxy.md"
     echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/proxy.date"
