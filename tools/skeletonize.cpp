@@ -62,8 +62,9 @@ void usage(std::ostream& out)
       << "  --json FILE            result document: input, contraction, skeleton (nodes with id, position,\n"
       << "                         input vertices and radius; edges), surgery, refinement (seconds and\n"
       << "                         what it changed: merged_spurs, junction_merges, region_slices,\n"
-      << "                         nodes_moved_inside, centred_terminals, merged_branches and their\n"
-      << "                         merged_branch_nodes, edge_splits; all 0 with --skip-refinement),\n"
+      << "                         nodes_moved_inside, medially_centred, centred_terminals,\n"
+      << "                         merged_branches and their merged_branch_nodes, edge_splits; all 0\n"
+      << "                         with --skip-refinement),\n"
       << "                         topology (tunnels = genus, skeleton cycles, homotopic), total_seconds\n"
       << "  --obj FILE             skeleton as OBJ 'v' and 'l' lines\n"
       << "  --polylines FILE       skeleton as polylines, one line '2 x1 y1 z1 x2 y2 z2' per edge\n"
@@ -362,7 +363,8 @@ struct Result
   double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
   // what the refinement changed, in its order (all 0 with --skip-refinement)
   std::size_t merged_spurs = 0, junction_merges = 0, region_slices = 0, nodes_moved_inside = 0,
-              centred_terminals = 0, merged_branches = 0, merged_branch_nodes = 0, edge_splits = 0;
+              medially_centred = 0, centred_terminals = 0, merged_branches = 0, merged_branch_nodes = 0,
+              edge_splits = 0;
   std::size_t tunnels = 0, cycles = 0;
   std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
   std::vector<long long> node_of_input;                       // per input vertex
@@ -440,6 +442,7 @@ int run(const Options& o)
     r.junction_merges = skeletonization.number_of_junction_merges();
     r.region_slices = skeletonization.number_of_region_slices();
     r.nodes_moved_inside = skeletonization.number_of_nodes_moved_inside();
+    r.medially_centred = skeletonization.number_of_medially_centred_nodes();
     r.centred_terminals = skeletonization.number_of_centred_terminal_nodes();
     r.merged_branches = skeletonization.number_of_merged_branches();
     r.merged_branch_nodes = skeletonization.number_of_merged_branch_nodes();
@@ -591,7 +594,8 @@ int run(const Options& o)
           << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
           << ", \"merged_spurs\": " << r.merged_spurs << ", \"junction_merges\": " << r.junction_merges
           << ", \"region_slices\": " << r.region_slices << ", \"nodes_moved_inside\": " << r.nodes_moved_inside
-          << ", \"centred_terminals\": " << r.centred_terminals << ", \"merged_branches\": " << r.merged_branches
+          << ", \"medially_centred\": " << r.medially_centred << ", \"centred_terminals\": " << r.centred_terminals
+          << ", \"merged_branches\": " << r.merged_branches
           << ", \"merged_branch_nodes\": " << r.merged_branch_nodes << ", \"edge_splits\": " << r.edge_splits
           << "},\n"
           << "  \"topology\": {\"tunnels\": " << r.tunnels << ", \"cycles\": " << r.cycles

@@ -288,6 +288,14 @@ public:
   /// Sets whether terminal nodes are moved to the centre of the ball at their limb's end.
   void set_centre_terminal_nodes(bool centre) { centre_terminals_ = centre; }
 
+  /// Whether `refine_embedding()` moves each regular node and junction towards the medial axis of the
+  /// shape, uphill on the distance to the surface: a regular node in the plane orthogonal to its
+  /// branch, a junction towards the centre of the largest ball around it (our addition to Section 6,
+  /// see the user manual, "Medial centring"). Default: true.
+  bool centres_nodes_on_medial_axis() const { return medial_centring_; }
+  /// Sets whether regular nodes and junctions are moved towards the medial axis.
+  void set_centre_nodes_on_medial_axis(bool centre) { medial_centring_ = centre; }
+
   /// Whether `refine_embedding()` merges each terminal branch (the nodes from a terminal to the first
   /// junction) that stays inside the largest ball centred at its junction that fits in the shape
   /// into that junction: a protrusion leaves that ball, a nub of the surgery does not (our addition
@@ -502,7 +510,7 @@ public:
 
   /// Recentres the skeleton of the last `connectivity_surgery()` (equation 9), merges junctions,
   /// cuts long regions into slices, moves nodes that lie outside the input mesh back inside, moves
-  /// terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
+  /// regular nodes and junctions towards the medial axis, moves terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
   /// inside their junction's ball into the junction, splits edges that leave the mesh,
   /// computes the radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
@@ -522,6 +530,8 @@ public:
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
     number_moved_inside_ = Mesh_contraction_internal::move_nodes_inside(refined, *oracle_, mesh_.points);
+    number_of_medially_centred_nodes_ =
+      medial_centring_ ? Mesh_contraction_internal::centre_nodes_on_medial_axis(refined, *oracle_, mesh_.points) : 0;
     number_of_centred_terminals_ = centre_terminals_ ? Mesh_contraction_internal::centre_terminal_nodes(refined, mesh_, adjacency, *oracle_) : 0;
     number_of_merged_branch_nodes_ = 0;
     number_of_merged_branches_ = merge_inside_branches_ ? Mesh_contraction_internal::merge_branches_inside_junction_balls(
@@ -550,6 +560,9 @@ public:
   /// Nodes that the last `refine_embedding()` added by cutting long regions into slices (see
   /// `set_slice_long_regions()`).
   std::size_t number_of_region_slices() const { return number_of_region_slices_; }
+  /// Regular nodes and junctions that the last `refine_embedding()` moved towards the medial axis (see
+  /// `set_centre_nodes_on_medial_axis()`).
+  std::size_t number_of_medially_centred_nodes() const { return number_of_medially_centred_nodes_; }
   /// Terminal nodes that the last `refine_embedding()` moved to the centre of the ball at their limb's
   /// end (see `set_centre_terminal_nodes()`).
   std::size_t number_of_centred_terminal_nodes() const { return number_of_centred_terminals_; }
@@ -725,6 +738,7 @@ private:
   double merge_ratio_ = 0.9;
   bool split_edges_ = true;
   bool slice_regions_ = true;
+  bool medial_centring_ = true;
   bool centre_terminals_ = true;
   bool merge_small_terminals_ = true;
   bool merge_inside_branches_ = true;
@@ -743,7 +757,7 @@ private:
   Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0,
               number_of_centred_terminals_ = 0, number_of_merged_terminals_ = 0, number_of_merged_branches_ = 0,
-              number_of_merged_branch_nodes_ = 0;
+              number_of_merged_branch_nodes_ = 0, number_of_medially_centred_nodes_ = 0;
   Mesh_contraction_internal::Vertex_numbering<vertex_descriptor> canonical_of_vertex_; // vertices that faces use
 };
 

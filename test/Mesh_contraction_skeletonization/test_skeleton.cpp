@@ -939,6 +939,180 @@ BOOST_AUTO_TEST_CASE(terminal_node_goes_to_the_ball_at_its_limb_end)
   BOOST_TEST(c.after_z == c.before_z);
 }
 
+// Medial centring (centre_nodes_on_medial_axis()), on shapes whose skeleton is known. In tubes of
+// revolution around the z axis a regular node off the axis goes to the axis within its plane (its z
+// stays), and so does a junction, which does not slide towards the wide end of a tube that widens
+// slowly; a junction in a ball goes to the ball's centre; terminals are left alone. (The slope 1/2 that
+// holds junctions back matters where d's ridge is not a line: without it, measured on CGAL's meshes,
+// the junctions of hand.off and fandisk.off moved into thicker parts and each lost a finger or a
+// corner to its larger ball; see the user manual, "Medial centring".)
+namespace {
+// a tube from z = -4 to 4 whose radius goes linearly from r0 to r1, with flat ends
+Mesh widening_tube(double r0, double r1)
+{
+  std::vector<std::pair<double, double> > profile = {{0., -4.}, {0.5 * r0, -4.}};
+  for(int k = 0; k <= 40; ++k)
+    profile.emplace_back(r0 + (r1 - r0) * k / 40., -4. + 0.2 * k);
+  profile.emplace_back(0.5 * r1, 4.);
+  profile.emplace_back(0., 4.);
+  return make_revolution(profile, 48);
+}
+
+// three nodes on the z axis at -3, `middle_z` and 3 (the middle one moved off the axis by
+// `offset`), the vertices below z = -2 in the first, above 2 in the last, the others in the middle
+// one; the middle node gets `extra` more neighbours (isolated nodes at the end caps' centres)
+internal::Index_skeleton three_nodes(const internal::Indexed_mesh& mesh, const Eigen::RowVector3d& middle, std::size_t extra)
+{
+  internal::Index_skeleton skeleton;
+  skeleton.positions.resize(3 + static_cast<Eigen::Index>(extra), 3);
+  skeleton.positions.row(0) = Eigen::RowVector3d(0., 0., -3.);
+  skeleton.positions.row(1) = middle;
+  skeleton.positions.row(2) = Eigen::RowVector3d(0., 0., 3.);
+  skeleton.regions.resize(3 + extra);
+  for(int v = 0; v < int(mesh.points.rows()); ++v)
+    skeleton.regions[mesh.points(v, 2) < -2. ? 0 : mesh.points(v, 2) > 2. ? 2 : 1].push_back(v);
+  skeleton.edges = {{0, 1}, {1, 2}};
+  for(std::size_t e = 0; e < extra; ++e)
+  {
+    const int n = 3 + static_cast<int>(e);
+    skeleton.positions.row(n) = Eigen::RowVector3d(0., 0., e % 2 ? 3.5 : -3.5);
+    skeleton.regions[static_cast<std::size_t>(n)].push_back(skeleton.regions[e % 2 ? 2 : 0].back());
+    skeleton.regions[e % 2 ? 2 : 0].pop_back();
+    skeleton.edges.emplace_back(1, n);
+  }
+  std::sort(skeleton.edges.begin(), skeleton.edges.end());
+  skeleton.anchors = skeleton.positions;
+  return skeleton;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(nodes_climb_to_the_medial_axis)
+{
+  const Eigen::RowVector3d off_axis(0.45, 0.3, 0.25);
+  // a round tube of radius 1: the regular node goes to the axis, in the plane z = 0.25
+  {
+    const internal::Indexed_mesh tube = indexed_mesh(widening_tube(1., 1.));
+    const internal::Inside_oracle oracle(tube);
+    internal::Index_skeleton skeleton = three_nodes(tube, off_axis, 0);
+    const internal::Positions before = skeleton.positions;
+    BOOST_TEST(internal::centre_nodes_on_medial_axis(skeleton, oracle, tube.points) == 1u);
+    const Eigen::RowVector3d p = skeleton.positions.row(1);
+    BOOST_TEST(std::hypot(p(0), p(1)) < 0.02, "regular node at " << p << ", the axis is x = y = 0");
+    BOOST_TEST(std::abs(p(2) - off_axis(2)) < 1e-12); // moved in its plane only
+    BOOST_TEST(oracle.distance_to_surface(p) > 0.97);
+    // the terminals stay (centre_terminal_nodes() moves them), regions and edges too
+    BOOST_TEST((skeleton.positions.row(0) - before.row(0)).norm() == 0.);
+    BOOST_TEST((skeleton.positions.row(2) - before.row(2)).norm() == 0.);
+    BOOST_TEST(regions_hold_each_vertex_once(skeleton, int(tube.points.rows())));
+  }
+  // a tube widening from radius 1 to 1.4 (a cone of half-angle 2.9 degrees): as a regular node the
+  // same; as a junction (two more edges) it also goes to the axis, and does not slide towards the
+  // wide end, where d grows at 0.05 per unit of move along the axis
+  {
+    const internal::Indexed_mesh cone = indexed_mesh(widening_tube(1., 1.4));
+    const internal::Inside_oracle oracle(cone);
+    for(std::size_t extra : {std::size_t(0), std::size_t(2)})
+    {
+      internal::Index_skeleton skeleton = three_nodes(cone, off_axis, extra);
+      internal::centre_nodes_on_medial_axis(skeleton, oracle, cone.points);
+      const Eigen::RowVector3d p = skeleton.positions.row(1);
+      BOOST_TEST(std::hypot(p(0), p(1)) < 0.05, (extra ? "junction" : "regular node") << " at " << p);
+      BOOST_TEST(std::abs(p(2) - off_axis(2)) < 0.05, (extra ? "junction" : "regular node") << " at " << p);
+      for(std::size_t n = 3; n < 3 + extra; ++n) // the other ends of its edges are terminals: they stay
+        BOOST_TEST(skeleton.positions(static_cast<Eigen::Index>(n), 0) == 0.);
+    }
+  }
+  // a junction in the ball of a three-armed star goes to the centre of the ball (radius 1)
+  {
+    const internal::Indexed_mesh star = indexed_mesh(make_star(3));
+    const internal::Inside_oracle oracle(star);
+    internal::Index_skeleton skeleton;
+    skeleton.positions.resize(4, 3);
+    skeleton.positions.row(0) = Eigen::RowVector3d(0.3, -0.35, 0.4);
+    skeleton.regions.resize(4);
+    for(int v = 0; v < int(star.points.rows()); ++v)
+    {
+      const Eigen::RowVector3d p = star.points.row(v);
+      const double angle = std::atan2(p(1), p(0)) - 0.1; // the arms are at 0.1 + 2 pi i / 3
+      const int arm = int(std::lround(angle / (2. * pi / 3.)) + 3) % 3;
+      skeleton.regions[p.norm() < 1.2 ? 0 : std::size_t(arm + 1)].push_back(v);
+    }
+    for(int arm = 0; arm < 3; ++arm)
+    {
+      const double a = 0.1 + 2. * pi * arm / 3.;
+      skeleton.positions.row(arm + 1) = Eigen::RowVector3d(2. * std::cos(a), 2. * std::sin(a), 0.);
+      skeleton.edges.emplace_back(0, arm + 1);
+    }
+    skeleton.anchors = skeleton.positions;
+    const double before = oracle.distance_to_surface(skeleton.positions.row(0));
+    BOOST_TEST(internal::centre_nodes_on_medial_axis(skeleton, oracle, star.points) == 1u);
+    const Eigen::RowVector3d p = skeleton.positions.row(0);
+    BOOST_TEST(p.norm() < 0.1, "junction at " << p << " (distance to the surface " << before << " before, "
+                                              << oracle.distance_to_surface(p) << " after)");
+    BOOST_TEST(oracle.distance_to_surface(p) > 0.9);
+  }
+}
+
+namespace {
+// the quality evaluation's centredness per vertex: each input vertex counts its node's distance to
+// the surface over the node's mean distance to its region's vertices (0 for a node outside)
+double centredness_per_vertex(const Skeleton& skeleton, const Mesh& mesh, const internal::Inside_oracle& oracle,
+                              std::size_t& outside)
+{
+  double sum = 0.;
+  std::size_t count = 0;
+  for(std::size_t k = 0; k < num_vertices(skeleton); ++k)
+  {
+    if(skeleton[k].vertices.empty())
+      continue;
+    double mean = 0.;
+    for(auto v : skeleton[k].vertices)
+      mean += std::sqrt(CGAL::squared_distance(mesh.point(v), skeleton[k].point));
+    mean /= double(skeleton[k].vertices.size());
+    const Eigen::RowVector3d q(skeleton[k].point.x(), skeleton[k].point.y(), skeleton[k].point.z());
+    const bool inside = oracle.is_inside(q);
+    outside += inside ? 0 : 1;
+    const double c = inside && mean > 0. ? oracle.distance_to_surface(q) / mean : 0.;
+    sum += c * double(skeleton[k].vertices.size());
+    count += skeleton[k].vertices.size();
+  }
+  return sum / double(count);
+}
+} // namespace
+
+// In the pipeline, on every mesh: with medial centring the skeleton is at least as centred (centredness
+// per vertex), no more nodes are outside, and nodes do move (except on the torus and the capsule, whose
+// surgery already leaves them on the axis).
+BOOST_DATA_TEST_CASE(medial_centring_centres_the_skeleton, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  Skeletonization& s = *p.skeletonization;
+  const internal::Indexed_mesh indexed = indexed_mesh(*p.mesh);
+  const internal::Inside_oracle oracle(indexed);
+  BOOST_TEST(s.centres_nodes_on_medial_axis());
+  std::size_t outside = 0, outside_without = 0;
+  const double with = centredness_per_vertex(p.refined, *p.mesh, oracle, outside);
+  const std::size_t moved = s.number_of_medially_centred_nodes();
+  s.set_centre_nodes_on_medial_axis(false);
+  Skeleton without;
+  s.refine_embedding(without);
+  s.set_centre_nodes_on_medial_axis(true);
+  BOOST_TEST(s.number_of_medially_centred_nodes() == 0u);
+  const double without_centring = centredness_per_vertex(without, *p.mesh, oracle, outside_without);
+  BOOST_TEST_MESSAGE(name << ": centredness per vertex " << without_centring << " without, " << with << " with ("
+                          << moved << " nodes moved)");
+  BOOST_TEST(with >= without_centring - 1e-3,
+             name << ": centredness per vertex " << without_centring << " without, " << with << " with");
+  BOOST_TEST(outside <= outside_without, name << ": " << outside << " nodes outside with, " << outside_without << " without");
+  if(name != "gen:torus" && name != "gen:capsule")
+    BOOST_TEST(moved > 0u, name);
+  // switched back on, the same skeleton as before (and the object's counts are the pipeline's again)
+  Skeleton again;
+  s.refine_embedding(again);
+  BOOST_TEST(identical(again, p.refined) == "", name);
+  BOOST_TEST(s.number_of_medially_centred_nodes() == moved);
+}
+
 // Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
 // C shape, one node each (every vertex in the region of the nearer tip), joined straight across the
 // C's opening. split_edges_leaving_the_mesh() must turn that edge into a path that leaves the shape

@@ -15,7 +15,7 @@ KEYS = {
     "skeleton": {"nodes", "edges"},
     "surgery": {"seconds"},
     "refinement": {"seconds", "merged_spurs", "junction_merges", "region_slices", "nodes_moved_inside",
-                   "centred_terminals", "merged_branches", "merged_branch_nodes", "edge_splits"},
+                   "medially_centred", "centred_terminals", "merged_branches", "merged_branch_nodes", "edge_splits"},
     "topology": {"tunnels", "cycles", "homotopic"},
 }
 NODE_KEYS = {"id", "position", "vertices", "radius"}

@@ -133,6 +133,16 @@ public:
     return std::sqrt(tree_->squared_distance(Point(p(0), p(1), p(2))));
   }
 
+  /// The point of the surface closest to `p` (false for an empty mesh).
+  bool closest_surface_point(const Eigen::RowVector3d& p, Eigen::RowVector3d& c) const
+  {
+    if(tree_->empty())
+      return false;
+    const Point q = tree_->closest_point(Point(p(0), p(1), p(2)));
+    c = Eigen::RowVector3d(q.x(), q.y(), q.z());
+    return true;
+  }
+
   /// Whether the segment [a, b] meets the surface. If it does not, all its points are on the same
   /// side, so one inside test tells for the whole segment.
   bool segment_meets_surface(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) const

@@ -22,7 +22,9 @@
 // skeleton, i.e. change its topology.
 //
 // Finally (our addition, the paper leaves such nodes outside, Section 6 last paragraph) a node that is
-// outside the input mesh is moved inside: see `move_nodes_inside()`; a terminal node goes to the centre
+// outside the input mesh is moved inside: see `move_nodes_inside()`; regular nodes and junctions climb
+// the distance to the surface towards the medial axis (`centre_nodes_on_medial_axis()`); a terminal
+// node goes to the centre
 // of the ball at its limb's end (`centre_terminal_nodes()`); a terminal branch that stays inside the
 // ball of its junction is merged into it (`merge_branches_inside_junction_balls()`); an edge that
 // leaves the mesh is split at an inside point (`split_edges_leaving_the_mesh()`); and every node gets
@@ -699,6 +701,104 @@ inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, cons
   for(int v : region)
     sum += (points.row(v) - skeleton.positions.row(static_cast<Eigen::Index>(k))).norm();
   return region.empty() ? 0. : sum / static_cast<double>(region.size());
+}
+
+/// Our addition to Section 6: every regular node and junction inside the mesh climbs the distance
+/// to the surface d towards the medial axis of its cross-section.
+///
+/// Why: equation (9) puts a node where its boundary loops' displacements cancel, which is the centre
+/// of the shape only where the contraction moved the loops evenly. Where it did not (asymmetric cross
+/// sections, a part that the contraction flattened, the coarse regions of a proxy, boundary loops that
+/// are rings on a broad back) the node stays off centre. The centre of a cross-section is where d is
+/// largest, so the node follows d uphill.
+///
+/// How: gradient steps q <- q + h g, with g the direction from the surface point closest to q to q
+/// (the gradient of d), restricted so that a node does not slide along its branch:
+///  - a regular node moves in the plane orthogonal to the chord between its two neighbours;
+///  - a junction (or an isolated node) moves freely but climbs d(q) - |q - p0| / 2, p0 its starting
+///    point: it goes towards the centre of the largest ball at the junction (d grows as fast as q
+///    moves) but not along a body that widens slowly (d grows at less than half that speed).
+/// A step is kept if the objective grows; h starts at d(p0) / 2, doubles after a kept step (at most
+/// 0.9 d(q)) and halves after a refused one. Since h <= 0.9 d(q), every step stays in the empty ball of radius d(q)
+/// around q, so a node that starts inside stays inside. A node moves at most its local thickness r_k
+/// (measured at p0) and stops after 40 distance queries or once h < 1e-3 d(q). Regions and edges are
+/// unchanged; the steps use the positions before the call, so the order of the nodes does not matter.
+///
+/// Terminal nodes are left to `centre_terminal_nodes()`, which moves them along their edge: the only
+/// plane a terminal could be held to is orthogonal to its one edge, whose direction is arbitrary at a
+/// nub of the surgery, and measured on CGAL's meshes moving terminals too kept such nubs out of their
+/// junction's ball (homer's mouth) and did not centre the rest better (user manual, "Medial
+/// centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)` (Inside_oracle.h).
+/// Returns the number of nodes moved.
+template <class Oracle>
+std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
+{
+  const int max_queries = 40;
+  const double junction_slope = 0.5;
+  const std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
+  // the neighbours' positions before any node moves, so that the result does not depend on the order
+  const Positions start = skeleton.positions;
+  std::size_t moved = 0;
+  for(std::size_t k = 0; k < adjacent.size(); ++k)
+  {
+    const Eigen::Index row = static_cast<Eigen::Index>(k);
+    const Eigen::RowVector3d p0 = start.row(row);
+    if(adjacent[k].size() == 1)
+      continue;
+    const bool constrained = adjacent[k].size() == 2;
+    Eigen::RowVector3d axis = Eigen::RowVector3d::Zero(); // the direction a regular node may not move in
+    if(constrained)
+    {
+      axis = start.row(adjacent[k][1]) - start.row(adjacent[k][0]);
+      if(!(axis.norm() > 0.))
+        continue;
+      axis.normalize();
+    }
+    const double slope = constrained ? 0. : junction_slope;
+    const double cap = node_thickness(skeleton, k, points);
+    Eigen::RowVector3d c;
+    if(!(cap > 0.) || !oracle.closest_surface_point(p0, c) || !oracle.is_inside(p0))
+      continue;
+    Eigen::RowVector3d q = p0;
+    double d = (q - c).norm();
+    double objective = d;
+    double h = 0.5 * d;
+    for(int query = 0; query < max_queries && d > 0. && h >= 1e-3 * d; ++query)
+    {
+      Eigen::RowVector3d g = (q - c) / d;
+      if(constrained)
+        g -= g.dot(axis) * axis;
+      else if((q - p0).norm() > 0.)
+        g -= slope * (q - p0).normalized();
+      if(!(g.norm() > 1e-6))
+        break;
+      const Eigen::RowVector3d trial = q + h * g.normalized();
+      Eigen::RowVector3d trial_closest;
+      if((trial - p0).norm() > cap || !oracle.closest_surface_point(trial, trial_closest))
+      {
+        h *= 0.5;
+        continue;
+      }
+      const double trial_d = (trial - trial_closest).norm();
+      const double trial_objective = trial_d - slope * (trial - p0).norm();
+      if(trial_objective > objective)
+      {
+        q = trial;
+        c = trial_closest;
+        d = trial_d;
+        objective = trial_objective;
+        h = std::min(2. * h, 0.9 * d);
+      }
+      else
+        h *= 0.5;
+    }
+    if(q != p0)
+    {
+      skeleton.positions.row(row) = q;
+      ++moved;
+    }
+  }
+  return moved;
 }
 
 /// Our addition to Section 6: a terminal node goes to the centre of the largest ball inside the shape
