@@ -727,8 +727,8 @@ inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, cons
 /// Terminal nodes are left to `centre_terminal_nodes()`, which moves them along their edge: the only
 /// plane a terminal could be held to is orthogonal to its one edge, whose direction is arbitrary at a
 /// nub of the surgery, and measured on CGAL's meshes moving terminals too kept such nubs out of their
-/// junction's ball (homer's mouth) and did not centre the rest better (user manual, "Medial
-/// centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)` (Inside_oracle.h).
+/// junction's ball (homer's mouth) and raised the mean centredness per vertex by only 0.002 (user
+/// manual, "Medial centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)` (Inside_oracle.h).
 /// Returns the number of nodes moved.
 template <class Oracle>
 std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
