@@ -958,9 +958,9 @@ Mesh widening_tube(double r0, double r1)
   return make_revolution(profile, 48);
 }
 
-// three nodes on the z axis at -3, `middle_z` and 3 (the middle one moved off the axis by
-// `offset`), the vertices below z = -2 in the first, above 2 in the last, the others in the middle
-// one; the middle node gets `extra` more neighbours (isolated nodes at the end caps' centres)
+// a path of three nodes: (0, 0, -3), `middle` and (0, 0, 3), with the vertices below z = -2 in the
+// first, above 2 in the last, the others in the middle one; the middle node gets `extra` more
+// neighbours (terminals of one vertex each, on the axis at z = -3.5 and 3.5)
 internal::Index_skeleton three_nodes(const internal::Indexed_mesh& mesh, const Eigen::RowVector3d& middle, std::size_t extra)
 {
   internal::Index_skeleton skeleton;

@@ -24,8 +24,8 @@
 // Finally (our addition, the paper leaves such nodes outside, Section 6 last paragraph) a node that is
 // outside the input mesh is moved inside: see `move_nodes_inside()`; regular nodes and junctions climb
 // the distance to the surface towards the medial axis (`centre_nodes_on_medial_axis()`); a terminal
-// node goes to the centre
-// of the ball at its limb's end (`centre_terminal_nodes()`); a terminal branch that stays inside the
+// node goes to the centre of the ball at its limb's end (`centre_terminal_nodes()`); a terminal branch
+// that stays inside the
 // ball of its junction is merged into it (`merge_branches_inside_junction_balls()`); an edge that
 // leaves the mesh is split at an inside point (`split_edges_leaving_the_mesh()`); and every node gets
 // its local thickness r_k, the mean distance from the node to the vertices of Pi_k. (Long regions are
@@ -719,8 +719,8 @@ inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, cons
 ///    point: it goes towards the centre of the largest ball at the junction (d grows as fast as q
 ///    moves) but not along a body that widens slowly (d grows at less than half that speed).
 /// A step is kept if the objective grows; h starts at d(p0) / 2, doubles after a kept step (at most
-/// 0.9 d(q)) and halves after a refused one. Since h <= 0.9 d(q), every step stays in the empty ball of radius d(q)
-/// around q, so a node that starts inside stays inside. A node moves at most its local thickness r_k
+/// 0.9 d(q)) and halves after a refused one. Since h <= 0.9 d(q), every step stays in the empty ball
+/// of radius d(q) around q, so a node that starts inside stays inside. A node moves at most its local thickness r_k
 /// (measured at p0) and stops after 40 distance queries or once h < 1e-3 d(q). Regions and edges are
 /// unchanged; the steps use the positions before the call, so the order of the nodes does not matter.
 ///
@@ -728,8 +728,8 @@ inline double node_thickness(const Index_skeleton& skeleton, std::size_t k, cons
 /// plane a terminal could be held to is orthogonal to its one edge, whose direction is arbitrary at a
 /// nub of the surgery, and measured on CGAL's meshes moving terminals too kept such nubs out of their
 /// junction's ball (homer's mouth) and raised the mean centredness per vertex by only 0.002 (user
-/// manual, "Medial centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)` (Inside_oracle.h).
-/// Returns the number of nodes moved.
+/// manual, "Medial centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)`
+/// (Inside_oracle.h). Returns the number of nodes moved.
 template <class Oracle>
 std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
 {
