@@ -61,7 +61,8 @@ void usage(std::ostream& out)
       << "Outputs (each written to a temporary file in the same folder, then renamed; never over INPUT):\n"
       << "  --json FILE            result document: input, contraction, skeleton (nodes with id, position,\n"
       << "                         input vertices and radius; edges), surgery, refinement (seconds and\n"
-      << "                         what it changed: merged_spurs, junction_merges, region_slices,\n"
+      << "                         what it changed: merged_spurs, junction_merges,\n"
+      << "                         joined_chain_nodes, region_slices,\n"
       << "                         nodes_moved_inside, medially_centred, centred_terminals,\n"
       << "                         merged_branches and their merged_branch_nodes, edge_splits; all 0\n"
       << "                         with --skip-refinement),\n"
@@ -82,6 +83,8 @@ void usage(std::ostream& out)
       << "                            proxy of about N vertices (default 20000); 0: full resolution\n"
       << "  --uniform-proxy           a proxy of uniform edge lengths (default: parts thinner than\n"
       << "                            4 proxy edges, such as fingers, are kept finer)\n"
+      << "  --node-spacing S          length of a node's slice along its branch, in local radii\n"
+      << "                            (> 0, default 0.75; larger: sparser skeletons)\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
       << "Input repair (on by default):\n"
@@ -121,6 +124,7 @@ struct Options
   std::string input = MCS_DEFAULT_MESH;
   std::string json, obj, polylines, correspondence, contracted, svg;
   double contraction_strength = 2e-3;
+  double node_spacing = 0.75;
   double attraction_weight = 1.;
   std::size_t proxy_vertices = 20000;
   std::size_t max_iterations = 30;
@@ -177,6 +181,7 @@ Options parse(int argc, char** argv)
     else if(arg == "--svg") o.svg = next();
     else if(arg == "--contraction-strength") o.contraction_strength = parse_positive(arg, next());
     else if(arg == "--attraction-weight") o.attraction_weight = parse_positive(arg, next());
+    else if(arg == "--node-spacing") o.node_spacing = parse_positive(arg, next());
     else if(arg == "--max-iterations")
     {
       const std::string v = next();
@@ -362,7 +367,7 @@ struct Result
   bool converged = false;
   double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
   // what the refinement changed, in its order (all 0 with --skip-refinement)
-  std::size_t merged_spurs = 0, junction_merges = 0, region_slices = 0, nodes_moved_inside = 0,
+  std::size_t merged_spurs = 0, junction_merges = 0, joined_chain_nodes = 0, region_slices = 0, nodes_moved_inside = 0,
               medially_centred = 0, centred_terminals = 0, merged_branches = 0, merged_branch_nodes = 0,
               edge_splits = 0;
   std::size_t tunnels = 0, cycles = 0;
@@ -407,6 +412,7 @@ int run(const Options& o)
   // --- The three steps.
   Skeletonization skeletonization(mesh);
   skeletonization.set_contraction_strength(o.contraction_strength);
+  skeletonization.set_node_spacing(o.node_spacing);
   skeletonization.set_attraction_weight(o.attraction_weight);
   skeletonization.set_max_iterations(o.max_iterations);
   skeletonization.set_proxy_vertex_count(o.proxy_vertices);
@@ -440,6 +446,7 @@ int run(const Options& o)
     r.refinement_seconds = seconds_since(step_start);
     r.merged_spurs = skeletonization.number_of_merged_terminal_nodes();
     r.junction_merges = skeletonization.number_of_junction_merges();
+    r.joined_chain_nodes = skeletonization.number_of_joined_chain_nodes();
     r.region_slices = skeletonization.number_of_region_slices();
     r.nodes_moved_inside = skeletonization.number_of_nodes_moved_inside();
     r.medially_centred = skeletonization.number_of_medially_centred_nodes();
@@ -593,7 +600,7 @@ int run(const Options& o)
       out << "]\n  },\n  \"surgery\": {\"seconds\": " << json_number(r.surgery_seconds) << "},\n"
           << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
           << ", \"merged_spurs\": " << r.merged_spurs << ", \"junction_merges\": " << r.junction_merges
-          << ", \"region_slices\": " << r.region_slices << ", \"nodes_moved_inside\": " << r.nodes_moved_inside
+          << ", \"joined_chain_nodes\": " << r.joined_chain_nodes << ", \"region_slices\": " << r.region_slices << ", \"nodes_moved_inside\": " << r.nodes_moved_inside
           << ", \"medially_centred\": " << r.medially_centred << ", \"centred_terminals\": " << r.centred_terminals
           << ", \"merged_branches\": " << r.merged_branches
           << ", \"merged_branch_nodes\": " << r.merged_branch_nodes << ", \"edge_splits\": " << r.edge_splits

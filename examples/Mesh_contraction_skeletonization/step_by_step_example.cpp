@@ -59,6 +59,7 @@ int main(int argc, char* argv[])
     std::cout << "refinement: " << skeletonization.number_of_merged_terminal_nodes() << " spurs merged, "
               << skeletonization.number_of_merged_branches() << " branches inside their junction's ball merged, "
               << skeletonization.number_of_junction_merges() << " junction merges, "
+              << skeletonization.number_of_joined_chain_nodes() << " regular nodes joined into their chain, "
               << skeletonization.number_of_nodes_moved_inside() << " nodes moved back inside, "
               << skeletonization.number_of_medially_centred_nodes() << " moved towards the medial axis, "
               << skeletonization.number_of_centred_terminal_nodes() << " terminal nodes centred; nodes added: "

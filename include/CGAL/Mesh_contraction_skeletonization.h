@@ -264,13 +264,29 @@ public:
   /// Sets whether edges that leave the mesh are split.
   void set_split_edges_leaving_the_mesh(bool split) { split_edges_ = split; }
 
-  /// Whether `refine_embedding()` cuts the region of a terminal or regular node that is long for its
-  /// width into slices, one node each, so that a branch reaches the end of its limb instead of
-  /// stopping at the region's mean, and a long tube gets a node every local radius (our addition to
-  /// Section 6, see the user manual, "Long regions"). Default: true.
+  /// Whether `refine_embedding()` joins each chain of regular nodes into one region and cuts the
+  /// regions of terminal and regular nodes that are long for their width into slices, one node each
+  /// (our addition to Section 6, see the user manual, "Long regions"). So a branch reaches the end of
+  /// its limb instead of stopping at the region's mean, and gets a node every `node_spacing()` local
+  /// radii whatever the resolution the surgery ran at (the proxy of a large mesh or the full mesh).
+  /// Default: true. With false, the surgery's nodes are kept (less the merges).
   bool slices_long_regions() const { return slice_regions_; }
-  /// Sets whether long regions are cut into slices.
+  /// Sets whether chains are joined and long regions cut into slices.
   void set_slice_long_regions(bool slice) { slice_regions_ = slice; }
+
+  /// The length of a slice along its branch, in local radii (the mean distance from a region's
+  /// boundary vertices to their centre), when `slices_long_regions()` is true. Default: 0.75. Larger
+  /// values give sparser skeletons (2: about one node per limb diameter); smaller ones denser, up to
+  /// what the input mesh's resolution allows.
+  double node_spacing() const { return node_spacing_; }
+  /// Sets `node_spacing()`.
+  /// \throws Mesh_contraction_skeletonization_error (`INVALID_PARAMETER`) unless `spacing` is
+  /// finite and positive.
+  void set_node_spacing(double spacing)
+  {
+    check_positive(spacing, "node_spacing");
+    node_spacing_ = spacing;
+  }
 
   /// Whether `refine_embedding()` first merges each terminal node whose region has fewer than 4 input
   /// vertices into its neighbour (repeatedly): such a node is a vertex the surgery left dangling, not
@@ -509,7 +525,7 @@ public:
   /// @{
 
   /// Recentres the skeleton of the last `connectivity_surgery()` (equation 9), merges junctions,
-  /// cuts long regions into slices, moves nodes that lie outside the input mesh back inside, moves
+  /// joins chains of regular nodes and cuts long regions into slices, moves nodes that lie outside the input mesh back inside, moves
   /// regular nodes and junctions towards the medial axis, moves terminal nodes to the centre of the
   /// ball at their limb's end, merges terminal branches that stay inside their junction's ball into
   /// the junction, splits edges that leave the mesh,
@@ -526,7 +542,9 @@ public:
     const Mesh_contraction_internal::Vertex_adjacency adjacency(mesh_.faces, mesh_.number_of_vertices());
     Mesh_contraction_internal::centre_nodes(refined, mesh_, adjacency, contracted_positions(), centre_at_loops_);
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
-    number_of_region_slices_ = slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_, adjacency) : 0;
+    number_of_joined_chain_nodes_ = slice_regions_ ? Mesh_contraction_internal::join_regular_chains(refined) : 0;
+    number_of_region_slices_ =
+      slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_, adjacency, node_spacing_) : 0;
     if(!oracle_)
       oracle_ = pending_oracle_.valid() ? pending_oracle_.get()
                                         : std::make_unique<Mesh_contraction_internal::Inside_oracle>(mesh_);
@@ -561,6 +579,9 @@ public:
   /// Nodes that the last `refine_embedding()` added by cutting long regions into slices (see
   /// `set_slice_long_regions()`).
   std::size_t number_of_region_slices() const { return number_of_region_slices_; }
+  /// Regular nodes that the last `refine_embedding()` removed by joining chains of regular nodes into
+  /// one region before the slicing (see `set_slice_long_regions()`).
+  std::size_t number_of_joined_chain_nodes() const { return number_of_joined_chain_nodes_; }
   /// Regular nodes and junctions that the last `refine_embedding()` moved towards the medial axis (see
   /// `set_centre_nodes_on_medial_axis()`).
   std::size_t number_of_medially_centred_nodes() const { return number_of_medially_centred_nodes_; }
@@ -739,6 +760,7 @@ private:
   double merge_ratio_ = 0.9;
   bool split_edges_ = true;
   bool slice_regions_ = true;
+  double node_spacing_ = 0.75;
   bool medial_centring_ = true;
   bool centre_terminals_ = true;
   bool merge_small_terminals_ = true;
@@ -757,6 +779,7 @@ private:
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
   std::size_t number_of_merges_ = 0, number_moved_inside_ = 0, number_of_edge_splits_ = 0, number_of_region_slices_ = 0,
+              number_of_joined_chain_nodes_ = 0,
               number_of_centred_terminals_ = 0, number_of_merged_terminals_ = 0, number_of_merged_branches_ = 0,
               number_of_merged_branch_nodes_ = 0, number_of_medially_centred_nodes_ = 0;
   Mesh_contraction_internal::Vertex_numbering<vertex_descriptor> canonical_of_vertex_; // vertices that faces use
@@ -809,6 +832,7 @@ enum mcs_shape_weight_t { mcs_shape_weight };
 enum mcs_sampling_weight_t { mcs_sampling_weight };
 enum mcs_junction_merge_ratio_t { mcs_junction_merge_ratio };
 enum mcs_proxy_vertex_count_t { mcs_proxy_vertex_count };
+enum mcs_node_spacing_t { mcs_node_spacing };
 } // namespace internal_np
 
 namespace parameters {
@@ -834,6 +858,7 @@ CGAL_MCS_NAMED_PARAMETER(shape_weight)
 CGAL_MCS_NAMED_PARAMETER(sampling_weight)
 CGAL_MCS_NAMED_PARAMETER(junction_merge_ratio)
 CGAL_MCS_NAMED_PARAMETER(proxy_vertex_count)
+CGAL_MCS_NAMED_PARAMETER(node_spacing)
 /// @}
 #undef CGAL_MCS_NAMED_PARAMETER
 
@@ -908,6 +933,11 @@ CGAL_MCS_NAMED_PARAMETER(proxy_vertex_count)
 ///       `Mesh_contraction_skeletonization::set_proxy_vertex_count()`; 0 contracts at full resolution}
 ///     \cgalParamDefault{20000}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{node_spacing}
+///     \cgalParamDescription{length of a skeleton node's slice along its branch, in local radii, see
+///       `Mesh_contraction_skeletonization::set_node_spacing()`}
+///     \cgalParamDefault{0.75}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \throws Mesh_contraction_skeletonization_error for invalid input or parameters, or a solver failure.
@@ -935,6 +965,7 @@ void extract_mesh_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skel
   skeletonization.set_shape_weight(choose_parameter(get_parameter(np, internal_np::mcs_shape_weight), 1.));
   skeletonization.set_sampling_weight(choose_parameter(get_parameter(np, internal_np::mcs_sampling_weight), 0.1));
   skeletonization.set_junction_merge_ratio(choose_parameter(get_parameter(np, internal_np::mcs_junction_merge_ratio), 0.9));
+  skeletonization.set_node_spacing(choose_parameter(get_parameter(np, internal_np::mcs_node_spacing), 0.75));
   skeletonization.set_proxy_vertex_count(
     static_cast<std::size_t>(choose_parameter(get_parameter(np, internal_np::mcs_proxy_vertex_count), 20000.)));
 

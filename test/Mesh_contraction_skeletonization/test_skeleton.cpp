@@ -316,9 +316,10 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
 }
 
 // Junction merging (Section 6), the merging of small terminals and of branches inside their
-// junction's ball only unite whole regions: with the edge splits and the terminal slices off, each
-// refined node's vertices are the union of some unrefined nodes' vertices, and the node count drops by
-// the number of nodes merged away. With them on (the default), each split and each slice adds one node.
+// junction's ball only unite whole regions: with the edge splits and the slices off, each refined
+// node's vertices are the union of some unrefined nodes' vertices, and the node count drops by the
+// number of nodes merged away. With them on (the default), each split and each slice adds one node,
+// and each regular node joined into its chain's first node before the slicing removes one.
 BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshes()), name)
 {
   const Pipeline& p = pipeline(name);
@@ -326,7 +327,9 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
   const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_region_slices();
   const std::size_t spurs = s.number_of_merged_terminal_nodes() + s.number_of_merged_branch_nodes();
   BOOST_TEST(s.number_of_merged_branch_nodes() >= s.number_of_merged_branches());
-  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() + spurs == num_vertices(p.unrefined) + splits + slices, name);
+  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() + spurs + s.number_of_joined_chain_nodes()
+                 == num_vertices(p.unrefined) + splits + slices,
+             name);
   s.set_split_edges_leaving_the_mesh(false);
   s.set_slice_long_regions(false);
   Skeleton merged_only;
@@ -360,6 +363,7 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
   BOOST_TEST(identical(again, p.refined) == "", name);
   BOOST_TEST(s.number_of_edge_splits() == splits);
   BOOST_TEST(s.number_of_region_slices() == slices);
+  BOOST_TEST(s.number_of_joined_chain_nodes() + s.number_of_junction_merges() + spurs <= num_vertices(p.unrefined));
 }
 
 // Issue 4: the refined skeleton lies inside the shape: every node (CGAL::Side_of_triangle_mesh),
@@ -816,9 +820,10 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
 
   const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
   const std::size_t added = internal::slice_long_regions(skeleton, indexed, adjacency);
-  // terminals: 5 = 4 + 1 from their boundary rings, width 1: 5 slices each; the middle: its two
-  // boundary rings are a little less than 4 apart, so 3 slices
-  BOOST_TEST(added == 10u);
+  // slices of 0.75 widths (the default spacing): the terminals are 5 = 4 + 1 long from their boundary
+  // rings, width 1: 5 / 0.75 rounded, 7 slices each; the middle: its two boundary rings are a little
+  // less than 4 apart, so 5 slices
+  BOOST_TEST(added == 16u);
   BOOST_TEST(skeleton.number_of_nodes() == 3 + added);
   BOOST_TEST(skeleton.edges.size() == skeleton.number_of_nodes() - 1); // a tree ...
   std::vector<int> degree(skeleton.number_of_nodes(), 0), owner(std::size_t(n), -1);
@@ -847,9 +852,106 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
   // every edge joins nodes that are next to each other along the axis
   for(const auto& e : skeleton.edges)
     BOOST_TEST(std::abs(skeleton.positions(e.first, 2) - skeleton.positions(e.second, 2)) < 1.5);
-  // the slices are no longer than their width: nothing more to cut
+  // the slices are about 0.75 widths long: nothing more to cut
   internal::Index_skeleton again = skeleton;
   BOOST_TEST(internal::slice_long_regions(again, indexed, adjacency) == 0u);
+}
+
+// Node density (join_regular_chains(), then slice_long_regions()): the surgery leaves a node wherever
+// a collapse stopped, so a branch's node count follows the resolution the surgery ran at. A capsule of
+// radius 1 and length 12 with two terminal regions (z < -4, z > 4) and the tube between them cut into
+// 2 or into 16 regular regions must give the same skeleton: the same number of nodes, a path, nodes on
+// the axis about 0.75 radii apart, every vertex in one node. A cycle of regular nodes (a torus) has no
+// chain end to measure from and is left as it is.
+namespace {
+internal::Index_skeleton capsule_cut_into(const internal::Indexed_mesh& indexed, int middle_regions)
+{
+  // node 0: z < -4, nodes 1..middle_regions: slabs of the tube, last node: z > 4
+  internal::Index_skeleton skeleton;
+  const int m = middle_regions + 2;
+  skeleton.regions.resize(std::size_t(m));
+  for(int v = 0; v < int(indexed.points.rows()); ++v)
+  {
+    const double z = indexed.points(v, 2);
+    const int k = z < -4. ? 0 : (z > 4. ? m - 1 : 1 + std::min(middle_regions - 1, int((z + 4.) / 8. * middle_regions)));
+    skeleton.regions[std::size_t(k)].push_back(v);
+  }
+  skeleton.positions.resize(m, 3);
+  for(int k = 0; k < m; ++k)
+  {
+    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+    for(int v : skeleton.regions[std::size_t(k)])
+      mean += indexed.points.row(v);
+    skeleton.positions.row(k) = mean / double(skeleton.regions[std::size_t(k)].size());
+    if(k > 0)
+      skeleton.edges.emplace_back(k - 1, k);
+  }
+  skeleton.anchors = skeleton.positions;
+  return skeleton;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(chains_are_joined_and_cut_again)
+{
+  const Mesh mesh = make_capsule(1., 12., 32);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
+  std::vector<std::size_t> node_counts;
+  for(int middle : {2, 16})
+  {
+    internal::Index_skeleton skeleton = capsule_cut_into(indexed, middle);
+    BOOST_TEST(internal::join_regular_chains(skeleton) == std::size_t(middle - 1));
+    BOOST_TEST_REQUIRE(skeleton.number_of_nodes() == 3u);
+    BOOST_TEST(skeleton.edges.size() == 2u);
+    internal::slice_long_regions(skeleton, indexed, adjacency);
+    node_counts.push_back(skeleton.number_of_nodes());
+    std::vector<int> degree(skeleton.number_of_nodes(), 0), owner(indexed.number_of_vertices(), -1);
+    for(const auto& e : skeleton.edges)
+      ++degree[std::size_t(e.first)], ++degree[std::size_t(e.second)];
+    BOOST_TEST(skeleton.edges.size() == skeleton.number_of_nodes() - 1);
+    BOOST_TEST(std::count(degree.begin(), degree.end(), 1) == 2, middle << " regions: not a path");
+    std::vector<double> heights;
+    for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
+    {
+      const Eigen::RowVector3d p = skeleton.positions.row(Eigen::Index(k));
+      BOOST_TEST(std::hypot(p(0), p(1)) < 0.05, "node " << k << " is off the axis");
+      if(std::abs(p(2)) < 4.)
+        heights.push_back(p(2));
+      for(int v : skeleton.regions[k])
+      {
+        BOOST_TEST(owner[std::size_t(v)] == -1);
+        owner[std::size_t(v)] = int(k);
+      }
+    }
+    BOOST_TEST(std::count(owner.begin(), owner.end(), -1) == 0);
+    std::sort(heights.begin(), heights.end());
+    for(std::size_t k = 1; k < heights.size(); ++k)
+    {
+      BOOST_TEST(heights[k] - heights[k - 1] > 0.5, middle << " regions: nodes at " << heights[k - 1] << " and " << heights[k]);
+      BOOST_TEST(heights[k] - heights[k - 1] < 1., middle << " regions: nodes at " << heights[k - 1] << " and " << heights[k]);
+    }
+  }
+  BOOST_TEST(node_counts[0] == node_counts[1]);
+
+  // a torus cut into 12 regular regions in a cycle: nothing to join
+  const Mesh torus = make_torus(3., 1., 48, 16);
+  const internal::Indexed_mesh ring = indexed_mesh(torus);
+  internal::Index_skeleton cycle;
+  cycle.regions.resize(12);
+  for(int v = 0; v < int(ring.points.rows()); ++v)
+  {
+    const double angle = std::atan2(ring.points(v, 1), ring.points(v, 0)) + CGAL_PI;
+    cycle.regions[std::min<std::size_t>(11, std::size_t(angle / (2. * CGAL_PI) * 12.))].push_back(v);
+  }
+  cycle.positions = internal::Positions::Zero(12, 3);
+  for(int k = 0; k < 12; ++k)
+    cycle.edges.emplace_back(std::min(k, (k + 1) % 12), std::max(k, (k + 1) % 12));
+  std::sort(cycle.edges.begin(), cycle.edges.end());
+  cycle.anchors = cycle.positions;
+  const internal::Index_skeleton before = cycle;
+  BOOST_TEST(internal::join_regular_chains(cycle) == 0u);
+  BOOST_TEST(cycle.edges == before.edges);
+  BOOST_TEST(cycle.regions == before.regions);
 }
 
 // Terminal nodes (centre_terminal_nodes()): a two-node skeleton of a tube of radius 1, the end

@@ -14,7 +14,7 @@ KEYS = {
     "contraction": {"iterations", "volume_ratio", "converged", "seconds"},
     "skeleton": {"nodes", "edges"},
     "surgery": {"seconds"},
-    "refinement": {"seconds", "merged_spurs", "junction_merges", "region_slices", "nodes_moved_inside",
+    "refinement": {"seconds", "merged_spurs", "junction_merges", "joined_chain_nodes", "region_slices", "nodes_moved_inside",
                    "medially_centred", "centred_terminals", "merged_branches", "merged_branch_nodes", "edge_splits"},
     "topology": {"tunnels", "cycles", "homotopic"},
 }
@@ -133,7 +133,8 @@ def main(argv):
         elif o == "--unrefined":
             # the counts account for every node the refinement removed or added
             before = len(json.load(open(opts[i + 1]))["skeleton"]["nodes"])
-            expected = (before - counts["merged_spurs"] - counts["junction_merges"] + counts["region_slices"]
+            expected = (before - counts["merged_spurs"] - counts["junction_merges"] - counts["joined_chain_nodes"]
+                        + counts["region_slices"]
                         - counts["merged_branch_nodes"] + counts["edge_splits"])
             if len(nodes) != expected or counts["merged_branch_nodes"] < counts["merged_branches"]:
                 fail("%d nodes after the refinement, %d before, counts %s" % (len(nodes), before, counts))

@@ -30,7 +30,7 @@ case "$CASE" in
 help)
   run 0 --help
   for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --quiet \
-                --help --contraction-strength --attraction-weight --max-iterations --fill-holes --no-repair; do
+                --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
   grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
@@ -41,6 +41,8 @@ usage_errors)
   run 2 m/tetrahedron.off --contraction-strength abc; stderr_has "contraction-strength"
   run 2 m/tetrahedron.off --contraction-strength -1
   run 2 m/tetrahedron.off --attraction-weight nan
+  run 2 m/tetrahedron.off --node-spacing 0; stderr_has "node-spacing"
+  run 2 m/tetrahedron.off --node-spacing inf
   run 2 m/tetrahedron.off --max-iterations 0
   run 2 m/tetrahedron.off --max-iterations 2.5
   run 2 m/tetrahedron.off m/cube_quads.off; stderr_has "more than one input"
@@ -230,6 +232,21 @@ uniform_proxy)
   cmp -s a.obj u.obj && fail "--uniform-proxy gave the same skeleton"
   run 2 "$MESHES/elephant.off" --uniform-proxy=1
   stderr_has "takes no value"
+  ;;
+node_spacing)
+  # --node-spacing sets how long a node's slice of a branch is: on CGAL's elephant, slices of 2 local
+  # radii give fewer nodes than the default 0.75, and 0.4 more, with the same cycles (genus 3).
+  [ -f "$MESHES/elephant.off" ] || fail "CGAL's data set is missing ($MESHES/elephant.off)"
+  n=$(vertices_of "$MESHES/elephant.off")
+  run 0 "$MESHES/elephant.off" --json d.json
+  check d.json "$n" --components 1 --cycles 3
+  run 0 "$MESHES/elephant.off" --node-spacing 2 --json sparse.json
+  check sparse.json "$n" --components 1 --cycles 3
+  run 0 "$MESHES/elephant.off" --node-spacing 0.4 --json dense.json
+  check dense.json "$n" --components 1 --cycles 3
+  nodes() { "$PY" -c "import json, sys; print(len(json.load(open(sys.argv[1]))['skeleton']['nodes']))" "$1"; }
+  [ "$(nodes sparse.json)" -lt "$(nodes d.json)" ] || fail "--node-spacing 2: $(nodes sparse.json) nodes, default $(nodes d.json)"
+  [ "$(nodes dense.json)" -gt "$(nodes d.json)" ] || fail "--node-spacing 0.4: $(nodes dense.json) nodes, default $(nodes d.json)"
   ;;
 default_mesh)
   # No INPUT: CGAL's elephant (genus 3: three cycles).

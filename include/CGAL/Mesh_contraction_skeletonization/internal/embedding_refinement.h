@@ -484,6 +484,93 @@ inline double loop_width(const Positions& points, const std::vector<int>& loop)
   return w / static_cast<double>(loop.size());
 }
 
+/// Our addition to Section 6: every chain of two or more regular nodes (degree 2) between two
+/// distinct other nodes becomes one node, whose region is the union of theirs; `slice_long_regions()`
+/// then cuts it again into slices of a set length.
+///
+/// Why: the surgery leaves a node wherever a collapse stopped, so the node density along a branch
+/// follows the resolution the surgery ran at: the direct solve of armadillo, Loop 1 (104k vertices)
+/// had 326 nodes, its 20000-vertex proxy 153, and CGAL's armadillo (26k) 179. Centredness follows the
+/// density (a short slice of a tube is closer to all its vertices), so the fast path and the direct
+/// solve gave different skeletons of the same shape. Joined and re-cut, a branch gets a node every
+/// `spacing` local widths whatever the resolution.
+///
+/// A chain that returns to the node it left (a cycle through one junction) or a cycle of regular
+/// nodes alone is left as it is: one node in its place would fold two edges into one or leave no
+/// boundary to measure from. The joined node keeps the first node's index, the region-size weighted
+/// mean of the positions and the contracted position (anchor) of the chain's middle node. Edges
+/// change only inside the chain, so the cycles and components stay. Returns the number of nodes
+/// removed.
+inline std::size_t join_regular_chains(Index_skeleton& skeleton)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
+  const auto regular = [&](int k) { return adjacent[static_cast<std::size_t>(k)].size() == 2; };
+  std::vector<char> visited(m, 0), alive(m, 1);
+  std::size_t joined = 0;
+  for(std::size_t start = 0; start < m; ++start)
+  {
+    if(visited[start] || !regular(static_cast<int>(start)))
+      continue;
+    const int k = static_cast<int>(start);
+    visited[start] = 1;
+    // walk from k through side s until a node that is not regular (or back to k: a cycle of regular nodes)
+    std::array<std::vector<int>, 2> side;
+    std::array<int, 2> end{{-1, -1}};
+    bool cycle = false;
+    for(int s = 0; s < 2 && !cycle; ++s)
+    {
+      int previous = k, current = adjacent[start][static_cast<std::size_t>(s)];
+      while(regular(current) && current != k)
+      {
+        visited[static_cast<std::size_t>(current)] = 1;
+        side[static_cast<std::size_t>(s)].push_back(current);
+        const std::vector<int>& a = adjacent[static_cast<std::size_t>(current)];
+        const int next = a[0] == previous ? a[1] : a[0];
+        previous = current;
+        current = next;
+      }
+      cycle = current == k;
+      end[static_cast<std::size_t>(s)] = current;
+    }
+    if(cycle || end[0] == end[1])
+      continue;
+    std::vector<int> chain(side[0].rbegin(), side[0].rend());
+    chain.push_back(k);
+    chain.insert(chain.end(), side[1].begin(), side[1].end());
+    if(chain.size() < 2)
+      continue;
+    // chain runs from end[0] to end[1]; it becomes node chain[0]
+    const int target = chain.front();
+    std::vector<int> region;
+    Eigen::RowVector3d weighted = Eigen::RowVector3d::Zero();
+    for(int c : chain)
+    {
+      const std::vector<int>& r = skeleton.regions[static_cast<std::size_t>(c)];
+      weighted += static_cast<double>(r.size()) * skeleton.positions.row(c);
+      region.insert(region.end(), r.begin(), r.end());
+    }
+    std::sort(region.begin(), region.end());
+    if(!region.empty())
+      skeleton.positions.row(target) = weighted / static_cast<double>(region.size());
+    skeleton.anchors.row(target) = skeleton.anchors.row(chain[chain.size() / 2]);
+    skeleton.regions[static_cast<std::size_t>(target)] = std::move(region);
+    for(std::size_t x = 1; x < chain.size(); ++x)
+    {
+      alive[static_cast<std::size_t>(chain[x])] = 0;
+      skeleton.regions[static_cast<std::size_t>(chain[x])].clear();
+    }
+    adjacent[static_cast<std::size_t>(target)] = {end[0], end[1]};
+    for(int& x : adjacent[static_cast<std::size_t>(end[1])])
+      if(x == chain.back())
+        x = target;
+    joined += chain.size() - 1;
+  }
+  if(joined > 0)
+    remove_dead_nodes(skeleton, alive, adjacent);
+  return joined;
+}
+
 /// Our addition to Section 6: long regions are cut into slices, one node each, so that the skeleton
 /// samples a limb every local radius whatever the resolution the surgery ran at.
 ///
@@ -501,14 +588,18 @@ inline double loop_width(const Positions& points, const std::vector<int>& loop)
 /// the mean of its vertices, and the nodes form a chain in place of the old node. Width w: the mean
 /// distance from a boundary's vertices to their mean (the tube's radius there; averaged over both
 /// boundaries of a regular node). Length: the largest d (terminal), or the mean of d_a over the
-/// vertices of boundary b (regular). A region longer than `length_in_widths` x w is cut into
-/// floor(length / w) slices, at most `max_slices`; a region that is not connected, lacks a boundary,
+/// vertices of boundary b (regular). A region is cut into slices of about `spacing` x w:
+/// length / (spacing w) rounded, at most `max_slices`, and only if that is 2 or more (spacing 0.75 is
+/// the default: spacing 0.5 gave 0.005 more centredness per vertex on the 16 meshes of the quality
+/// table but more change under noise, 5.5% of the diagonal on average against 5.0%, and spacing 1
+/// 0.009 less; before the chains were joined the rule was floor(length / w) slices above 2 w, with
+/// 64 slices at most); a region that is not connected, lacks a boundary,
 /// or has fewer than 8 vertices is left alone, and so are junctions. Every vertex stays in exactly one
 /// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
 /// order. Returns the number of nodes added.
 inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
-                                      const Vertex_adjacency& adjacency, double length_in_widths = 2.,
-                                      std::size_t max_slices = 64)
+                                      const Vertex_adjacency& adjacency, double spacing = 0.75,
+                                      std::size_t max_slices = 256)
 {
   const std::size_t n = mesh.number_of_vertices();
   const std::size_t m = skeleton.number_of_nodes();
@@ -579,9 +670,10 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     }
     for(int v : region)
       distance[static_cast<std::size_t>(v)] = other[static_cast<std::size_t>(v)] = infinity;
-    if(!connected || !(width > 0.) || !(length > length_in_widths * width))
+    if(!connected || !(width > 0.) || !(length >= 1.5 * spacing * width))
       continue;
-    const std::size_t slices = std::min(max_slices, static_cast<std::size_t>(length / width));
+    // length / (spacing width) rounded, at least 2 (the test above) and at most max_slices
+    const std::size_t slices = static_cast<std::size_t>(std::min(static_cast<double>(max_slices), std::floor(length / (spacing * width) + 0.5)));
     std::vector<std::vector<int> > slice(slices);
     for(std::size_t x = 0; x < region.size(); ++x)
       slice[std::min(slices - 1, static_cast<std::size_t>(t[x] * double(slices)))].push_back(region[x]);
