@@ -542,7 +542,7 @@ public:
     const Mesh_contraction_internal::Vertex_adjacency adjacency(mesh_.faces, mesh_.number_of_vertices());
     Mesh_contraction_internal::centre_nodes(refined, mesh_, adjacency, contracted_positions(), centre_at_loops_);
     number_of_merges_ = merge_ratio_ > 0. ? Mesh_contraction_internal::merge_junctions(refined, mesh_.points, merge_ratio_) : 0;
-    number_of_joined_chain_nodes_ = slice_regions_ ? Mesh_contraction_internal::join_regular_chains(refined) : 0;
+    number_of_joined_chain_nodes_ = slice_regions_ ? Mesh_contraction_internal::join_regular_chains(refined, adjacency) : 0;
     number_of_region_slices_ =
       slice_regions_ ? Mesh_contraction_internal::slice_long_regions(refined, mesh_, adjacency, node_spacing_) : 0;
     if(!oracle_)

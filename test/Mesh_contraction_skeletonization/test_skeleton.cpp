@@ -820,10 +820,10 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
 
   const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
   const std::size_t added = internal::slice_long_regions(skeleton, indexed, adjacency);
-  // slices of 0.75 widths (the default spacing): the terminals are 5 = 4 + 1 long from their boundary
-  // rings, width 1: 5 / 0.75 rounded, 7 slices each; the middle: its two boundary rings are a little
-  // less than 4 apart, so 5 slices
-  BOOST_TEST(added == 16u);
+  // terminals: 5 = 4 + 1 long from their boundary rings, width 1: 5 slices each; the middle, in slices
+  // of 0.75 widths (the default spacing): its two boundary rings are a little less than 4 apart, so
+  // 5 slices
+  BOOST_TEST(added == 12u);
   BOOST_TEST(skeleton.number_of_nodes() == 3 + added);
   BOOST_TEST(skeleton.edges.size() == skeleton.number_of_nodes() - 1); // a tree ...
   std::vector<int> degree(skeleton.number_of_nodes(), 0), owner(std::size_t(n), -1);
@@ -852,7 +852,7 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
   // every edge joins nodes that are next to each other along the axis
   for(const auto& e : skeleton.edges)
     BOOST_TEST(std::abs(skeleton.positions(e.first, 2) - skeleton.positions(e.second, 2)) < 1.5);
-  // the slices are about 0.75 widths long: nothing more to cut
+  // the slices are about 1 (terminal) and 0.75 widths (regular) long: nothing more to cut
   internal::Index_skeleton again = skeleton;
   BOOST_TEST(internal::slice_long_regions(again, indexed, adjacency) == 0u);
 }
@@ -861,8 +861,8 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
 // a collapse stopped, so a branch's node count follows the resolution the surgery ran at. A capsule of
 // radius 1 and length 12 with two terminal regions (z < -4, z > 4) and the tube between them cut into
 // 2 or into 16 regular regions must give the same skeleton: the same number of nodes, a path, nodes on
-// the axis about 0.75 radii apart, every vertex in one node. A cycle of regular nodes (a torus) has no
-// chain end to measure from and is left as it is.
+// the axis about 0.75 radii apart, every vertex in one node. A chain whose vertices are not connected,
+// and a cycle of regular nodes (a torus), which has no chain end to measure from, are left as they are.
 namespace {
 internal::Index_skeleton capsule_cut_into(const internal::Indexed_mesh& indexed, int middle_regions)
 {
@@ -900,7 +900,7 @@ BOOST_AUTO_TEST_CASE(chains_are_joined_and_cut_again)
   for(int middle : {2, 16})
   {
     internal::Index_skeleton skeleton = capsule_cut_into(indexed, middle);
-    BOOST_TEST(internal::join_regular_chains(skeleton) == std::size_t(middle - 1));
+    BOOST_TEST(internal::join_regular_chains(skeleton, adjacency) == std::size_t(middle - 1));
     BOOST_TEST_REQUIRE(skeleton.number_of_nodes() == 3u);
     BOOST_TEST(skeleton.edges.size() == 2u);
     internal::slice_long_regions(skeleton, indexed, adjacency);
@@ -933,6 +933,19 @@ BOOST_AUTO_TEST_CASE(chains_are_joined_and_cut_again)
   }
   BOOST_TEST(node_counts[0] == node_counts[1]);
 
+  // a chain whose vertices are not connected (the band -1 < z < 1 given to the first terminal) is
+  // not joined: the slicing could not cut it, and one node would stand for the whole tube
+  internal::Index_skeleton gap = capsule_cut_into(indexed, 2);
+  std::vector<int> kept[2];
+  for(int k = 1; k <= 2; ++k)
+    for(int v : gap.regions[std::size_t(k)])
+      (std::abs(indexed.points(v, 2)) < 1. ? gap.regions[0] : kept[k - 1]).push_back(v);
+  gap.regions[1] = kept[0];
+  gap.regions[2] = kept[1];
+  std::sort(gap.regions[0].begin(), gap.regions[0].end());
+  BOOST_TEST(internal::join_regular_chains(gap, adjacency) == 0u);
+  BOOST_TEST(gap.number_of_nodes() == 4u);
+
   // a torus cut into 12 regular regions in a cycle: nothing to join
   const Mesh torus = make_torus(3., 1., 48, 16);
   const internal::Indexed_mesh ring = indexed_mesh(torus);
@@ -949,7 +962,8 @@ BOOST_AUTO_TEST_CASE(chains_are_joined_and_cut_again)
   std::sort(cycle.edges.begin(), cycle.edges.end());
   cycle.anchors = cycle.positions;
   const internal::Index_skeleton before = cycle;
-  BOOST_TEST(internal::join_regular_chains(cycle) == 0u);
+  const internal::Vertex_adjacency ring_adjacency(ring.faces, ring.number_of_vertices());
+  BOOST_TEST(internal::join_regular_chains(cycle, ring_adjacency) == 0u);
   BOOST_TEST(cycle.edges == before.edges);
   BOOST_TEST(cycle.regions == before.regions);
 }

@@ -28,8 +28,9 @@
 // that stays inside the
 // ball of its junction is merged into it (`merge_branches_inside_junction_balls()`); an edge that
 // leaves the mesh is split at an inside point (`split_edges_leaving_the_mesh()`); and every node gets
-// its local thickness r_k, the mean distance from the node to the vertices of Pi_k. (Long regions are
-// cut into slices before the nodes are moved inside: `slice_long_regions()`.)
+// its local thickness r_k, the mean distance from the node to the vertices of Pi_k. (Before the nodes
+// are moved inside, each chain of regular nodes is joined into one region, `join_regular_chains()`,
+// and long regions are cut into slices of a set length: `slice_long_regions()`.)
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
@@ -497,13 +498,47 @@ inline double loop_width(const Positions& points, const std::vector<int>& loop)
 ///
 /// A chain that returns to the node it left (a cycle through one junction) or a cycle of regular
 /// nodes alone is left as it is: one node in its place would fold two edges into one or leave no
-/// boundary to measure from. The joined node keeps the first node's index, the region-size weighted
+/// boundary to measure from. So is a chain whose vertices are not connected along mesh edges, or do
+/// not touch both end nodes' regions: the slicing could not cut it, and one node would stand for the
+/// whole branch. The joined node keeps the first node's index, the region-size weighted
 /// mean of the positions and the contracted position (anchor) of the chain's middle node. Edges
 /// change only inside the chain, so the cycles and components stay. Returns the number of nodes
 /// removed.
-inline std::size_t join_regular_chains(Index_skeleton& skeleton)
+inline std::size_t join_regular_chains(Index_skeleton& skeleton, const Vertex_adjacency& adjacency)
 {
   const std::size_t m = skeleton.number_of_nodes();
+  const std::vector<int> node = node_of_each_vertex(skeleton, adjacency.begin.size() - 1);
+  std::vector<char> in_chain(m, 0), reached(node.size(), 0);
+  // whether the vertices of `chain` (all of them, `size`) are connected and touch both ends' regions
+  const auto sliceable_union = [&](const std::vector<int>& chain, std::size_t size, int end0, int end1) {
+    for(int c : chain)
+      in_chain[static_cast<std::size_t>(c)] = 1;
+    std::vector<int> stack{skeleton.regions[static_cast<std::size_t>(chain.front())].front()}, seen = stack;
+    reached[static_cast<std::size_t>(stack.front())] = 1;
+    bool touches0 = false, touches1 = false;
+    while(!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
+      {
+        const int owner = node[static_cast<std::size_t>(*it)];
+        touches0 = touches0 || owner == end0;
+        touches1 = touches1 || owner == end1;
+        if(owner >= 0 && in_chain[static_cast<std::size_t>(owner)] && !reached[static_cast<std::size_t>(*it)])
+        {
+          reached[static_cast<std::size_t>(*it)] = 1;
+          stack.push_back(*it);
+          seen.push_back(*it);
+        }
+      }
+    }
+    for(int v : seen)
+      reached[static_cast<std::size_t>(v)] = 0;
+    for(int c : chain)
+      in_chain[static_cast<std::size_t>(c)] = 0;
+    return seen.size() == size && touches0 && touches1;
+  };
   std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
   const auto regular = [&](int k) { return adjacent[static_cast<std::size_t>(k)].size() == 2; };
   std::vector<char> visited(m, 0), alive(m, 1);
@@ -538,7 +573,11 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton)
     std::vector<int> chain(side[0].rbegin(), side[0].rend());
     chain.push_back(k);
     chain.insert(chain.end(), side[1].begin(), side[1].end());
-    if(chain.size() < 2)
+    std::size_t size = 0;
+    for(int c : chain)
+      size += skeleton.regions[static_cast<std::size_t>(c)].size();
+    if(chain.size() < 2 || skeleton.regions[static_cast<std::size_t>(chain.front())].empty()
+       || !sliceable_union(chain, size, end[0], end[1]))
       continue;
     // chain runs from end[0] to end[1]; it becomes node chain[0]
     const int target = chain.front();
@@ -572,7 +611,7 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton)
 }
 
 /// Our addition to Section 6: long regions are cut into slices, one node each, so that the skeleton
-/// samples a limb every local radius whatever the resolution the surgery ran at.
+/// samples a limb every `spacing` local radii whatever the resolution the surgery ran at.
 ///
 /// Why: the paper puts a terminal node at the mean of its region. The contraction shortens limbs from
 /// their tips, more so on a noisy surface, and the surgery can then collapse a whole limb into one
@@ -588,8 +627,10 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton)
 /// the mean of its vertices, and the nodes form a chain in place of the old node. Width w: the mean
 /// distance from a boundary's vertices to their mean (the tube's radius there; averaged over both
 /// boundaries of a regular node). Length: the largest d (terminal), or the mean of d_a over the
-/// vertices of boundary b (regular). A region is cut into slices of about `spacing` x w:
-/// length / (spacing w) rounded, at most `max_slices`, and only if that is 2 or more (spacing 0.75 is
+/// vertices of boundary b (regular). A regular region is cut into slices of about `spacing` x w:
+/// length / (spacing w) rounded, at most `max_slices`, and only if that is 2 or more. A terminal
+/// region longer than 2 w is cut into floor(length / w) slices: slices of 0.75 w left a fingertip of
+/// `man.off` with an 8-vertex terminal outside the mesh, and lost a terminal of the proxy (spacing 0.75 is
 /// the default: spacing 0.5 gave 0.005 more centredness per vertex on the 16 meshes of the quality
 /// table but more change under noise, 5.5% of the diagonal on average against 5.0%, and spacing 1
 /// 0.009 less; before the chains were joined the rule was floor(length / w) slices above 2 w, with
@@ -670,10 +711,13 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     }
     for(int v : region)
       distance[static_cast<std::size_t>(v)] = other[static_cast<std::size_t>(v)] = infinity;
-    if(!connected || !(width > 0.) || !(length >= 1.5 * spacing * width))
+    // regular: length / (spacing width) rounded, if at least 2; terminal: floor(length / width) above
+    // 2 widths (its last slice must keep enough of the limb's cap for centre_terminal_nodes())
+    const double pieces = terminal ? (length > 2. * width ? std::floor(length / width) : 1.)
+                                   : std::floor(length / (spacing * width) + 0.5);
+    if(!connected || !(width > 0.) || !(pieces >= 2.))
       continue;
-    // length / (spacing width) rounded, at least 2 (the test above) and at most max_slices
-    const std::size_t slices = static_cast<std::size_t>(std::min(static_cast<double>(max_slices), std::floor(length / (spacing * width) + 0.5)));
+    const std::size_t slices = static_cast<std::size_t>(std::min(static_cast<double>(max_slices), pieces));
     std::vector<std::vector<int> > slice(slices);
     for(std::size_t x = 0; x < region.size(); ++x)
       slice[std::min(slices - 1, static_cast<std::size_t>(t[x] * double(slices)))].push_back(region[x]);
