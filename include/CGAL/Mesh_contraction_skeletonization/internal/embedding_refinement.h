@@ -630,11 +630,12 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton, const Vertex_ad
 /// vertices of boundary b (regular). A regular region is cut into slices of about `spacing` x w:
 /// length / (spacing w) rounded, at most `max_slices`, and only if that is 2 or more. A terminal
 /// region longer than 2 w is cut into floor(length / w) slices: slices of 0.75 w left a fingertip of
-/// `man.off` with an 8-vertex terminal outside the mesh, and lost a terminal of the proxy (spacing 0.75 is
-/// the default: spacing 0.5 gave 0.005 more centredness per vertex on the 16 meshes of the quality
-/// table but more change under noise, 5.5% of the diagonal on average against 5.0%, and spacing 1
-/// 0.009 less; before the chains were joined the rule was floor(length / w) slices above 2 w, with
-/// 64 slices at most); a region that is not connected, lacks a boundary,
+/// `man.off` with an 8-vertex terminal outside the mesh, and the thickness-aware proxy of `man.off`
+/// kept fewer of the direct solve's terminals. Spacing 0.75 is the default: with terminals sliced at
+/// the same spacing, 0.5 gave 0.005 more centredness per vertex on the 16 meshes of the quality table
+/// but more change under noise (5.5% of the diagonal on average against 5.0%), and 1 gave 0.009 less.
+/// Before the chains were joined, regular regions were cut like terminal ones, into 64 slices at
+/// most. A region that is not connected, lacks a boundary,
 /// or has fewer than 8 vertices is left alone, and so are junctions. Every vertex stays in exactly one
 /// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
 /// order. Returns the number of nodes added.
