@@ -525,11 +525,11 @@ public:
   /// @{
 
   /// Recentres the skeleton of the last `connectivity_surgery()` (equation 9), merges junctions,
-  /// joins chains of regular nodes and cuts long regions into slices, moves nodes that lie outside the input mesh back inside, moves
-  /// regular nodes and junctions towards the medial axis, moves terminal nodes to the centre of the
-  /// ball at their limb's end, merges terminal branches that stay inside their junction's ball into
-  /// the junction, splits edges that leave the mesh,
-  /// computes the radii, and writes the result to `skeleton` (cleared first).
+  /// joins chains of regular nodes and cuts long regions into slices, moves nodes that lie outside
+  /// the input mesh back inside, moves regular nodes and junctions towards the medial axis, moves
+  /// terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
+  /// inside their junction's ball into the junction, splits edges that leave the mesh, computes the
+  /// radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
   void refine_embedding(Skeleton& skeleton)
   {
