@@ -797,25 +797,44 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
 // the pole. Cutting the long regions into slices must give a path from pole to pole, nodes on the
 // axis, every vertex in exactly one node, end nodes within about one radius of the poles, and a node
 // at least every 1.5 radii.
-BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
+namespace {
+// A capsule's regions as the surgery could leave them: node 0 the vertices below -half_body, nodes
+// 1..middle_regions slabs of the tube between, the last node the vertices above half_body; each node at
+// the mean of its region, in a path.
+internal::Index_skeleton capsule_cut_into(const internal::Indexed_mesh& indexed, int middle_regions, double half_body = 4.)
 {
-  const Mesh mesh = make_capsule(1., 12., 32);
-  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
-  const Eigen::Index n = indexed.points.rows();
   internal::Index_skeleton skeleton;
-  skeleton.regions.resize(3);
-  for(int v = 0; v < int(n); ++v)
-    skeleton.regions[indexed.points(v, 2) < -2. ? 0 : (indexed.points(v, 2) > 2. ? 2 : 1)].push_back(v);
-  skeleton.positions.resize(3, 3);
-  for(int k = 0; k < 3; ++k)
+  const int m = middle_regions + 2;
+  skeleton.regions.resize(std::size_t(m));
+  for(int v = 0; v < int(indexed.points.rows()); ++v)
+  {
+    const double z = indexed.points(v, 2);
+    const int k = z < -half_body ? 0
+                                 : (z > half_body ? m - 1
+                                                  : 1 + std::min(middle_regions - 1, int((z + half_body) / (2. * half_body) * middle_regions)));
+    skeleton.regions[std::size_t(k)].push_back(v);
+  }
+  skeleton.positions.resize(m, 3);
+  for(int k = 0; k < m; ++k)
   {
     Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
     for(int v : skeleton.regions[std::size_t(k)])
       mean += indexed.points.row(v);
     skeleton.positions.row(k) = mean / double(skeleton.regions[std::size_t(k)].size());
+    if(k > 0)
+      skeleton.edges.emplace_back(k - 1, k);
   }
   skeleton.anchors = skeleton.positions;
-  skeleton.edges = {{0, 1}, {1, 2}};
+  return skeleton;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
+{
+  const Mesh mesh = make_capsule(1., 12., 32);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const Eigen::Index n = indexed.points.rows();
+  internal::Index_skeleton skeleton = capsule_cut_into(indexed, 1, 2.); // limbs z < -2 and z > 2
   BOOST_TEST_REQUIRE(skeleton.positions(0, 2) > -5.); // the paper's terminal stops half-way
 
   const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
@@ -863,33 +882,6 @@ BOOST_AUTO_TEST_CASE(long_regions_are_sliced)
 // 2 or into 16 regular regions must give the same skeleton: the same number of nodes, a path, nodes on
 // the axis about 0.75 radii apart, every vertex in one node. A chain whose vertices are not connected,
 // and a cycle of regular nodes (a torus), which has no chain end to measure from, are left as they are.
-namespace {
-internal::Index_skeleton capsule_cut_into(const internal::Indexed_mesh& indexed, int middle_regions)
-{
-  // node 0: z < -4, nodes 1..middle_regions: slabs of the tube, last node: z > 4
-  internal::Index_skeleton skeleton;
-  const int m = middle_regions + 2;
-  skeleton.regions.resize(std::size_t(m));
-  for(int v = 0; v < int(indexed.points.rows()); ++v)
-  {
-    const double z = indexed.points(v, 2);
-    const int k = z < -4. ? 0 : (z > 4. ? m - 1 : 1 + std::min(middle_regions - 1, int((z + 4.) / 8. * middle_regions)));
-    skeleton.regions[std::size_t(k)].push_back(v);
-  }
-  skeleton.positions.resize(m, 3);
-  for(int k = 0; k < m; ++k)
-  {
-    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
-    for(int v : skeleton.regions[std::size_t(k)])
-      mean += indexed.points.row(v);
-    skeleton.positions.row(k) = mean / double(skeleton.regions[std::size_t(k)].size());
-    if(k > 0)
-      skeleton.edges.emplace_back(k - 1, k);
-  }
-  skeleton.anchors = skeleton.positions;
-  return skeleton;
-}
-} // namespace
 
 BOOST_AUTO_TEST_CASE(chains_are_joined_and_cut_again)
 {
@@ -966,6 +958,55 @@ BOOST_AUTO_TEST_CASE(chains_are_joined_and_cut_again)
   BOOST_TEST(internal::join_regular_chains(cycle, ring_adjacency) == 0u);
   BOOST_TEST(cycle.edges == before.edges);
   BOOST_TEST(cycle.regions == before.regions);
+}
+
+// A long tube (a vessel, a neurite) keeps the node spacing of a short one: a capsule of radius 1 and
+// length 400 whose body is one regular region gets a node every 0.5 to 1 radius along it, about
+// 390 / 0.75 of them (a fixed cap of 256 slices spaced them 1.5 radii apart); a region gets more than
+// 256 slices only up to one per 8 vertices.
+BOOST_AUTO_TEST_CASE(long_tubes_keep_their_node_spacing)
+{
+  const Mesh mesh = make_capsule(1., 400., 12);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
+  internal::Index_skeleton skeleton = capsule_cut_into(indexed, 1, 196.);
+  const std::size_t added = internal::slice_long_regions(skeleton, indexed, adjacency);
+  BOOST_TEST(added > 400u);
+  std::vector<double> heights;
+  std::vector<std::size_t> sizes;
+  for(std::size_t k = 0; k < skeleton.number_of_nodes(); ++k)
+  {
+    const Eigen::RowVector3d p = skeleton.positions.row(Eigen::Index(k));
+    BOOST_TEST(std::hypot(p(0), p(1)) < 0.05, "node " << k << " is off the axis");
+    if(std::abs(p(2)) < 195.)
+    {
+      heights.push_back(p(2));
+      sizes.push_back(skeleton.regions[k].size());
+    }
+  }
+  std::sort(heights.begin(), heights.end());
+  BOOST_TEST_REQUIRE(heights.size() > 2u);
+  for(std::size_t k = 1; k < heights.size(); ++k)
+  {
+    BOOST_TEST(heights[k] - heights[k - 1] > 0.5, "nodes at " << heights[k - 1] << " and " << heights[k]);
+    BOOST_TEST(heights[k] - heights[k - 1] < 1., "nodes at " << heights[k - 1] << " and " << heights[k]);
+  }
+  BOOST_TEST(*std::min_element(sizes.begin(), sizes.end()) >= 8u);
+
+  // a tube 1000 radii long with 4 vertices around, about 2500 in the body: the spacing asks for about
+  // 1300 slices, one per 8 vertices allows about 310 (more than 256)
+  const Mesh coarse = make_capsule(1., 1000., 4);
+  const internal::Indexed_mesh coarse_indexed = indexed_mesh(coarse);
+  const internal::Vertex_adjacency coarse_adjacency(coarse_indexed.faces, coarse_indexed.number_of_vertices());
+  internal::Index_skeleton sparse = capsule_cut_into(coarse_indexed, 1, 496.);
+  const std::size_t most = sparse.regions[1].size() / 8;
+  BOOST_TEST_REQUIRE(most > 256u);
+  internal::slice_long_regions(sparse, coarse_indexed, coarse_adjacency);
+  std::size_t body_nodes = 0;
+  for(std::size_t k = 0; k < sparse.number_of_nodes(); ++k)
+    body_nodes += std::abs(sparse.positions(Eigen::Index(k), 2)) < 495. ? 1 : 0;
+  BOOST_TEST(body_nodes <= most);
+  BOOST_TEST(body_nodes + 3 >= most);
 }
 
 // Terminal nodes (centre_terminal_nodes()): a two-node skeleton of a tube of radius 1, the end

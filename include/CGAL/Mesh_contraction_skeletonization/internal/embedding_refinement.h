@@ -628,20 +628,22 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton, const Vertex_ad
 /// distance from a boundary's vertices to their mean (the tube's radius there; averaged over both
 /// boundaries of a regular node). Length: the largest d (terminal), or the mean of d_a over the
 /// vertices of boundary b (regular). A regular region is cut into slices of about `spacing` x w:
-/// length / (spacing w) rounded, at most `max_slices`, and only if that is 2 or more. A terminal
+/// length / (spacing w) rounded, and only if that is 2 or more. A terminal
 /// region longer than 2 w is cut into floor(length / w) slices: slices of 0.75 w left a fingertip of
 /// `man.off` with an 8-vertex terminal outside the mesh, and the thickness-aware proxy of `man.off`
 /// kept fewer of the direct solve's terminals. Spacing 0.75 is the default: with terminals sliced at
 /// the same spacing, 0.5 gave 0.005 more centredness per vertex on the 16 meshes of the quality table
 /// but more change under noise (5.5% of the diagonal on average against 5.0%), and 1 gave 0.009 less.
-/// Before the chains were joined, regular regions were cut like terminal ones, into 64 slices at
-/// most. A region that is not connected, lacks a boundary,
+/// Either way a region gets at most 256 slices, or one per 8 of its vertices where that allows more:
+/// a vessel 400 radii long gets its nodes every `spacing` radii like a short limb (the fixed cap of
+/// 256, before, spaced a long helical tube's nodes by its length instead of its radius), while a
+/// coarse mesh's regions are cut as before (one slice per 8 vertices at most there changed 6 of the
+/// 16 meshes of the quality table, not measured further). A region that is not connected, lacks a boundary,
 /// or has fewer than 8 vertices is left alone, and so are junctions. Every vertex stays in exactly one
 /// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
 /// order. Returns the number of nodes added.
 inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
-                                      const Vertex_adjacency& adjacency, double spacing = 0.75,
-                                      std::size_t max_slices = 256)
+                                      const Vertex_adjacency& adjacency, double spacing = 0.75)
 {
   const std::size_t n = mesh.number_of_vertices();
   const std::size_t m = skeleton.number_of_nodes();
@@ -716,9 +718,11 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     // 2 widths (its last slice must keep enough of the limb's cap for centre_terminal_nodes())
     const double pieces = terminal ? (length > 2. * width ? std::floor(length / width) : 1.)
                                    : std::floor(length / (spacing * width) + 0.5);
-    if(!connected || !(width > 0.) || !(pieces >= 2.))
+    // at most 256 slices, or one per 8 vertices where that allows more (a long tube)
+    const double most = std::max(256., std::floor(static_cast<double>(region.size()) / 8.));
+    if(!connected || !(width > 0.) || !(std::min(pieces, most) >= 2.))
       continue;
-    const std::size_t slices = static_cast<std::size_t>(std::min(static_cast<double>(max_slices), pieces));
+    const std::size_t slices = static_cast<std::size_t>(std::min(pieces, most));
     std::vector<std::vector<int> > slice(slices);
     for(std::size_t x = 0; x < region.size(); ++x)
       slice[std::min(slices - 1, static_cast<std::size_t>(t[x] * double(slices)))].push_back(region[x]);
