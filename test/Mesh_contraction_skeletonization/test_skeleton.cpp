@@ -1687,6 +1687,46 @@ BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std:
   BOOST_TEST(kept_by[1] > kept_by[0], name << ": thickness-aware " << kept_by[1] << ", uniform " << kept_by[0]);
 }
 
+// Issue 5: the proxy of a long thin tube must stay a mesh the contraction can use. A helical tube of
+// radius 0.4 (coil radius 5, 10 turns, 16 vertices around and 2000 rings, 32002 vertices) on a
+// 5000-vertex proxy: collapses along the tube made slivers up to 10 long (10% of the proxy's faces
+// had an angle above 150 degrees, a vertex had 65 neighbours), the first iteration contracted the
+// tube 20 times less than on a good proxy, and the skeleton of this one tube got 10 terminals and 8
+// junctions. It must be a path.
+BOOST_AUTO_TEST_CASE(proxy_of_a_long_tube_has_no_slivers)
+{
+  const Mesh mesh = make_helical_tube(5., 0.5, 0.4, 10., 2000, 16);
+  BOOST_TEST_REQUIRE(CGAL::is_closed(mesh));
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  internal::Proxy_simplification simplification(indexed, 5000, true);
+  const internal::Proxy_mesh proxy = simplification.run();
+  BOOST_TEST(proxy.mesh.number_of_vertices() <= 5000u);
+  std::size_t obtuse = 0;
+  std::vector<std::size_t> valence(proxy.mesh.number_of_vertices(), 0);
+  for(const internal::Triangle& t : proxy.mesh.faces)
+    for(int k = 0; k < 3; ++k)
+    {
+      ++valence[std::size_t(t[std::size_t(k)])];
+      const Eigen::RowVector3d a = proxy.mesh.points.row(t[std::size_t(k)]);
+      const Eigen::RowVector3d u = proxy.mesh.points.row(t[std::size_t((k + 1) % 3)]) - a;
+      const Eigen::RowVector3d v = proxy.mesh.points.row(t[std::size_t((k + 2) % 3)]) - a;
+      obtuse += u.dot(v) < std::cos(150. / 180. * CGAL_PI) * u.norm() * v.norm() ? 1 : 0;
+    }
+  BOOST_TEST(double(obtuse) < 0.01 * double(proxy.mesh.number_of_faces()), obtuse << " faces with an angle above 150 degrees");
+  BOOST_TEST(*std::max_element(valence.begin(), valence.end()) <= 20u);
+
+  Skeletonization skeletonization(mesh);
+  skeletonization.set_proxy_vertex_count(5000);
+  BOOST_TEST(skeletonization.uses_proxy());
+  Skeleton skeleton;
+  skeletonization(skeleton);
+  const Skeleton_invariants s = invariants(skeleton);
+  BOOST_TEST(s.terminals == 2u, s.str());
+  BOOST_TEST(s.junctions == 0u, s.str());
+  BOOST_TEST(s.components == 1u, s.str());
+  BOOST_TEST(check_partition(skeleton, mesh) == "");
+}
+
 // Issue 5: the second thread (inside-test tree built during the contraction) changes nothing.
 BOOST_AUTO_TEST_CASE(same_result_with_one_or_two_threads)
 {

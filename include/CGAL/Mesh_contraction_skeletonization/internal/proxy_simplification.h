@@ -13,7 +13,8 @@
 // The simplification keeps the proxy a closed 2-manifold with the input's topology (so the skeleton
 // keeps cycles = genus): a collapse (i -> j) must satisfy the link condition (every common neighbour
 // of i and j spans a face with them, and the edge bounds exactly two faces), must not flip or
-// degenerate a face, and must leave every component at least `minimum_component_size` vertices.
+// flatten a face into a sliver (`smallest_face_height`), and must leave every component at least
+// `minimum_component_size` vertices.
 // Cost: the edge's squared length, shortest first, so the proxy keeps a uniform sampling like the
 // meshes the contraction weights were designed for. (Garland-Heckbert quadrics, tried first, give an
 // adaptive proxy with large flat triangles; on armadillo x4 it lost the tail and the ears: 11
@@ -68,6 +69,16 @@ constexpr std::size_t minimum_component_size = 8;
 constexpr std::size_t thickness_stage_factor = 4;
 constexpr double thin_part_edges_per_diameter = 4.;  // K above
 constexpr double smallest_thin_part_scale = 1. / 8.;
+// Height over longest edge below which a collapse may not flatten a face (equilateral: 0.87). Why:
+// on a long thin tube (a helix of radius 0.4 and length 316, 128000 vertices) collapses along the
+// tube, where the flip test lets them pass, made slivers up to 10 long, vertices of valence 114 and
+// a tenth of the faces with an angle above 150 degrees. Their cotangent Laplacian contracted the
+// tube 3000 times less in the first iteration than the input's (volume ratio 1.4e-2 against
+// 4.7e-6), six iterations shrank the whole coil, and the skeleton of the tube got 10 terminals.
+// With 0.2 that proxy has no angle above 150 degrees, valence 14 at most, and a path of 2
+// terminals; on armadillo and man (Loop 1) faces with an angle above 150 degrees go from 3.6% and
+// 1.7% to 0% and 0.6%. 0.1 left 0.9% on the helix.
+constexpr double smallest_face_height = 0.2;
 
 /// The local diameter at every vertex: the length of the chord from the vertex along its inward
 /// vertex normal, averaged twice over the one-ring (a single ray is noisy: it may hit a nearby bump);
@@ -162,14 +173,14 @@ public:
   {
     alive_count_ = mesh_.number_of_vertices();
     if(!thickness_aware_)
-      collapse_down_to(target_);
+      collapse_relaxing_down_to(target_);
     else
     {
-      collapse_down_to(std::max(target_, thickness_stage_factor * target_));
+      collapse_relaxing_down_to(std::max(target_, thickness_stage_factor * target_));
       if(alive_count_ > target_)
       {
         scale_by_thickness();
-        collapse_down_to(target_);
+        collapse_relaxing_down_to(target_);
       }
     }
     return make_result();
@@ -182,6 +193,21 @@ private:
     int source, target;
   };
   typedef std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> Queue;
+
+  // `collapse_down_to(limit)`; where it stops short of the limit because every collapse left would
+  // flatten a face below `face_height_` (a mesh whose faces are slivers already: a tube of 24
+  // vertices around and rings 6.5 times closer than that stopped at 480000 vertices, and its
+  // contraction at full resolution took 4 times as long), the bound is halved and the collapses go
+  // on, down to the flip test's 1e-3 (the rule before `smallest_face_height`).
+  void collapse_relaxing_down_to(std::size_t limit)
+  {
+    collapse_down_to(limit);
+    while(alive_count_ > limit && face_height_ > 1e-3)
+    {
+      face_height_ = std::max(1e-3, 0.5 * face_height_);
+      collapse_down_to(limit);
+    }
+  }
 
   // Collapses edges, cheapest first, until at most `limit` vertices are alive or no collapse is valid.
   void collapse_down_to(std::size_t limit)
@@ -329,8 +355,13 @@ private:
       const Eigen::RowVector3d before = (p[1] - p[0]).cross(p[2] - p[0]);
       const Eigen::RowVector3d after = (q[1] - q[0]).cross(q[2] - q[0]);
       const double longest = std::max({(q[1] - q[0]).squaredNorm(), (q[2] - q[1]).squaredNorm(), (q[0] - q[2]).squaredNorm()});
-      // the new face must keep its orientation and not become a sliver (height >= 1e-3 longest edge)
-      if(!(before.dot(after) > 0.) || !(after.norm() > 1e-3 * longest))
+      const double longest_before = std::max({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm()});
+      // the new face must keep its orientation, and its height must stay at least `face_height_`
+      // times its longest edge unless it was flatter before (|a x b| / longest^2 is height / longest
+      // edge)
+      const double height = after.norm() / longest;
+      if(!(before.dot(after) > 0.) || !(height > 1e-3)
+         || !(height >= face_height_ || height >= before.norm() / longest_before))
         return false;
     }
     return true;
@@ -416,6 +447,7 @@ private:
   std::size_t target_;
   bool thickness_aware_;
   std::size_t alive_count_ = 0;
+  double face_height_ = smallest_face_height; // relaxed where the simplification stalls
   std::vector<double> scale_;  // per input vertex, in the second stage (empty: uniform)
   std::vector<Triangle> faces_;
   std::vector<char> face_alive_;
