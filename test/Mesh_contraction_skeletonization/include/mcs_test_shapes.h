@@ -142,34 +142,26 @@ inline Mesh make_helical_tube(double R, double pitch, double r, double turns, st
 {
   std::vector<Point> points;
   std::vector<Index_triangle> triangles;
-  typedef std::array<double, 3> V3;
-  const auto sub = [](const V3& a, const V3& b) { return V3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
-  const auto dot = [](const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-  const auto cross = [](const V3& a, const V3& b) {
-    return V3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  };
-  const auto unit = [&](const V3& a) { const double l = std::sqrt(dot(a, a)); return V3{a[0] / l, a[1] / l, a[2] / l}; };
+  const auto unit = [](const Vector& v) { return v / std::sqrt(v.squared_length()); };
+  const auto parameter = [&](std::size_t k) { return 2. * pi * turns * double(k) / double(rings - 1); };
   const auto centre = [&](std::size_t k) {
-    const double t = 2. * pi * turns * double(k) / double(rings - 1);
-    return V3{R * std::cos(t), R * std::sin(t), pitch * t};
+    const double t = parameter(k);
+    return Point(R * std::cos(t), R * std::sin(t), pitch * t);
   };
   const auto tangent = [&](std::size_t k) {
-    const double t = 2. * pi * turns * double(k) / double(rings - 1);
-    return unit(V3{-R * std::sin(t), R * std::cos(t), pitch});
+    const double t = parameter(k);
+    return unit(Vector(-R * std::sin(t), R * std::cos(t), pitch));
   };
-  V3 normal = unit(cross(tangent(0), V3{0.3, 0.5, 0.8}));
+  Vector normal = unit(CGAL::cross_product(tangent(0), Vector(0.3, 0.5, 0.8)));
   for(std::size_t k = 0; k < rings; ++k)
   {
-    const V3 c = centre(k), t = tangent(k);
-    const double along = dot(normal, t);
-    normal = unit(V3{normal[0] - along * t[0], normal[1] - along * t[1], normal[2] - along * t[2]});
-    const V3 binormal = cross(t, normal);
+    const Vector t = tangent(k);
+    normal = unit(normal - (normal * t) * t);
+    const Vector binormal = CGAL::cross_product(t, normal);
     for(std::size_t j = 0; j < n_around; ++j)
     {
       const double a = 2. * pi * double(j) / double(n_around);
-      points.emplace_back(c[0] + r * (std::cos(a) * normal[0] + std::sin(a) * binormal[0]),
-                          c[1] + r * (std::cos(a) * normal[1] + std::sin(a) * binormal[1]),
-                          c[2] + r * (std::cos(a) * normal[2] + std::sin(a) * binormal[2]));
+      points.push_back(centre(k) + r * (std::cos(a) * normal + std::sin(a) * binormal));
     }
   }
   const auto id = [n_around](std::size_t k, std::size_t j) { return k * n_around + j % n_around; };
@@ -179,11 +171,9 @@ inline Mesh make_helical_tube(double R, double pitch, double r, double turns, st
       triangles.push_back({id(k, j), id(k, j + 1), id(k + 1, j + 1)});
       triangles.push_back({id(k, j), id(k + 1, j + 1), id(k + 1, j)});
     }
-  const V3 first = sub(centre(0), V3{r * tangent(0)[0], r * tangent(0)[1], r * tangent(0)[2]});
-  const V3 last = centre(rings - 1), last_t = tangent(rings - 1);
   const std::size_t south = points.size(), north = south + 1;
-  points.emplace_back(first[0], first[1], first[2]);
-  points.emplace_back(last[0] + r * last_t[0], last[1] + r * last_t[1], last[2] + r * last_t[2]);
+  points.push_back(centre(0) - r * tangent(0));
+  points.push_back(centre(rings - 1) + r * tangent(rings - 1));
   for(std::size_t j = 0; j < n_around; ++j)
   {
     triangles.push_back({south, id(0, j + 1), id(0, j)});

@@ -719,10 +719,10 @@ inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_me
     const double pieces = terminal ? (length > 2. * width ? std::floor(length / width) : 1.)
                                    : std::floor(length / (spacing * width) + 0.5);
     // at most 256 slices, or one per 8 vertices where that allows more (a long tube)
-    const double most = std::max(256., std::floor(static_cast<double>(region.size()) / 8.));
-    if(!connected || !(width > 0.) || !(std::min(pieces, most) >= 2.))
+    const double capped = std::min(pieces, std::max(256., std::floor(static_cast<double>(region.size()) / 8.)));
+    if(!connected || !(width > 0.) || !(capped >= 2.))
       continue;
-    const std::size_t slices = static_cast<std::size_t>(std::min(pieces, most));
+    const std::size_t slices = static_cast<std::size_t>(capped);
     std::vector<std::vector<int> > slice(slices);
     for(std::size_t x = 0; x < region.size(); ++x)
       slice[std::min(slices - 1, static_cast<std::size_t>(t[x] * double(slices)))].push_back(region[x]);

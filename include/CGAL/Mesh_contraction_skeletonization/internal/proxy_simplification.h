@@ -79,6 +79,9 @@ constexpr double smallest_thin_part_scale = 1. / 8.;
 // terminals; on armadillo and man (Loop 1) faces with an angle above 150 degrees go from 3.6% and
 // 1.7% to 0% and 0.6%. 0.1 left 0.9% on the helix.
 constexpr double smallest_face_height = 0.2;
+// The flip test's own bound (the only one before `smallest_face_height`), and the floor of its
+// relaxation.
+constexpr double sliver_face_height = 1e-3;
 
 /// The local diameter at every vertex: the length of the chord from the vertex along its inward
 /// vertex normal, averaged twice over the one-ring (a single ray is noisy: it may hit a nearby bump);
@@ -198,13 +201,13 @@ private:
   // flatten a face below `face_height_` (a mesh whose faces are slivers already: a tube of 24
   // vertices around and rings 6.5 times closer than that stopped at 480000 vertices, and its
   // contraction at full resolution took 4 times as long), the bound is halved and the collapses go
-  // on, down to the flip test's 1e-3 (the rule before `smallest_face_height`).
+  // on, down to `sliver_face_height`.
   void collapse_relaxing_down_to(std::size_t limit)
   {
     collapse_down_to(limit);
-    while(alive_count_ > limit && face_height_ > 1e-3)
+    while(alive_count_ > limit && face_height_ > sliver_face_height)
     {
-      face_height_ = std::max(1e-3, 0.5 * face_height_);
+      face_height_ = std::max(sliver_face_height, 0.5 * face_height_);
       collapse_down_to(limit);
     }
   }
@@ -341,6 +344,9 @@ private:
       return false;
     // no face of i may flip or degenerate when i moves to v_j
     const Eigen::RowVector3d vj = mesh_.points.row(j);
+    const auto longest_squared_edge = [](const Eigen::RowVector3d* x) {
+      return std::max({(x[1] - x[0]).squaredNorm(), (x[2] - x[1]).squaredNorm(), (x[0] - x[2]).squaredNorm()});
+    };
     for(int f : vertex_faces_[static_cast<std::size_t>(i)])
     {
       const Triangle& t = faces_[static_cast<std::size_t>(f)];
@@ -354,14 +360,12 @@ private:
       }
       const Eigen::RowVector3d before = (p[1] - p[0]).cross(p[2] - p[0]);
       const Eigen::RowVector3d after = (q[1] - q[0]).cross(q[2] - q[0]);
-      const double longest = std::max({(q[1] - q[0]).squaredNorm(), (q[2] - q[1]).squaredNorm(), (q[0] - q[2]).squaredNorm()});
-      const double longest_before = std::max({(p[1] - p[0]).squaredNorm(), (p[2] - p[1]).squaredNorm(), (p[0] - p[2]).squaredNorm()});
       // the new face must keep its orientation, and its height must stay at least `face_height_`
       // times its longest edge unless it was flatter before (|a x b| / longest^2 is height / longest
       // edge)
-      const double height = after.norm() / longest;
-      if(!(before.dot(after) > 0.) || !(height > 1e-3)
-         || !(height >= face_height_ || height >= before.norm() / longest_before))
+      const double height = after.norm() / longest_squared_edge(q);
+      if(!(before.dot(after) > 0.) || !(height > sliver_face_height)
+         || !(height >= face_height_ || height >= before.norm() / longest_squared_edge(p)))
         return false;
     }
     return true;
