@@ -1637,9 +1637,11 @@ BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping, bdata::make(std::vector<s
 // are as long as a finger is thick loses the finger (man x4 on a 20000-vertex proxy: 15-16
 // terminals against 27-30). Forced here at a quarter of the vertices on CGAL's man (fingers) and
 // armadillo (fingers, toes, ears): a terminal of the direct solve is kept if the proxy's skeleton has
-// a terminal within 3% of the diagonal. The thickness-aware proxy (the default) must keep at least
-// 85% of them and more than the uniform proxy (measured: man 22 of 25 against 19, armadillo 18 of
-// 18 against 15); both must keep the topology.
+// a terminal within 3% of the diagonal. Both proxies must keep at least 85% of them, the
+// thickness-aware one (the default) at least as many as the other, and both the topology. Measured
+// with the squared edge length as the cost: thickness-aware man 22 of 25 against 19, armadillo 18
+// of 18 against 15. With the cost relative to the input's spacing (proxy_simplification.h), the
+// input's finer sampling of hands and feet is kept, and both keep man 23 of 25, armadillo 17 of 18.
 BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std::vector<std::string>{"man.off", "armadillo.off"}), name)
 {
   const Pipeline& direct = pipeline(name);
@@ -1683,8 +1685,10 @@ BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std:
     BOOST_TEST_MESSAGE(name << (adapt ? ": thickness-aware proxy keeps " : ": uniform proxy keeps ") << kept_by[adapt]
                             << " of the direct solve's " << reference.size() << " terminals, " << s.str());
   }
-  BOOST_TEST(double(kept_by[1]) >= 0.85 * double(reference.size()), name << ": " << kept_by[1] << " of " << reference.size());
-  BOOST_TEST(kept_by[1] > kept_by[0], name << ": thickness-aware " << kept_by[1] << ", uniform " << kept_by[0]);
+  for(bool adapt : {false, true})
+    BOOST_TEST(double(kept_by[adapt]) >= 0.85 * double(reference.size()),
+               name << (adapt ? ": thickness-aware " : ": uniform ") << kept_by[adapt] << " of " << reference.size());
+  BOOST_TEST(kept_by[1] >= kept_by[0], name << ": thickness-aware " << kept_by[1] << ", uniform " << kept_by[0]);
 }
 
 // Issue 5: the proxy of a long thin tube must stay a mesh the contraction can use. A helical tube of
@@ -1725,6 +1729,48 @@ BOOST_AUTO_TEST_CASE(proxy_of_a_long_tube_has_no_slivers)
   BOOST_TEST(s.junctions == 0u, s.str());
   BOOST_TEST(s.components == 1u, s.str());
   BOOST_TEST(check_partition(skeleton, mesh) == "");
+}
+
+// Issue 5: the proxy keeps the input's sampling density, coarsened by the same factor everywhere, so
+// that a part the input sampled finely (a hand or a face modelled finer than the torso) keeps its
+// share of the vertices. Two spheres of the same size, one sampled 4 times finer than the other, on a
+// proxy of a quarter of their vertices: each must keep about a quarter of its own. With the squared
+// edge length alone as the cost, the fine sphere gave up vertices until its edges were as long as the
+// coarse one's: the ratio of their vertex counts fell from 17 to below 4.
+BOOST_AUTO_TEST_CASE(proxy_keeps_the_input_sampling_density)
+{
+  std::vector<Point> points, coarse_points;
+  std::vector<Index_triangle> triangles, coarse_triangles;
+  mesh_to_arrays(make_sphere(1., 64, 32), points, triangles);
+  mesh_to_arrays(make_sphere(1., 16, 8), coarse_points, coarse_triangles);
+  const std::size_t fine_count = points.size(), coarse_count = coarse_points.size();
+  for(const Point& p : coarse_points)
+    points.push_back(p + Vector(3., 0., 0.));
+  for(Index_triangle t : coarse_triangles)
+  {
+    for(std::size_t& v : t)
+      v += fine_count;
+    triangles.push_back(t);
+  }
+  const Mesh mesh = mesh_from_arrays(points, triangles);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const std::size_t target = (fine_count + coarse_count) / 4;
+  for(bool thickness_aware : {false, true})
+  {
+    internal::Proxy_simplification simplification(indexed, target, thickness_aware);
+    const internal::Proxy_mesh proxy = simplification.run();
+    std::size_t fine_kept = 0, coarse_kept = 0;
+    for(Eigen::Index i = 0; i < proxy.mesh.points.rows(); ++i)
+      (proxy.mesh.points(i, 0) < 1.5 ? fine_kept : coarse_kept) += 1;
+    BOOST_TEST_REQUIRE(coarse_kept > 0u);
+    const double input_ratio = double(fine_count) / double(coarse_count);
+    const double proxy_ratio = double(fine_kept) / double(coarse_kept);
+    BOOST_TEST_MESSAGE("thickness-aware " << thickness_aware << ": fine sphere " << fine_count << " -> " << fine_kept
+                       << " vertices, coarse sphere " << coarse_count << " -> " << coarse_kept);
+    BOOST_TEST(proxy.mesh.number_of_vertices() <= target);
+    BOOST_TEST(proxy_ratio > 0.7 * input_ratio, "ratio " << proxy_ratio << " against " << input_ratio);
+    BOOST_TEST(proxy_ratio < 1.3 * input_ratio, "ratio " << proxy_ratio << " against " << input_ratio);
+  }
 }
 
 // Issue 5: the second thread (inside-test tree built during the contraction) changes nothing.

@@ -15,27 +15,37 @@
 // of i and j spans a face with them, and the edge bounds exactly two faces), must not flip or
 // flatten a face into a sliver (`smallest_face_height`), and must leave every component at least
 // `minimum_component_size` vertices.
-// Cost: the edge's squared length, shortest first, so the proxy keeps a uniform sampling like the
-// meshes the contraction weights were designed for. (Garland-Heckbert quadrics, tried first, give an
-// adaptive proxy with large flat triangles; on armadillo x4 it lost the tail and the ears: 11
-// terminals instead of 17.) Vertices keep their input positions, so the proxy's vertices are a subset
-// of the input's.
+// Cost: the edge's squared length divided by h_i h_j, shortest first, with h the mean length of a
+// vertex's edges in the input. So the proxy keeps the input's sampling density, coarsened by the same
+// factor everywhere: where the input is 4 times denser (a hand or a face modelled finer than the
+// torso), the proxy is too. On a uniform scan this is the plain shortest-edge order. Why: the
+// contraction and the surgery on the proxy then see what they see at full resolution, only coarser.
+// With the squared length alone the proxy was uniform, and it lost the small parts the input had
+// sampled finely. On man x4 (69974 vertices, 5 copies under noise of 0.02 mean edge lengths, as in
+// benchmark/RESULTS.md "Within noise"), with the thin-part stage below, terminals went from 20.2
+// (20-21) to 26.2 (25-27), the direct solve having 27.0 (26-28), and the centredness per vertex from
+// 0.628 (0.616-0.639) to 0.640 (0.626-0.650), against 0.652 (0.643-0.660). Armadillo x4: 18.6 -> 18.0
+// terminals (direct 18.0), 0.752 -> 0.759 (direct 0.757). Elephant x16: 9.8 -> 9.4 terminals (direct
+// 12.0), 0.651 -> 0.654 (direct 0.656). (Garland-Heckbert quadrics, tried first, give an adaptive
+// proxy with large flat triangles; on armadillo x4 it lost the tail and the ears: 11 terminals
+// instead of 17.) Vertices keep their input positions, so the proxy's vertices are a subset of the
+// input's.
 //
-// Thin parts: a uniform proxy of 20000 vertices has edges too long for a finger (man x4: 15-16
-// terminals where the direct solve finds 27-30). With `thickness_aware`, the simplification first
-// runs uniformly down to `thickness_stage_factor * target` vertices, measures the local diameter t
+// Thin parts: a proxy of 20000 vertices can have edges too long for a finger (the squared length
+// alone, man x4: 15-16 terminals where the direct solve finds 27-30). With `thickness_aware`, the
+// simplification first runs with the cost above down to `thickness_stage_factor * target` vertices, measures the local diameter t
 // there (the chord along each vertex's inward normal, ray casting, smoothed over two one-rings), and
 // then goes on with the cost divided by s_i s_j, s = clamp(t / (K l), 1/8, 1): K = 4 and l the edge
 // length of a uniform proxy of `target` vertices (equilateral triangles of the same total area).
 // Parts thicker than K l keep the uniform cost; a thinner tube keeps edges of about t / K, i.e. about
 // pi K = 12 edges around its circumference, down to 1/8 of l (a spike thinner than that is not worth
-// the vertices it would take from the rest). Measured on man x4: 20-23 terminals; armadillo x4 and
-// elephant x16 the same centredness as the uniform proxy (benchmark/RESULTS.md). A scale of t over a
+// the vertices it would take from the rest). Measured before the density term, on man x4: 20-23
+// terminals; armadillo x4 and elephant x16 the same centredness as without this stage. A scale of t over a
 // median thickness instead (every part relative to the others) made armadillo's torso too coarse.
-// The first stage is the same as the uniform order, and the diameters are measured on the
+// The first stage is the same as without this stage, and the diameters are measured on the
 // 4 * target vertex mesh, not the input, so that the rays cost the same (about 0.5 s with their
 // search tree) at any size; the second stage then starts from a sorted list instead of a large heap,
-// which pays part of it back (simplification at 416k vertices: 0.23 s more than uniform).
+// which pays part of it back (simplification at 416k vertices: 0.23 s more than without it).
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_PROXY_SIMPLIFICATION_H
@@ -170,6 +180,29 @@ public:
           }
       }
     }
+
+    // The input's local spacing: the mean length of each vertex's edges (a vertex whose edges all
+    // have length 0 takes the mean over the mesh).
+    input_spacing_.assign(n, 0.);
+    double total = 0.;
+    std::size_t counted = 0;
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      neighbors(static_cast<int>(v), ring);
+      double sum = 0.;
+      for(int w : ring)
+        sum += (points_.row(static_cast<Eigen::Index>(v)) - points_.row(w)).norm();
+      if(!ring.empty() && sum > 0.)
+      {
+        input_spacing_[v] = sum / static_cast<double>(ring.size());
+        total += input_spacing_[v];
+        ++counted;
+      }
+    }
+    const double mean_spacing = counted > 0 ? total / static_cast<double>(counted) : 1.;
+    for(double& h : input_spacing_)
+      if(!(h > 0.))
+        h = mean_spacing;
   }
 
   Proxy_mesh run()
@@ -290,7 +323,8 @@ private:
   // input units: only their ratio to the uniform edge length matters.)
   Entry entry(int i, int j) const
   {
-    double cost = (points_.row(i) - points_.row(j)).squaredNorm();
+    double cost = (points_.row(i) - points_.row(j)).squaredNorm()
+                / (input_spacing_[static_cast<std::size_t>(i)] * input_spacing_[static_cast<std::size_t>(j)]);
     if(!scale_.empty())
       cost /= scale_[static_cast<std::size_t>(i)] * scale_[static_cast<std::size_t>(j)];
     return Entry{cost, i, j};
@@ -452,6 +486,7 @@ private:
   bool thickness_aware_;
   std::size_t alive_count_ = 0;
   double face_height_ = smallest_face_height; // relaxed where the simplification stalls
+  std::vector<double> input_spacing_; // per input vertex: the mean length of its input edges
   std::vector<double> scale_;  // per input vertex, in the second stage (empty: uniform)
   std::vector<Triangle> faces_;
   std::vector<char> face_alive_;
