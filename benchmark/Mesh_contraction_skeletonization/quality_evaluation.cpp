@@ -35,7 +35,7 @@
 //                          refinement (to see which step a difference comes from)
 //   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
 //                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
-//   --uniform-proxy        a proxy of uniform edge lengths (default: thin parts kept finer)
+//   --uniform-proxy        a proxy without the thin-part stage (default: thin parts kept finer)
 //   --perturb S            evaluate each mesh with Gaussian noise of S mean edge lengths along its
 //                          vertex normals (seed N + 100) instead of the mesh itself: copies of a
 //                          mesh under invisible noise (S = 0.02) tell how much a figure varies by

@@ -114,7 +114,7 @@ if [ "$run_scaling" = 1 ]; then
 
   # Fast path vs direct solve (issue 5): the quality evaluation of our pipeline on the series' meshes
   # that are large enough for the proxy (above 40k vertices) and small enough for a direct solve,
-  # with the default proxy, with a uniform proxy (--uniform-proxy) and without (--proxy-vertex-count 0).
+  # with the default proxy, without its thin-part stage (--uniform-proxy) and without a proxy (--proxy-vertex-count 0).
   proxy_meshes=()
   for m in elephant_loop2 man_loop1 armadillo_loop1; do
     [ -f "$build/benchmark_cache/$m.off" ] && proxy_meshes+=("$build/benchmark_cache/$m.off")
@@ -125,7 +125,7 @@ if [ "$run_scaling" = 1 ]; then
     {
       echo "#### With the proxy (default: contraction and surgery on a 20000-vertex proxy, thin parts kept finer)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
-      echo "#### With a uniform proxy (--uniform-proxy)"
+      echo "#### Without the thin-part stage (--uniform-proxy: the proxy only keeps the input's sampling density)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --uniform-proxy "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
       echo "#### Direct solve (--proxy-vertex-count 0)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --proxy-vertex-count 0 "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
@@ -288,8 +288,8 @@ $(section "$results/scaling.md" "$results/scaling.date")
 ## Fast path vs direct solve (issue 5)
 
 Our pipeline on the scaling series' meshes above the proxy threshold (40000 vertices), evaluated as
-in the quality section, with the default proxy (thin parts kept finer), with a uniform proxy and
-with the direct solve on the full mesh; then the spread of each figure over copies of each mesh under
+in the quality section, with the default proxy (thin parts kept finer), without its thin-part stage
+(\`--uniform-proxy\`) and with the direct solve on the full mesh; then the spread of each figure over copies of each mesh under
 noise too small to see (\`mcs_quality_evaluation --perturb 0.02\`), the yardstick for "the same
 figures within noise".
 

@@ -338,11 +338,13 @@ public:
   }
 
   /// Whether the proxy (see `proxy_vertex_count()`) keeps thin parts finer: the simplification first
-  /// runs uniformly to 4 times the proxy size, measures the local diameter there by ray casting, and
+  /// runs to 4 times the proxy size (shortest edges first relative to the input's spacing, so that
+  /// the proxy keeps the input's sampling density), measures the local diameter there by ray casting, and
   /// then keeps about 12 edges around the circumference of every part thinner than 4 uniform edge
   /// lengths (fingers, tails), taking the vertices from the rest (see the user manual, "Thin parts on
   /// the proxy").
-  /// false: a uniform proxy, where a part a few edges thick may lose its branch. Default: true.
+  /// false: the first stage's order all the way, where a part a few edges thick may lose its branch.
+  /// Default: true.
   bool proxy_adapts_to_thickness() const { return proxy_adapts_to_thickness_; }
   /// Sets whether the proxy keeps thin parts finer; resets the contraction.
   void set_proxy_adapts_to_thickness(bool adapt)
