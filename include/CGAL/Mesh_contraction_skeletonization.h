@@ -339,10 +339,10 @@ public:
 
   /// Whether the proxy (see `proxy_vertex_count()`) keeps thin parts finer: the simplification first
   /// runs to 4 times the proxy size (shortest edges first relative to the input's spacing, so that
-  /// the proxy keeps the input's sampling density), measures the local diameter there by ray casting, and
-  /// then keeps about 12 edges around the circumference of every part thinner than 4 uniform edge
-  /// lengths (fingers, tails), taking the vertices from the rest (see the user manual, "Thin parts on
-  /// the proxy").
+  /// the proxy keeps the input's sampling density), measures the local diameter there by ray
+  /// casting, and then keeps about 12 edges around the circumference of every part thinner than 4
+  /// edge lengths of a uniform proxy (fingers, tails), taking the vertices from the rest (see the
+  /// user manual, "Thin parts on the proxy").
   /// false: the first stage's order all the way, where a part a few edges thick may lose its branch.
   /// Default: true.
   bool proxy_adapts_to_thickness() const { return proxy_adapts_to_thickness_; }

@@ -1682,13 +1682,13 @@ BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std:
     BOOST_TEST(s.cycles == 0, name << ": " << s.str());
     BOOST_TEST(check_partition(skeleton, *direct.mesh) == "", name);
     kept_by[adapt] = kept(skeleton);
-    BOOST_TEST_MESSAGE(name << (adapt ? ": thickness-aware proxy keeps " : ": uniform proxy keeps ") << kept_by[adapt]
+    BOOST_TEST_MESSAGE(name << (adapt ? ": thickness-aware proxy keeps " : ": proxy without the thin-part stage keeps ") << kept_by[adapt]
                             << " of the direct solve's " << reference.size() << " terminals, " << s.str());
   }
   for(bool adapt : {false, true})
     BOOST_TEST(double(kept_by[adapt]) >= 0.85 * double(reference.size()),
-               name << (adapt ? ": thickness-aware " : ": uniform ") << kept_by[adapt] << " of " << reference.size());
-  BOOST_TEST(kept_by[1] >= kept_by[0], name << ": thickness-aware " << kept_by[1] << ", uniform " << kept_by[0]);
+               name << (adapt ? ": thickness-aware " : ": without the thin-part stage ") << kept_by[adapt] << " of " << reference.size());
+  BOOST_TEST(kept_by[1] >= kept_by[0], name << ": thickness-aware " << kept_by[1] << ", without the stage " << kept_by[0]);
 }
 
 // Issue 5: the proxy of a long thin tube must stay a mesh the contraction can use. A helical tube of

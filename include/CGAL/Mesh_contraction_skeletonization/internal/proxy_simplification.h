@@ -33,15 +33,17 @@
 //
 // Thin parts: a proxy of 20000 vertices can have edges too long for a finger (the squared length
 // alone, man x4: 15-16 terminals where the direct solve finds 27-30). With `thickness_aware`, the
-// simplification first runs with the cost above down to `thickness_stage_factor * target` vertices, measures the local diameter t
-// there (the chord along each vertex's inward normal, ray casting, smoothed over two one-rings), and
+// simplification first runs with the cost above down to `thickness_stage_factor * target` vertices,
+// measures the local diameter t there (the chord along each vertex's inward normal, ray casting,
+// smoothed over two one-rings), and
 // then goes on with the cost divided by s_i s_j, s = clamp(t / (K l), 1/8, 1): K = 4 and l the edge
 // length of a uniform proxy of `target` vertices (equilateral triangles of the same total area).
-// Parts thicker than K l keep the uniform cost; a thinner tube keeps edges of about t / K, i.e. about
+// Parts thicker than K l keep the first stage's cost; a thinner tube keeps edges of about t / K, i.e. about
 // pi K = 12 edges around its circumference, down to 1/8 of l (a spike thinner than that is not worth
 // the vertices it would take from the rest). Measured before the density term, on man x4: 20-23
-// terminals; armadillo x4 and elephant x16 the same centredness as without this stage. A scale of t over a
-// median thickness instead (every part relative to the others) made armadillo's torso too coarse.
+// terminals; armadillo x4 and elephant x16 the same centredness as without this stage. A scale of t
+// over a median thickness instead (every part relative to the others) made armadillo's torso too
+// coarse.
 // The first stage is the same as without this stage, and the diameters are measured on the
 // 4 * target vertex mesh, not the input, so that the rays cost the same (about 0.5 s with their
 // search tree) at any size; the second stage then starts from a sorted list instead of a large heap,
@@ -487,7 +489,7 @@ private:
   std::size_t alive_count_ = 0;
   double face_height_ = smallest_face_height; // relaxed where the simplification stalls
   std::vector<double> input_spacing_; // per input vertex: the mean length of its input edges
-  std::vector<double> scale_;  // per input vertex, in the second stage (empty: uniform)
+  std::vector<double> scale_;  // per input vertex, in the second stage (empty: no thin-part stage)
   std::vector<Triangle> faces_;
   std::vector<char> face_alive_;
   std::vector<std::vector<int> > vertex_faces_;
