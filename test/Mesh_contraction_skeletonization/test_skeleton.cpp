@@ -89,7 +89,7 @@ const Pipeline& pipeline(const std::string& name)
 }
 
 const std::vector<std::string> real_meshes = {"elephant.off", "eight.off", "knot.off", "elk.off", "bones.off", "femur.off", "homer.off",
-                                              "hand.off", "dino.off", "camel.off", "man.off", "armadillo.off"};
+                                              "hand.off", "dino.off", "camel.off", "man.off", "armadillo.off", "rotor.off"};
 const std::vector<std::string> generated = {"gen:torus", "gen:double_torus", "gen:star3", "gen:star5", "gen:capsule",
                                             "gen:c_shape"};
 

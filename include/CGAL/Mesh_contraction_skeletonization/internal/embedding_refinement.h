@@ -1136,7 +1136,10 @@ inline double distance_to_segment(const Eigen::RowVector3d& q, const Eigen::RowV
 /// all its vertices; if none is closer, the one nearest to the new node), so every input vertex stays
 /// in exactly one node; the two new edges are checked again, breadth first, up to 16 splits per edge of the input skeleton. The topology is unchanged (an edge becomes
 /// a path). Edges are tested at 32 interior points, unless the edge does not meet the surface (then one
-/// point tells). `Oracle` provides `is_inside(p)`, `distance_to_surface(p)`,
+/// point tells). An edge whose outside stretch reaches less than 5% of the smaller thickness of its
+/// ends (mean distance to the region's vertices) or less than 10% of the smaller distance from its
+/// ends to the surface is only grazing the surface and is left alone (see the comment in the code).
+/// `Oracle` provides `is_inside(p)`, `distance_to_surface(p)`,
 /// `segment_meets_surface(a, b)` and `inside_point_near(p, q)` (Inside_oracle.h). Returns the number
 /// of splits.
 template <class Oracle>
@@ -1144,7 +1147,8 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
 {
   const int samples = 32;
   const std::size_t splits_per_edge = 16;
-  const double exit_tolerance = 0.05;
+  const double exit_tolerance = 0.05;      // of the ends' thickness (mean distance to their region)
+  const double inscribed_tolerance = 0.1;  // of the ends' distance to the surface
   // mean distance from node k to its region's vertices: the local thickness
   const auto thickness = [&](int k) { return node_thickness(skeleton, static_cast<std::size_t>(k), points); };
   std::vector<std::pair<std::pair<int, int>, int> > work;
@@ -1187,7 +1191,17 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     if(first >= 0)
     {
       const double thickness_a = thickness(e.first), thickness_b = thickness(e.second);
-      if(deepest <= exit_tolerance * std::min(thickness_a, thickness_b))
+      // Grazing is measured against both sizes of the part: in a round tube the thickness and the
+      // distance to the surface agree, in a flat part the region's vertices lie far off to the sides
+      // while the surface is close. CGAL's rotor.off (a flat ring with three lobes): edges across a
+      // lobe left the mesh by 0.008-0.014, under 5% of their ends' thickness (0.28-0.37) but 40-80%
+      // of their distance to the surface (0.017-0.019); 94% of the samples were inside, 100% now.
+      // 10% and not 5% of the distance: at 5% an edge of hand.off (0.0061 out, 0.0084 allowed by the
+      // thickness) sat on the bound, and single-precision coordinates moved its skeleton by 6% of
+      // the diagonal.
+      const double tolerance = std::min(exit_tolerance * std::min(thickness_a, thickness_b),
+                                        inscribed_tolerance * std::min(oracle.distance_to_surface(pa), oracle.distance_to_surface(pb)));
+      if(deepest <= tolerance)
         first = -1;
       else
         reach = deepest + 2. * std::max(thickness_a, thickness_b);
