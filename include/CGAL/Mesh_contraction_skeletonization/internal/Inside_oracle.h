@@ -95,8 +95,14 @@ public:
       return false;
     std::vector<Mesh::Face_index> hits;
     int inside_votes = 0, outside_votes = 0;
-    for(const auto& dir : directions)
+    for(int r = 0; r < 7; ++r)
     {
+      // stop once the rays left cannot change the majority: the answer is the one all seven
+      // would give, with 4 rays instead of 7 where they agree (most points)
+      const int rays_left = 7 - r;
+      if(inside_votes > outside_votes + rays_left || outside_votes >= inside_votes + rays_left)
+        break;
+      const double* dir = directions[r];
       const Eigen::RowVector3d d = Eigen::RowVector3d(dir[0], dir[1], dir[2]).normalized();
       hits.clear();
       tree_->all_intersected_primitives(K::Ray_3(Point(p(0), p(1), p(2)), K::Vector_3(d(0), d(1), d(2))),
