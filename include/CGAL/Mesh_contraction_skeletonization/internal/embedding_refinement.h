@@ -1136,8 +1136,8 @@ inline double distance_to_segment(const Eigen::RowVector3d& q, const Eigen::RowV
 /// all its vertices; if none is closer, the one nearest to the new node), so every input vertex stays
 /// in exactly one node; the two new edges are checked again, breadth first, up to 16 splits per edge of the input skeleton. The topology is unchanged (an edge becomes
 /// a path). Edges are tested at 32 interior points, unless the edge does not meet the surface (then one
-/// point tells). An edge whose outside stretch reaches less than 5% of the smaller thickness of its
-/// ends (mean distance to the region's vertices) or less than 10% of the smaller distance from its
+/// point tells). An edge whose outside stretch reaches at most 5% of the smaller thickness of its
+/// ends (mean distance to the region's vertices) and at most 10% of the smaller distance from its
 /// ends to the surface is only grazing the surface and is left alone (see the comment in the code).
 /// `Oracle` provides `is_inside(p)`, `distance_to_surface(p)`,
 /// `segment_meets_surface(a, b)` and `inside_point_near(p, q)` (Inside_oracle.h). Returns the number
