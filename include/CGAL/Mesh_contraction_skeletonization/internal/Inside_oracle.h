@@ -87,19 +87,20 @@ public:
   /// looks for another candidate).
   bool is_inside(const Eigen::RowVector3d& p) const
   {
-    static const double directions[7][3] = {{0.5773, 0.5774, 0.5773}, {-0.8017, 0.2673, 0.5345},
-                                            {0.1961, -0.9806, 0.0123}, {0.3015, 0.3015, -0.9045},
-                                            {-0.4082, -0.8165, -0.4082}, {0.9487, 0.0012, -0.3162},
-                                            {-0.2357, 0.9428, -0.2357}};
+    constexpr int ray_count = 7;
+    static const double directions[ray_count][3] = {{0.5773, 0.5774, 0.5773}, {-0.8017, 0.2673, 0.5345},
+                                                    {0.1961, -0.9806, 0.0123}, {0.3015, 0.3015, -0.9045},
+                                                    {-0.4082, -0.8165, -0.4082}, {0.9487, 0.0012, -0.3162},
+                                                    {-0.2357, 0.9428, -0.2357}};
     if(tree_->empty())
       return false;
     std::vector<Mesh::Face_index> hits;
     int inside_votes = 0, outside_votes = 0;
-    for(int r = 0; r < 7; ++r)
+    for(int r = 0; r < ray_count; ++r)
     {
       // stop once the rays left cannot change the majority: the answer is the one all seven
       // would give, with 4 rays instead of 7 where they agree (most points)
-      const int rays_left = 7 - r;
+      const int rays_left = ray_count - r;
       if(inside_votes > outside_votes + rays_left || outside_votes >= inside_votes + rays_left)
         break;
       const double* dir = directions[r];

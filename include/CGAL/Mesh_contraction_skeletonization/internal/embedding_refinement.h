@@ -1199,9 +1199,10 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
       // 10% and not 5% of the distance: at 5% an edge of hand.off (0.0061 out, 0.0084 allowed by the
       // thickness) sat on the bound, and single-precision coordinates moved its skeleton by 6% of
       // the diagonal.
-      const double tolerance = std::min(exit_tolerance * std::min(thickness_a, thickness_b),
-                                        inscribed_tolerance * std::min(oracle.distance_to_surface(pa), oracle.distance_to_surface(pb)));
-      if(deepest <= tolerance)
+      // (the distance queries only where the thickness bound calls it grazing)
+      const bool grazing = deepest <= exit_tolerance * std::min(thickness_a, thickness_b)
+                        && deepest <= inscribed_tolerance * std::min(oracle.distance_to_surface(pa), oracle.distance_to_surface(pb));
+      if(grazing)
         first = -1;
       else
         reach = deepest + 2. * std::max(thickness_a, thickness_b);
