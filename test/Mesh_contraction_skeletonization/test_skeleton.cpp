@@ -674,9 +674,12 @@ Similarity in_diagonals(Similarity similarity, double diagonal)
 // the shape's own frame (internal/Canonical_frame.h), so a similar copy gives the same skeleton: the
 // same nodes in the same order, the same regions and edges, and positions and radii that differ only
 // by the rounding of the transformation and its inverse (1e-9 of the diagonal here; without the
-// frame, elephant's rotated skeleton moved by 0.89% and femur's by 4.2%).
+// frame, elephant's rotated skeleton moved by 0.89% and femur's by 4.2%). CGAL's pipe.off has several
+// farthest vertices within rounding of each other: the frame is then the candidate whose sorted
+// canonical coordinates come first (without that rule, a rotated pipe's skeleton moved by 27% of the
+// diagonal).
 BOOST_DATA_TEST_CASE(skeleton_under_similarity,
-                     bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "homer.off", "femur.off"})
+                     bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "homer.off", "femur.off", "pipe.off"})
                        * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), random_rotation(1),
                                                              random_rotation(7), translation(2.5, -1.5, 4.)}),
                      name, transform)

@@ -22,10 +22,13 @@
 // computed over the vertices sorted by position, so the order invariance of the canonical mesh
 // (Indexed_mesh.h) stays exact.
 //
-// What it does not fix: a shape whose farthest vertex (or the second axis's) is not unique, such as
-// a surface of revolution or a mesh with a mirror symmetry through its farthest points, has no
-// well-defined frame; a rotated copy may pick another vertex and get the usual floating-point
-// differences. The frame is never visible to the user: positions, displacements and radii are mapped
+// Near ties: where several vertices are the farthest (or the second axis's) within a relative 1e-6,
+// each of them gives a candidate frame, and the candidate whose sorted canonical coordinates come
+// first wins (see `canonical_frame()`), so the choice no longer depends on rounding.
+// What it does not fix: a shape with an exact symmetry (a surface of revolution, a cube) gives the
+// same canonical coordinates for its candidates, so the same skeleton up to that symmetry, and a
+// skeleton that is not itself symmetric then moves with the pose; so does a shape with more near
+// ties than the candidates allowed (a sphere), which keeps the first in canonical order. The frame is never visible to the user: positions, displacements and radii are mapped
 // back before they leave the class.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CANONICAL_FRAME_H
@@ -33,6 +36,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -64,57 +68,112 @@ private:
   static double snap(double x) { return std::nearbyint(x / grid) * grid; }
 };
 
+/// The frame with origin `origin`, first axis `e1` (a unit vector), second axis along `off_axis`
+/// (orthogonal to `e1`, up to rounding) and scale `scale`.
+inline Canonical_frame frame_from_axes(const Eigen::RowVector3d& origin, const Eigen::RowVector3d& e1,
+                                       Eigen::RowVector3d off_axis, double scale)
+{
+  Canonical_frame frame;
+  off_axis.normalize();
+  off_axis -= off_axis.dot(e1) * e1; // one more Gram-Schmidt pass against cancellation
+  off_axis.normalize();
+  frame.origin = origin;
+  frame.scale = scale;
+  frame.axes.row(0) = e1;
+  frame.axes.row(1) = off_axis;
+  frame.axes.row(2) = e1.cross(off_axis);
+  return frame;
+}
+
 /// The frame of the file comment for the points `p`, which must be given in an order that does not
 /// depend on the input's order (the canonical one). Returns the identity frame for fewer than three
 /// points or points that do not span a plane (the caller has already rejected such meshes).
+///
+/// Near ties: where several vertices are the farthest within a relative 1e-6 of the distance (or of
+/// the second axis's distance), which one wins was decided by rounding, so a rotated or rescaled copy
+/// could pick another and get another frame (CGAL's `fandisk_large.off`: its skeleton moved by 1.0%
+/// of the diagonal under rotation and under both scalings; `turbine.off` by 8.7% under rotation).
+/// Each of those candidate frames (at most `max_candidates`) then maps the points, and the one
+/// whose canonical coordinates, sorted, come first lexicographically wins: that order is a
+/// property of the shape, not of its pose. Where the candidates are related by an exact symmetry of
+/// the mesh, they give the same canonical coordinates and so the same skeleton, up to that symmetry.
+/// With more candidates (a sphere, a cube) the first farthest vertex in canonical order is taken, as
+/// without ties.
 template <class Points>
 Canonical_frame canonical_frame(const Points& p)
 {
-  Canonical_frame frame;
+  const double tie = 1e-6;
   const Eigen::Index n = p.rows();
+  // each candidate costs a mapping and a sort of all points: about 4 million points mapped in all, but
+  // always up to 8 candidates
+  const std::size_t max_candidates =
+    std::min<std::size_t>(256, std::max<std::size_t>(8, 4000000 / static_cast<std::size_t>(std::max<Eigen::Index>(n, 1))));
   if(n < 3)
-    return frame;
+    return Canonical_frame();
   Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
   for(Eigen::Index i = 0; i < n; ++i)
     origin += p.row(i);
   origin /= double(n);
 
-  // farthest vertex; ties go to the first in canonical order
-  Eigen::Index far = 0;
   double far_distance = -1.;
   for(Eigen::Index i = 0; i < n; ++i)
-  {
-    const double d = (p.row(i) - origin).squaredNorm();
-    if(d > far_distance)
-      far_distance = d, far = i;
-  }
+    far_distance = std::max(far_distance, (p.row(i) - origin).squaredNorm());
   const double scale = std::sqrt(far_distance);
   if(!(scale > 0.) || !std::isfinite(scale))
-    return frame;
-  const Eigen::RowVector3d e1 = (p.row(far) - origin) / scale;
-
-  Eigen::RowVector3d e2 = Eigen::RowVector3d::Zero();
-  double off_axis = 0.;
+    return Canonical_frame();
+  // the farthest vertices, within the tie tolerance (squared distances: twice the relative tolerance)
+  std::vector<Eigen::Index> far;
   for(Eigen::Index i = 0; i < n; ++i)
-  {
-    const Eigen::RowVector3d d = p.row(i) - origin;
-    const Eigen::RowVector3d orthogonal = d - d.dot(e1) * e1;
-    const double o = orthogonal.squaredNorm();
-    if(o > off_axis)
-      off_axis = o, e2 = orthogonal;
-  }
-  if(!(off_axis > 1e-20 * far_distance))
-    return frame;
-  e2.normalize();
-  e2 -= e2.dot(e1) * e1; // one more Gram-Schmidt pass against cancellation
-  e2.normalize();
+    if((p.row(i) - origin).squaredNorm() >= (1. - 2. * tie) * far_distance)
+      far.push_back(i);
 
-  frame.origin = origin;
-  frame.scale = scale;
-  frame.axes.row(0) = e1;
-  frame.axes.row(1) = e2;
-  frame.axes.row(2) = e1.cross(e2);
-  return frame;
+  std::vector<Canonical_frame> candidates;
+  for(const Eigen::Index f : far)
+  {
+    const Eigen::RowVector3d e1 = (p.row(f) - origin) / std::sqrt((p.row(f) - origin).squaredNorm());
+    const auto orthogonal = [&](Eigen::Index i) {
+      const Eigen::RowVector3d d = p.row(i) - origin;
+      return Eigen::RowVector3d(d - d.dot(e1) * e1);
+    };
+    double off_axis = 0.;
+    for(Eigen::Index i = 0; i < n; ++i)
+      off_axis = std::max(off_axis, orthogonal(i).squaredNorm());
+    if(!(off_axis > 1e-20 * far_distance))
+      continue;
+    for(Eigen::Index i = 0; i < n; ++i)
+      if(orthogonal(i).squaredNorm() >= (1. - 2. * tie) * off_axis)
+      {
+        candidates.push_back(frame_from_axes(origin, e1, orthogonal(i), scale));
+        if(candidates.size() > max_candidates)
+          break;
+      }
+    if(candidates.size() > max_candidates)
+      break;
+  }
+  if(candidates.empty())
+    return Canonical_frame();
+  if(candidates.size() == 1 || candidates.size() > max_candidates)
+    return candidates.front();
+
+  // the candidate whose sorted canonical coordinates come first
+  std::vector<std::array<double, 3> > best, mapped(static_cast<std::size_t>(n));
+  std::size_t winner = 0;
+  for(std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      const Eigen::RowVector3d q = candidates[c].to_canonical(p.row(i));
+      mapped[static_cast<std::size_t>(i)] = {{q(0), q(1), q(2)}};
+    }
+    std::sort(mapped.begin(), mapped.end());
+    if(c == 0 || mapped < best)
+    {
+      best.swap(mapped);
+      mapped.resize(static_cast<std::size_t>(n));
+      winner = c;
+    }
+  }
+  return candidates[winner];
 }
 
 } // namespace Mesh_contraction_internal
