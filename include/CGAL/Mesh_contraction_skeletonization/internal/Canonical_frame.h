@@ -22,7 +22,7 @@
 // computed over the vertices sorted by position, so the order invariance of the canonical mesh
 // (Indexed_mesh.h) stays exact.
 //
-// Near ties: where several vertices are the farthest (or the second axis's) within a relative 1e-6,
+// Near ties: where several vertices are the farthest (or the second axis's) within a relative 1e-12,
 // each of them gives a candidate frame, and the candidate whose sorted canonical coordinates come
 // first wins (see `canonical_frame()`), so the choice no longer depends on rounding.
 // What it does not fix: a shape with an exact symmetry (a surface of revolution, a cube) gives the
@@ -89,20 +89,23 @@ inline Canonical_frame frame_from_axes(const Eigen::RowVector3d& origin, const E
 /// depend on the input's order (the canonical one). Returns the identity frame for fewer than three
 /// points or points that do not span a plane (the caller has already rejected such meshes).
 ///
-/// Near ties: where several vertices are the farthest within a relative 1e-6 of the distance (or of
+/// Near ties: where several vertices are the farthest within a relative 1e-12 of the distance (or of
 /// the second axis's distance), which one wins was decided by rounding, so a rotated or rescaled copy
-/// could pick another and get another frame (CGAL's `fandisk_large.off`: its skeleton moved by 1.0%
-/// of the diagonal under rotation and under both scalings; `turbine.off` by 8.7% under rotation).
-/// Each of those candidate frames (at most `max_candidates`) then maps the points, and the one
-/// whose canonical coordinates, sorted, come first lexicographically wins: that order is a
-/// property of the shape, not of its pose. Where the candidates are related by an exact symmetry of
-/// the mesh, they give the same canonical coordinates and so the same skeleton, up to that symmetry.
-/// With more candidates (a sphere, a cube) the first farthest vertex in canonical order is taken, as
-/// without ties.
+/// could pick another and get another frame (CGAL's `pipe.off`: its skeleton moved by 27% of the
+/// diagonal under rotation; `torus_quad.off` by 2.2%). Each of those candidate frames (at most
+/// `max_candidates`) then maps the points, and the one whose canonical coordinates, sorted, come
+/// first lexicographically wins: that order is a property of the shape, not of its pose. Where the
+/// candidates are related by an exact symmetry of the mesh, they give the same canonical coordinates
+/// and so the same skeleton, up to that symmetry. With more candidates (a sphere) the frame is the
+/// one without the tie rule: the farthest vertex, first in canonical order on an exact tie.
+/// Why 1e-12: enough for the ~1e-15 that rotating or rescaling leaves in the distances. With 1e-6,
+/// ties down to the precision of a float file were broken by this order too, which is decided by the
+/// first coordinate that differs, however little: the float copies of `couplingdown.off` and
+/// `sphere.off` then moved by 9.2% and 11.9% of the diagonal instead of 0.000% and 0.134%.
 template <class Points>
 Canonical_frame canonical_frame(const Points& p)
 {
-  const double tie = 1e-6;
+  const double tie = 1e-12;
   const Eigen::Index n = p.rows();
   // each candidate costs a mapping and a sort of all points: about 4 million points mapped in all, but
   // always up to 8 candidates
@@ -150,10 +153,29 @@ Canonical_frame canonical_frame(const Points& p)
     if(candidates.size() > max_candidates)
       break;
   }
-  if(candidates.empty())
-    return Canonical_frame();
-  if(candidates.size() == 1 || candidates.size() > max_candidates)
-    return candidates.front();
+  if(candidates.size() <= 1 || candidates.size() > max_candidates)
+  {
+    // no tie, or too many: the farthest vertex, then the vertex farthest from its axis (the first
+    // in canonical order on an exact tie); the same frame as the single candidate where there is one
+    Eigen::Index far_index = 0;
+    double best = -1.;
+    for(Eigen::Index i = 0; i < n; ++i)
+      if((p.row(i) - origin).squaredNorm() > best)
+        best = (p.row(i) - origin).squaredNorm(), far_index = i;
+    const Eigen::RowVector3d e1 = (p.row(far_index) - origin) / scale;
+    Eigen::RowVector3d e2 = Eigen::RowVector3d::Zero();
+    double off_axis = 0.;
+    for(Eigen::Index i = 0; i < n; ++i)
+    {
+      const Eigen::RowVector3d d = p.row(i) - origin;
+      const Eigen::RowVector3d orthogonal = d - d.dot(e1) * e1;
+      if(orthogonal.squaredNorm() > off_axis)
+        off_axis = orthogonal.squaredNorm(), e2 = orthogonal;
+    }
+    if(!(off_axis > 1e-20 * far_distance))
+      return Canonical_frame();
+    return frame_from_axes(origin, e1, e2, scale);
+  }
 
   // the candidate whose sorted canonical coordinates come first
   std::vector<std::array<double, 3> > best, mapped(static_cast<std::size_t>(n));
