@@ -28,8 +28,9 @@
 // What it does not fix: a shape with an exact symmetry (a surface of revolution, a cube) gives the
 // same canonical coordinates for its candidates, so the same skeleton up to that symmetry, and a
 // skeleton that is not itself symmetric then moves with the pose; so does a shape with more near
-// ties than the candidates allowed (a sphere), which keeps the first in canonical order. The frame is never visible to the user: positions, displacements and radii are mapped
-// back before they leave the class.
+// ties than the candidates allowed (a sphere), which keeps the frame of its farthest vertex.
+// The frame is never visible to the user: positions, displacements and radii are mapped back before
+// they leave the class.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CANONICAL_FRAME_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CANONICAL_FRAME_H
