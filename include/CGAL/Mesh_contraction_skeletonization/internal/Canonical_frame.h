@@ -119,63 +119,64 @@ Canonical_frame canonical_frame(const Points& p)
     origin += p.row(i);
   origin /= double(n);
 
+  // farthest vertex; exact ties go to the first in canonical order
+  Eigen::Index far_index = 0;
   double far_distance = -1.;
   for(Eigen::Index i = 0; i < n; ++i)
-    far_distance = std::max(far_distance, (p.row(i) - origin).squaredNorm());
+  {
+    const double d = (p.row(i) - origin).squaredNorm();
+    if(d > far_distance)
+      far_distance = d, far_index = i;
+  }
   const double scale = std::sqrt(far_distance);
   if(!(scale > 0.) || !std::isfinite(scale))
     return Canonical_frame();
-  // the farthest vertices, within the tie tolerance (squared distances: twice the relative tolerance)
-  std::vector<Eigen::Index> far;
-  for(Eigen::Index i = 0; i < n; ++i)
-    if((p.row(i) - origin).squaredNorm() >= (1. - 2. * tie) * far_distance)
-      far.push_back(i);
 
-  std::vector<Canonical_frame> candidates;
-  for(const Eigen::Index f : far)
-  {
-    const Eigen::RowVector3d e1 = (p.row(f) - origin) / std::sqrt((p.row(f) - origin).squaredNorm());
-    const auto orthogonal = [&](Eigen::Index i) {
-      const Eigen::RowVector3d d = p.row(i) - origin;
-      return Eigen::RowVector3d(d - d.dot(e1) * e1);
-    };
-    double off_axis = 0.;
-    for(Eigen::Index i = 0; i < n; ++i)
-      off_axis = std::max(off_axis, orthogonal(i).squaredNorm());
-    if(!(off_axis > 1e-20 * far_distance))
-      continue;
-    for(Eigen::Index i = 0; i < n; ++i)
-      if(orthogonal(i).squaredNorm() >= (1. - 2. * tie) * off_axis)
-      {
-        candidates.push_back(frame_from_axes(origin, e1, orthogonal(i), scale));
-        if(candidates.size() > max_candidates)
-          break;
-      }
-    if(candidates.size() > max_candidates)
-      break;
-  }
-  if(candidates.size() <= 1 || candidates.size() > max_candidates)
-  {
-    // no tie, or too many: the farthest vertex, then the vertex farthest from its axis (the first
-    // in canonical order on an exact tie); the same frame as the single candidate where there is one
-    Eigen::Index far_index = 0;
-    double best = -1.;
-    for(Eigen::Index i = 0; i < n; ++i)
-      if((p.row(i) - origin).squaredNorm() > best)
-        best = (p.row(i) - origin).squaredNorm(), far_index = i;
-    const Eigen::RowVector3d e1 = (p.row(far_index) - origin) / scale;
-    Eigen::RowVector3d e2 = Eigen::RowVector3d::Zero();
+  const auto axis = [&](Eigen::Index f) {
+    return Eigen::RowVector3d((p.row(f) - origin) / std::sqrt((p.row(f) - origin).squaredNorm()));
+  };
+  const auto orthogonal = [&](Eigen::Index i, const Eigen::RowVector3d& e1) {
+    const Eigen::RowVector3d d = p.row(i) - origin;
+    return Eigen::RowVector3d(d - d.dot(e1) * e1);
+  };
+  // the vertex farthest from the line (origin, e1), the first in canonical order on an exact tie, or
+  // -1 if the points do not span a plane; with `ties`, also every vertex within the tie tolerance
+  const auto farthest_from_axis = [&](const Eigen::RowVector3d& e1, std::vector<Eigen::Index>* ties) {
+    Eigen::Index best = -1;
     double off_axis = 0.;
     for(Eigen::Index i = 0; i < n; ++i)
     {
-      const Eigen::RowVector3d d = p.row(i) - origin;
-      const Eigen::RowVector3d orthogonal = d - d.dot(e1) * e1;
-      if(orthogonal.squaredNorm() > off_axis)
-        off_axis = orthogonal.squaredNorm(), e2 = orthogonal;
+      const double o = orthogonal(i, e1).squaredNorm();
+      if(o > off_axis)
+        off_axis = o, best = i;
     }
     if(!(off_axis > 1e-20 * far_distance))
-      return Canonical_frame();
-    return frame_from_axes(origin, e1, e2, scale);
+      return Eigen::Index(-1);
+    for(Eigen::Index i = 0; ties && i < n; ++i)
+      if(orthogonal(i, e1).squaredNorm() >= (1. - 2. * tie) * off_axis) // squared: twice the tolerance
+        ties->push_back(i);
+    return best;
+  };
+
+  // a candidate per pair (farthest vertex, vertex farthest from its axis) within the tie tolerance
+  std::vector<Canonical_frame> candidates;
+  for(Eigen::Index f = 0; f < n && candidates.size() <= max_candidates; ++f)
+  {
+    if(!((p.row(f) - origin).squaredNorm() >= (1. - 2. * tie) * far_distance))
+      continue;
+    const Eigen::RowVector3d e1 = axis(f);
+    std::vector<Eigen::Index> ties;
+    if(farthest_from_axis(e1, &ties) < 0)
+      continue;
+    for(std::size_t t = 0; t < ties.size() && candidates.size() <= max_candidates; ++t)
+      candidates.push_back(frame_from_axes(origin, e1, orthogonal(ties[t], e1), scale));
+  }
+  if(candidates.size() <= 1 || candidates.size() > max_candidates)
+  {
+    // no tie, or too many: the frame without the tie rule (the single candidate, where there is one)
+    const Eigen::RowVector3d e1 = axis(far_index);
+    const Eigen::Index second = farthest_from_axis(e1, nullptr);
+    return second < 0 ? Canonical_frame() : frame_from_axes(origin, e1, orthogonal(second, e1), scale);
   }
 
   // the candidate whose sorted canonical coordinates come first
