@@ -110,8 +110,9 @@ void usage(std::ostream& out)
       << "Progress: one line per contraction iteration on stderr.\n"
       << "Exit status: 0 success; 1 an output file could not be written; 2 usage error (unknown option,\n"
       << "bad value, an output equal to INPUT); 3 the input cannot be processed (missing, empty,\n"
-      << "garbage or truncated file, unknown extension, NaN/infinite coordinates, open mesh without\n"
-      << "--fill-holes, unrepairable surface, solver failure), with a one-line reason on stderr.\n";
+      << "garbage or truncated file, unknown extension, NaN/infinite coordinates, coordinates above\n"
+      << "1e150 in magnitude or a mesh less than 1e-150 across, open mesh without --fill-holes,\n"
+      << "unrepairable surface, solver failure), with a one-line reason on stderr.\n";
 }
 
 struct Usage_error

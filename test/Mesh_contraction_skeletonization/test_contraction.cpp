@@ -792,6 +792,17 @@ BOOST_AUTO_TEST_CASE(invalid_input_throws)
   nan_mesh.point(*nan_mesh.vertices().begin()) = Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.);
   expect_error([&nan_mesh] { Skeletonization s(nan_mesh); }, E::NON_FINITE_POINT, "NaN coordinate");
 
+  // coordinates whose squares overflow or underflow: a clear error instead of a crash (at 1e155 a
+  // squared distance became infinite and CGAL's exact predicates raised SIGFPE) or of every node on
+  // 0 (at 1e-200)
+  for(const double scale : {1e155, 1e-160})
+  {
+    Mesh scaled = make_sphere(1., 12, 6);
+    for(auto v : scaled.vertices())
+      scaled.point(v) = Point(scaled.point(v).x() * scale, scaled.point(v).y() * scale, scaled.point(v).z() * scale);
+    expect_error([&scaled] { Skeletonization s(scaled); }, E::COORDINATE_OUT_OF_RANGE, "sphere scaled by " + std::to_string(scale));
+  }
+
   // (a non-manifold vertex cannot be built in a Surface_mesh through add_face(), which refuses it;
   // so NON_MANIFOLD is not tested here)
 

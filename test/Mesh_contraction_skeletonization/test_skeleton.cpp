@@ -680,7 +680,8 @@ Similarity in_diagonals(Similarity similarity, double diagonal)
 // diagonal).
 BOOST_DATA_TEST_CASE(skeleton_under_similarity,
                      bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "homer.off", "femur.off", "pipe.off"})
-                       * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), random_rotation(1),
+                       * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), uniform_scaling(1e-120),
+                                                             uniform_scaling(1e120), random_rotation(1),
                                                              random_rotation(7), translation(2.5, -1.5, 4.)}),
                      name, transform)
 {

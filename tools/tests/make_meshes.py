@@ -105,7 +105,10 @@ def main():
     off(p("octahedron.off"), OCTA_V, OCTA_F)
     ev, ef = ellipsoid()
     off(p("ellipsoid.off"), ev, ef)
-    for s in ("1e-9", "1e9"):
+    # 1e120 and 1e-120: inside the coordinate range the library accepts (before, the reader's
+    # volume test cubed raw coordinates, overflowed or underflowed, and called such meshes flat);
+    # 1e155 and 1e-160: outside it (squared lengths would overflow or underflow)
+    for s in ("1e-9", "1e9", "1e-120", "1e120", "1e-160", "1e155"):
         off(p("ellipsoid_%s.off" % s), [tuple(c * float(s) for c in x) for x in ev], ef)
 
     # Open: the cube without its top face -> one boundary loop; without top and bottom -> two.

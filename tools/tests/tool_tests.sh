@@ -188,16 +188,19 @@ not_converged)
   ! grep -q "contraction iteration" err.txt || fail "--quiet printed progress"
   ;;
 scale)
-  # Same skeleton (up to the scale) at 1e-9, 1 and 1e9.
+  # Same skeleton (up to the scale) at 1e-120, 1e-9, 1, 1e9 and 1e120; a clear error where squared
+  # lengths would overflow or underflow (1e155 crashed with SIGFPE inside CGAL's exact predicates).
+  run 3 m/ellipsoid_1e155.off; stderr_has "m/ellipsoid_1e155.off: a vertex coordinate has magnitude 3e\\+155, above 1e150"; one_line
+  run 3 m/ellipsoid_1e-160.off; stderr_has "m/ellipsoid_1e-160.off: the mesh is 6.* across .*less than 1e-150"; one_line
   n=$(vertices_of m/ellipsoid.off)
-  for s in "" _1e-9 _1e9; do
+  for s in "" _1e-9 _1e9 _1e-120 _1e120; do
     run 0 m/ellipsoid$s.off --quiet --json e$s.json
     check e$s.json "$n" --components 1 --cycles 0
   done
   "$PY" - <<'EOF' || fail "skeletons differ across scales"
 import json, math
 ref = json.load(open("e.json"))["skeleton"]
-for name, s in (("e_1e-9.json", 1e-9), ("e_1e9.json", 1e9)):
+for name, s in (("e_1e-9.json", 1e-9), ("e_1e9.json", 1e9), ("e_1e-120.json", 1e-120), ("e_1e120.json", 1e120)):
     sk = json.load(open(name))["skeleton"]
     assert len(sk["nodes"]) == len(ref["nodes"]), (name, len(sk["nodes"]), len(ref["nodes"]))
     assert sorted(map(sorted, sk["edges"])) == sorted(map(sorted, ref["edges"])), name

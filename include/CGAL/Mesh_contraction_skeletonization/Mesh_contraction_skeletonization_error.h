@@ -26,7 +26,9 @@ public:
     NON_FINITE_POINT,     ///< a coordinate is NaN or infinite
     SOLVER_FAILURE,       ///< the sparse solver could not factor or solve the contraction system
     INVALID_PARAMETER,    ///< a parameter outside its documented range
-    WRONG_STEP_ORDER      ///< a step was called before the step it needs
+    WRONG_STEP_ORDER,     ///< a step was called before the step it needs
+    COORDINATE_OUT_OF_RANGE ///< a coordinate of magnitude above 1e150, or a mesh less than 1e-150
+                            ///< across, where squared lengths overflow or underflow (rescale it)
   };
 
   /// Creates an error of kind `kind` with message `message`.

@@ -1434,36 +1434,54 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     };
     for(Halfedge_index h : tm.halfedges())
       component[find(tm.source(h))] = find(tm.target(h));
+    // The bounding box of each component first, then its volume in coordinates centred on the box
+    // and divided by its diagonal: scale-free, so that a mesh at 1e150 or 1e-150 (whose cubed
+    // coordinates overflow or underflow) is measured like the same mesh at 1, and a component far
+    // from the origin loses no digits to cancellation.
     std::map<std::size_t, std::array<double, 7> > stats; // volume, bounding box
-    for(Face_index f : tm.faces())
+    for(Vertex_index v : tm.vertices())
     {
-      const Halfedge_index h = tm.halfedge(f);
-      const Point& a = tm.point(tm.source(h));
-      const Point& b = tm.point(tm.target(h));
-      const Point& c = tm.point(tm.target(tm.next(h)));
-      const double v = CGAL::to_double(CGAL::scalar_product(a - CGAL::ORIGIN, CGAL::cross_product(b - CGAL::ORIGIN, c - CGAL::ORIGIN))) / 6.;
-      auto it = stats.find(find(tm.source(h)));
+      if(tm.is_isolated(v)) // in no face: no component of the surface
+        continue;
+      const Point& p = tm.point(v);
+      const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
+      auto it = stats.find(find(v));
       if(it == stats.end())
-      {
-        const double x = CGAL::to_double(a.x()), y = CGAL::to_double(a.y()), z = CGAL::to_double(a.z());
-        it = stats.emplace(find(tm.source(h)), std::array<double, 7>{0., x, y, z, x, y, z}).first;
-      }
+        it = stats.emplace(find(v), std::array<double, 7>{0., x, y, z, x, y, z}).first;
       std::array<double, 7>& st = it->second;
-      st[0] += v;
-      for(const Point* p : {&a, &b, &c})
-        for(int i = 0; i < 3; ++i)
-        {
-          const double x = CGAL::to_double((*p)[i]);
-          st[1 + i] = (std::min)(st[1 + i], x);
-          st[4 + i] = (std::max)(st[4 + i], x);
-        }
+      st[1] = (std::min)(st[1], x), st[2] = (std::min)(st[2], y), st[3] = (std::min)(st[3], z);
+      st[4] = (std::max)(st[4], x), st[5] = (std::max)(st[5], y), st[6] = (std::max)(st[6], z);
     }
+    std::map<std::size_t, std::array<double, 4> > frames; // centre, diagonal
     for(const auto& entry : stats)
     {
       const std::array<double, 7>& st = entry.second;
-      const double diagonal = std::sqrt(CGAL::square(st[4] - st[1]) + CGAL::square(st[5] - st[2]) + CGAL::square(st[6] - st[3]));
-      // 1e-9 of the bounding cube of the diagonal: far below any real shape, far above rounding.
-      if(!(std::abs(st[0]) > 1e-9 * diagonal * diagonal * diagonal))
+      // half the extents first: (max - min) overflows for coordinates near the largest double
+      const double hx = 0.5 * st[4] - 0.5 * st[1], hy = 0.5 * st[5] - 0.5 * st[2], hz = 0.5 * st[6] - 0.5 * st[3];
+      const double largest = (std::max)({hx, hy, hz});
+      const double diagonal = largest > 0. ? 2. * largest * std::sqrt(CGAL::square(hx / largest) + CGAL::square(hy / largest) + CGAL::square(hz / largest)) : 0.;
+      frames[entry.first] = {0.5 * st[1] + 0.5 * st[4], 0.5 * st[2] + 0.5 * st[5], 0.5 * st[3] + 0.5 * st[6], diagonal};
+    }
+    for(Face_index f : tm.faces())
+    {
+      const Halfedge_index h = tm.halfedge(f);
+      const std::size_t c = find(tm.source(h));
+      const std::array<double, 4>& frame = frames[c];
+      if(!(frame[3] > 0.) || !std::isfinite(frame[3]))
+        continue;
+      const auto unit = [&](Vertex_index v) {
+        const Point& p = tm.point(v);
+        return std::array<double, 3>{(CGAL::to_double(p.x()) - frame[0]) / frame[3], (CGAL::to_double(p.y()) - frame[1]) / frame[3],
+                                     (CGAL::to_double(p.z()) - frame[2]) / frame[3]};
+      };
+      const std::array<double, 3> a = unit(tm.source(h)), b = unit(tm.target(h)), d = unit(tm.target(tm.next(h)));
+      stats[c][0] += (a[0] * (b[1] * d[2] - b[2] * d[1]) + a[1] * (b[2] * d[0] - b[0] * d[2]) + a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.;
+    }
+    for(const auto& entry : stats)
+    {
+      // the volume is in units of the diagonal cubed: 1e-9 of it is far below any real shape, far
+      // above rounding
+      if(!(std::abs(entry.second[0]) > 1e-9))
         throw Error(Error::EMPTY_MESH, name + ": a connected component (with vertex "
                                          + std::to_string(report.mesh_to_input[entry.first] != npos ? report.mesh_to_input[entry.first] : entry.first)
                                          + ") encloses no volume (it is flat)");

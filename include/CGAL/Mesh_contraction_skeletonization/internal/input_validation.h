@@ -20,8 +20,11 @@
 #include <boost/functional/hash.hpp>
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -103,6 +106,52 @@ private:
   std::vector<int> index_;
 };
 
+/// Coordinates the pipeline can compute with: every step squares lengths (distances, areas, the
+/// normal equations), so a coordinate above 1e150 in magnitude overflows and a mesh less than 1e-150
+/// across underflows. Measured on an octahedron scaled by s: the skeleton is the scaled one from
+/// s = 1e-160 to 1e153; at 1e155 a squared distance overflowed and CGAL's exact predicates, given an
+/// infinity, stopped the program (SIGFPE from GMP); at 1e-200 every node landed on 0. The bounds
+/// leave a margin on both sides. Only the vertices of `faces` count (an unused vertex is ignored by
+/// the pipeline). Throws COORDINATE_OUT_OF_RANGE, naming the value and what to do.
+inline void check_coordinate_range(const std::vector<std::array<double, 3> >& xyz, const std::vector<Triangle>& faces)
+{
+  typedef Mesh_contraction_skeletonization_error Error;
+  const double largest_coordinate = 1e150, smallest_diagonal = 1e-150;
+  double largest = 0.;
+  std::array<double, 3> low, high;
+  low.fill(std::numeric_limits<double>::infinity());
+  high.fill(-std::numeric_limits<double>::infinity());
+  for(const Triangle& t : faces)
+    for(int v : t)
+      for(std::size_t i = 0; i < 3; ++i)
+      {
+        const double c = xyz[static_cast<std::size_t>(v)][i];
+        largest = (std::max)(largest, std::abs(c));
+        low[i] = (std::min)(low[i], c);
+        high[i] = (std::max)(high[i], c);
+      }
+  std::ostringstream value;
+  value.precision(3);
+  if(largest > largest_coordinate)
+  {
+    value << largest;
+    throw Error(Error::COORDINATE_OUT_OF_RANGE, "a vertex coordinate has magnitude " + value.str()
+                                                  + ", above 1e150: squared lengths would overflow (rescale the mesh)");
+  }
+  // in units of the largest extent, so that a tiny mesh's squares do not underflow here already
+  const double extent = (std::max)({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
+  double sum = 0.;
+  for(std::size_t i = 0; extent > 0. && i < 3; ++i)
+    sum += ((high[i] - low[i]) / extent) * ((high[i] - low[i]) / extent);
+  const double diagonal = extent * std::sqrt(sum);
+  if(!(diagonal >= smallest_diagonal))
+  {
+    value << diagonal;
+    throw Error(Error::COORDINATE_OUT_OF_RANGE, "the mesh is " + value.str()
+                                                  + " across (bounding-box diagonal), less than 1e-150: squared lengths would underflow (rescale the mesh)");
+  }
+}
+
 /// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertex_list[i]`) and
 /// throws a Mesh_contraction_skeletonization_error for the first violated precondition.
 template <class TriangleMesh, class VertexPointMap, class Traits>
@@ -155,6 +204,7 @@ void extract_and_validate(const TriangleMesh& tm, VertexPointMap vpm, const Trai
   }
   if(faces_out.empty())
     throw Error(Error::EMPTY_MESH, "the mesh has no faces");
+  check_coordinate_range(xyz, faces_out);
 
   const std::size_t holes = number_of_boundary_loops(tm);
   if(holes > 0)
