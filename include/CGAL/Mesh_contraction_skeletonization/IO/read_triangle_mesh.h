@@ -15,6 +15,7 @@
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_IO_READ_TRIANGLE_MESH_H
 
 #include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/box_diagonal.h>
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
@@ -1456,10 +1457,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
     for(const auto& entry : stats)
     {
       const std::array<double, 7>& st = entry.second;
-      // half the extents first: (max - min) overflows for coordinates near the largest double
-      const double hx = 0.5 * st[4] - 0.5 * st[1], hy = 0.5 * st[5] - 0.5 * st[2], hz = 0.5 * st[6] - 0.5 * st[3];
-      const double largest = (std::max)({hx, hy, hz});
-      const double diagonal = largest > 0. ? 2. * largest * std::sqrt(CGAL::square(hx / largest) + CGAL::square(hy / largest) + CGAL::square(hz / largest)) : 0.;
+      const double diagonal = Mesh_contraction_internal::box_diagonal({st[1], st[2], st[3]}, {st[4], st[5], st[6]});
       frames[entry.first] = {0.5 * st[1] + 0.5 * st[4], 0.5 * st[2] + 0.5 * st[5], 0.5 * st[3] + 0.5 * st[6], diagonal};
     }
     for(Face_index f : tm.faces())

@@ -13,6 +13,7 @@
 
 #include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/box_diagonal.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -138,12 +139,7 @@ inline void check_coordinate_range(const std::vector<std::array<double, 3> >& xy
     throw Error(Error::COORDINATE_OUT_OF_RANGE, "a vertex coordinate has magnitude " + value.str()
                                                   + ", above 1e150: squared lengths would overflow (rescale the mesh)");
   }
-  // in units of the largest extent, so that a tiny mesh's squares do not underflow here already
-  const double extent = (std::max)({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
-  double sum = 0.;
-  for(std::size_t i = 0; extent > 0. && i < 3; ++i)
-    sum += ((high[i] - low[i]) / extent) * ((high[i] - low[i]) / extent);
-  const double diagonal = extent * std::sqrt(sum);
+  const double diagonal = box_diagonal(low, high);
   if(!(diagonal >= smallest_diagonal))
   {
     value << diagonal;
