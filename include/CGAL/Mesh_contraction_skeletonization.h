@@ -5,7 +5,10 @@
 // by Mesh Contraction", ACM SIGGRAPH 2008. The three steps of the paper live in one header each:
 //   internal/geometry_contraction.h   Section 4, equations (1)-(3)
 //   internal/connectivity_surgery.h   Section 5, equations (4)-(8)
-//   internal/embedding_refinement.h   Section 6, equation (9), and the thickness of Section 8.1
+//   internal/embedding_refinement.h   Section 6, equation (9), and the thickness of Section 8.1;
+//                                     our additions to Section 6 in branch_merging.h,
+//                                     region_slicing.h and node_placement.h (the order of all the
+//                                     refinement's steps: embedding_refinement.h)
 // This file holds the public class that runs them on a user's halfedge graph, and the free function.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_H
@@ -15,12 +18,16 @@
 #include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Canonical_frame.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Index_skeleton.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/branch_merging.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/connectivity_surgery.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/geometry_contraction.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/input_validation.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/node_placement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/proxy_simplification.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/region_slicing.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Iterator_range.h>

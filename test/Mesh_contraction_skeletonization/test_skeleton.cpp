@@ -17,7 +17,10 @@
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Inside_oracle.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/branch_merging.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/node_placement.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/region_slicing.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <algorithm>

@@ -1,0 +1,186 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// === Terminal branches that are no protrusion of the shape (our addition to Section 6)
+//
+// The surgery can leave terminal nodes that stand for no limb: a vertex whose faces were all
+// collapsed into others survives with a couple of neighbours (`merge_small_terminals()`, before
+// equation 9), or a short branch ends inside the ball of its junction (after the nodes are centred,
+// `merge_branches_inside_junction_balls()`). Both merge the branch into its neighbour; its vertices
+// join the neighbour's region, so every input vertex stays in exactly one node, and removing a
+// branch that ends in a node of degree 1 changes neither the cycles nor the components.
+
+#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_BRANCH_MERGING_H
+#define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_BRANCH_MERGING_H
+
+#include <CGAL/Mesh_contraction_skeletonization/internal/Index_skeleton.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_contraction_internal {
+
+/// Regions of fewer input vertices than this span no volume (three points span at most a triangle).
+constexpr std::size_t smallest_terminal_region = 4;
+
+/// Spur removal (our addition; the paper keeps every edge the surgery leaves). The surgery ends when
+/// no face is left, and a vertex whose faces were all collapsed into others can survive as a node of
+/// degree 1 holding itself and at most a couple of neighbours. The refinement then puts that node at
+/// the mean of those surface points, i.e. on the surface: a spur from a junction to the surface that
+/// is no protrusion of the shape (a ball with 24 thin arms got 41 terminals; `femur.off` had 13 such
+/// terminals of 19). A branch that ends in a real protrusion owns the protrusion's cap, at least a
+/// few vertices around the tip (4 enclose a volume). So a terminal node whose region has fewer than
+/// `smallest_terminal_region` vertices is merged into its neighbour: its vertices join the
+/// neighbour's region and the neighbour keeps its position; repeated while the new terminal is as
+/// small. Removing a node of degree 1 changes neither the cycles nor the components; a component of
+/// two nodes is left as it is. Returns the number of nodes removed.
+inline std::size_t merge_small_terminals(Index_skeleton& skeleton)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
+  std::vector<char> alive(m, 1);
+  std::size_t merges = 0;
+  std::vector<int> pending;
+  for(std::size_t k = 0; k < m; ++k)
+    pending.push_back(static_cast<int>(k));
+  while(!pending.empty())
+  {
+    const std::size_t k = static_cast<std::size_t>(pending.back());
+    pending.pop_back();
+    if(!alive[k] || adjacency[k].size() != 1 || skeleton.regions[k].size() >= smallest_terminal_region)
+      continue;
+    const std::size_t nb = static_cast<std::size_t>(adjacency[k][0]);
+    if(adjacency[nb].size() < 2) // two nodes alone: keep the component's two ends
+      continue;
+    std::vector<int>& region = skeleton.regions[nb];
+    region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
+    std::sort(region.begin(), region.end());
+    skeleton.regions[k].clear();
+    adjacency[nb].erase(std::find(adjacency[nb].begin(), adjacency[nb].end(), static_cast<int>(k)));
+    adjacency[k].clear();
+    alive[k] = 0;
+    ++merges;
+    pending.push_back(static_cast<int>(nb)); // it may now be a small terminal itself
+  }
+  if(merges > 0)
+    remove_dead_nodes(skeleton, alive, adjacency);
+  return merges;
+}
+
+/// Our addition, after `centre_terminal_nodes()`: a terminal branch (the path from a node of degree 1
+/// to the first node of degree 3 or more) whose nodes all lie inside the largest ball centred at that
+/// junction that fits in the shape, i.e. closer to the junction than the junction is to the surface,
+/// is merged into the junction: its vertices join the junction's region, the junction keeps its
+/// position.
+///
+/// Why: a protrusion of the shape leaves that ball, by definition: a limb, a finger or a horn reaches
+/// past the surface around its junction. A branch that stays inside is a nub of the surgery (a node
+/// that ended next to a junction with a few faces' worth of vertices) moved by the refinement; the
+/// vertex count of `merge_small_terminals()` misses nubs of 4 or more vertices, whose number grows
+/// with the mesh's resolution. On a ball with 24 thin arms the two nubs that rule left (6 and 8
+/// vertices, 0.2 and 0.3 arm radii long) go, leaving one terminal per arm; on `homer.off` a 29-vertex
+/// nub at the mouth, inside the head's ball. The test uses the shape's own length (the ball's radius),
+/// so it means the same at every resolution and scale.
+///
+/// Branches are taken shortest first (by reach over the ball's radius); a junction always keeps two
+/// edges or more (after a merge the next branch through it reaches on to a farther junction), so no
+/// terminal disappears without its limb and neither the cycles nor the components change. A junction
+/// outside the mesh (none after `move_nodes_inside()`, unless no inside point was found) merges
+/// nothing. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h). Returns
+/// the number of branches merged and adds the number of nodes they had to `nodes_removed`.
+template <class Oracle>
+std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const Oracle& oracle,
+                                                 std::size_t& nodes_removed)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
+  std::vector<char> alive(m, 1);
+  std::vector<double> ball(m, -1.); // the junction's distance to the surface, 0 if outside; computed once
+  const auto ball_radius = [&](std::size_t j) {
+    if(ball[j] < 0.)
+    {
+      const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(j));
+      ball[j] = oracle.is_inside(p) ? oracle.distance_to_surface(p) : 0.;
+    }
+    return ball[j];
+  };
+  struct Branch
+  {
+    double ratio;          // reach / ball radius
+    std::vector<int> path; // tip first, junction last
+    bool operator<(const Branch& other) const
+    {
+      return ratio != other.ratio ? ratio < other.ratio : path.front() < other.path.front();
+    }
+  };
+
+  std::size_t merged = 0;
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<Branch> candidates;
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      if(!alive[t] || adjacency[t].size() != 1)
+        continue;
+      std::vector<int> path(1, static_cast<int>(t));
+      int previous = static_cast<int>(t), current = adjacency[t][0];
+      while(adjacency[static_cast<std::size_t>(current)].size() == 2)
+      {
+        path.push_back(current);
+        const std::vector<int>& a = adjacency[static_cast<std::size_t>(current)];
+        const int next = a[0] != previous ? a[0] : a[1];
+        previous = current;
+        current = next;
+      }
+      const std::size_t j = static_cast<std::size_t>(current);
+      if(adjacency[j].size() < 3) // a path between two terminals: no junction
+        continue;
+      const double radius = ball_radius(j);
+      if(!(radius > 0.))
+        continue;
+      const Eigen::RowVector3d pj = skeleton.positions.row(current);
+      double reach = 0.;
+      for(int k : path)
+        reach = std::max(reach, (skeleton.positions.row(k) - pj).norm());
+      if(reach < radius)
+      {
+        path.push_back(current);
+        candidates.push_back(Branch{reach / radius, std::move(path)});
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    for(const Branch& branch : candidates)
+    {
+      const std::size_t j = static_cast<std::size_t>(branch.path.back());
+      if(adjacency[j].size() < 3) // an earlier merge left it two edges: its branches reach farther now
+        continue;
+      std::vector<int>& region = skeleton.regions[j];
+      for(std::size_t i = 0; i + 1 < branch.path.size(); ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(branch.path[i]);
+        region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
+        skeleton.regions[k].clear();
+        adjacency[k].clear();
+        alive[k] = 0;
+        ++nodes_removed;
+      }
+      std::sort(region.begin(), region.end());
+      const int last = branch.path[branch.path.size() - 2];
+      adjacency[j].erase(std::find(adjacency[j].begin(), adjacency[j].end(), last));
+      ++merged;
+      changed = true;
+    }
+  }
+  if(merged > 0)
+    remove_dead_nodes(skeleton, alive, adjacency);
+  return merged;
+}
+
+} // namespace Mesh_contraction_internal
+} // namespace CGAL
+
+#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_BRANCH_MERGING_H
