@@ -100,6 +100,24 @@ inline std::vector<std::vector<int> > node_neighbors(const Index_skeleton& skele
   return adjacency;
 }
 
+/// Walks from node `from` to its neighbour `next` and on through nodes of degree 2, appending each of
+/// them to `passed`, and returns the first node of another degree, or `from` if the walk comes back to
+/// it (a cycle of nodes of degree 2). `adjacency`: `node_neighbors()`.
+inline int follow_regular_nodes(const std::vector<std::vector<int> >& adjacency, int from, int next,
+                                std::vector<int>& passed)
+{
+  int previous = from, current = next;
+  while(adjacency[static_cast<std::size_t>(current)].size() == 2 && current != from)
+  {
+    passed.push_back(current);
+    const std::vector<int>& a = adjacency[static_cast<std::size_t>(current)];
+    const int after = a[0] == previous ? a[1] : a[0];
+    previous = current;
+    current = after;
+  }
+  return current;
+}
+
 /// Drops the nodes that are not `alive`, keeping the order of the others; the edges are rebuilt from
 /// `adjacency` (node neighbours, already updated for the merges).
 inline void remove_dead_nodes(Index_skeleton& skeleton, const std::vector<char>& alive,

@@ -127,15 +127,7 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
       if(!alive[t] || adjacency[t].size() != 1)
         continue;
       std::vector<int> path(1, static_cast<int>(t));
-      int previous = static_cast<int>(t), current = adjacency[t][0];
-      while(adjacency[static_cast<std::size_t>(current)].size() == 2)
-      {
-        path.push_back(current);
-        const std::vector<int>& a = adjacency[static_cast<std::size_t>(current)];
-        const int next = a[0] != previous ? a[0] : a[1];
-        previous = current;
-        current = next;
-      }
+      const int current = follow_regular_nodes(adjacency, static_cast<int>(t), adjacency[t][0], path);
       const std::size_t j = static_cast<std::size_t>(current);
       if(adjacency[j].size() < 3) // a path between two terminals: no junction
         continue;

@@ -133,16 +133,10 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton, const Vertex_ad
     bool cycle = false;
     for(int s = 0; s < 2 && !cycle; ++s)
     {
-      int previous = k, current = adjacent[start][static_cast<std::size_t>(s)];
-      while(regular(current) && current != k)
-      {
-        visited[static_cast<std::size_t>(current)] = 1;
-        side[static_cast<std::size_t>(s)].push_back(current);
-        const std::vector<int>& a = adjacent[static_cast<std::size_t>(current)];
-        const int next = a[0] == previous ? a[1] : a[0];
-        previous = current;
-        current = next;
-      }
+      std::vector<int>& passed = side[static_cast<std::size_t>(s)];
+      const int current = follow_regular_nodes(adjacent, k, adjacent[start][static_cast<std::size_t>(s)], passed);
+      for(int x : passed)
+        visited[static_cast<std::size_t>(x)] = 1;
       cycle = current == k;
       end[static_cast<std::size_t>(s)] = current;
     }
