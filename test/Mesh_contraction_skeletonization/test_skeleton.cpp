@@ -780,14 +780,28 @@ BOOST_AUTO_TEST_CASE(node_outside_a_c_shape_is_moved_inside)
   BOOST_TEST(internal::move_nodes_inside(kept, oracle, indexed.points) == 0u);
   BOOST_TEST(kept.positions.row(0) == inside_point);
 
-  // the segment test that lets the edge check skip its samples: from the outside mean to an inside
-  // point the segment meets the surface; a segment shorter than the depth of its end does not
+  // the crossings that let the edge check test one sample instead of each: from the outside mean
+  // to an inside point, the side of each of 31 points along the segment, told by the side of the
+  // first and the crossings between, is CGAL's; a segment shorter than the depth of its end, and a
+  // point, cross nothing
   const Eigen::RowVector3d outside_mean = indexed.points.colwise().mean();
-  BOOST_TEST(oracle.segment_meets_surface(outside_mean, inside_point));
+  std::vector<double> crossings;
+  BOOST_TEST_REQUIRE(oracle.surface_crossings(outside_mean, inside_point, crossings));
+  BOOST_TEST(crossings.size() % 2 == 1u); // from outside to inside
+  BOOST_TEST(std::is_sorted(crossings.begin(), crossings.end()));
+  for(int s = 1; s <= 31; ++s)
+  {
+    const double t = s / 32.;
+    const bool flipped = (std::lower_bound(crossings.begin(), crossings.end(), t) - crossings.begin()) % 2 == 1;
+    const Point x = as_point(outside_mean + t * (inside_point - outside_mean));
+    BOOST_TEST((side(x) == CGAL::ON_BOUNDED_SIDE) == flipped, "point " << s << " of 31: " << x);
+  }
   const double depth = oracle.distance_to_surface(inside_point);
   BOOST_TEST_REQUIRE(depth > 0.);
-  BOOST_TEST(!oracle.segment_meets_surface(inside_point, inside_point + Eigen::RowVector3d(0., 0., 0.5 * depth)));
-  BOOST_TEST(!oracle.segment_meets_surface(inside_point, inside_point)); // a point meets nothing
+  BOOST_TEST(oracle.surface_crossings(inside_point, inside_point + Eigen::RowVector3d(0., 0., 0.5 * depth), crossings));
+  BOOST_TEST(crossings.empty());
+  BOOST_TEST(oracle.surface_crossings(inside_point, inside_point, crossings)); // a point crosses nothing
+  BOOST_TEST(crossings.empty());
 
   // and the whole pipeline on the C shape keeps every node inside
   const Pipeline& p = pipeline("gen:c_shape");
@@ -1432,8 +1446,8 @@ BOOST_AUTO_TEST_CASE(edge_split_point_stays_near_the_edge)
       return !(std::abs(x(0) - 0.5) < 0.2 && std::abs(x(1)) < 1e-9 && std::abs(x(2)) < 1e-9);
     }
     double distance_to_surface(const Eigen::RowVector3d&) const { return 0.1; }
-    // no shortcut: every edge is sampled
-    bool segment_meets_surface(const Eigen::RowVector3d&, const Eigen::RowVector3d&) const { return true; }
+    // no crossings known: every sample is tested
+    bool surface_crossings(const Eigen::RowVector3d&, const Eigen::RowVector3d&, std::vector<double>&) const { return false; }
     bool inside_point_near(const Eigen::RowVector3d& p, Eigen::RowVector3d& q) const
     {
       q = p + offset;

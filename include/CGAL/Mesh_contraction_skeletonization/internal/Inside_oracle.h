@@ -20,6 +20,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -150,13 +151,34 @@ public:
     return true;
   }
 
-  /// Whether the segment [a, b] meets the surface. If it does not, all its points are on the same
-  /// side, so one inside test tells for the whole segment.
-  bool segment_meets_surface(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b) const
+  /// Where the segment [a, b] crosses the surface: the parameters t in (0, 1) of the points
+  /// a + t (b - a) on a face's interior, in increasing order, in `crossings`. Between two crossings the
+  /// segment stays on one side, so one inside test and the crossings tell the side of every point of
+  /// the segment (one query for the whole segment instead of one inside test per point: at 1.12M
+  /// vertices, or on a self-intersecting mesh with thousands of nodes, those tests were most of the
+  /// refinement's time). False if a crossing is fragile (near an edge or a vertex of the mesh, or the
+  /// segment near-parallel to a face): the caller then tests each point it needs.
+  bool surface_crossings(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b, std::vector<double>& crossings) const
   {
-    if(tree_->empty() || a == b)
-      return false;
-    return tree_->do_intersect(K::Segment_3(Point(a(0), a(1), a(2)), Point(b(0), b(1), b(2))));
+    crossings.clear();
+    const double length = (b - a).norm();
+    if(tree_->empty() || !(length > 0.))
+      return true;
+    const Eigen::RowVector3d d = (b - a) / length;
+    std::vector<Mesh::Face_index> hits;
+    tree_->all_intersected_primitives(K::Segment_3(Point(a(0), a(1), a(2)), Point(b(0), b(1), b(2))),
+                                      std::back_inserter(hits));
+    for(Mesh::Face_index f : hits)
+    {
+      double t = 0.;
+      const int hit = line_hits_face(a, d, f, t);
+      if(hit < 0)
+        return false;
+      if(hit == 1 && t > 0. && t < length)
+        crossings.push_back(t / length);
+    }
+    std::sort(crossings.begin(), crossings.end());
+    return true;
   }
 
   /// Middle of the inward chord at the surface point closest to `p`; false if no chord is found.
@@ -201,6 +223,19 @@ private:
   // misses, -1 if the answer is fragile (near an edge or vertex, near-parallel, or p on the face).
   int ray_hits_face(const Eigen::RowVector3d& p, const Eigen::RowVector3d& d, Mesh::Face_index f) const
   {
+    double t = 0.;
+    const int hit = line_hits_face(p, d, f, t);
+    if(hit != 1)
+      return hit;
+    if(std::abs(t) <= tolerance_)
+      return -1;
+    return t > 0. ? 1 : 0;
+  }
+
+  // The line p + t d (d of unit length) against face f: 1 if it crosses the face's interior, at t;
+  // 0 if it misses; -1 if the answer is fragile (near an edge or vertex, or near-parallel).
+  int line_hits_face(const Eigen::RowVector3d& p, const Eigen::RowVector3d& d, Mesh::Face_index f, double& t) const
+  {
     const auto h = halfedge(f, mesh_);
     const Point& pa = mesh_.point(source(h, mesh_));
     const Point& pb = mesh_.point(target(h, mesh_));
@@ -216,13 +251,13 @@ private:
     const double u = s.dot(q) / det;
     const Eigen::RowVector3d r = s.cross(e1);
     const double v = d.dot(r) / det;
-    const double t = e2.dot(r) / det;
+    t = e2.dot(r) / det;
     const double margin = 1e-7;
     if(u < -margin || v < -margin || u + v > 1. + margin)
       return 0;
-    if(u < margin || v < margin || u + v > 1. - margin || std::abs(t) <= tolerance_)
+    if(u < margin || v < margin || u + v > 1. - margin)
       return -1;
-    return t > 0. ? 1 : 0;
+    return 1;
   }
 
   bool inward_normal(Mesh::Face_index f, K::Vector_3& n) const

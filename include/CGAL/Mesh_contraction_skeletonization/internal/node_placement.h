@@ -270,7 +270,7 @@ inline double distance_to_segment(const Eigen::RowVector3d& q, const Eigen::RowV
 /// ends (mean distance to the region's vertices) and at most 10% of the smaller distance from its
 /// ends to the surface is only grazing the surface and is left alone (see the comment in the code).
 /// `Oracle` provides `is_inside(p)`, `distance_to_surface(p)`,
-/// `segment_meets_surface(a, b)` and `inside_point_near(p, q)` (Inside_oracle.h). Returns the number
+/// `surface_crossings(a, b, crossings)` and `inside_point_near(p, q)` (Inside_oracle.h). Returns the number
 /// of splits.
 template <class Oracle>
 std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
@@ -287,6 +287,8 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
   // splits left to each edge of the input skeleton, shared by the edges it is split into
   std::vector<std::size_t> splits_left(skeleton.edges.size(), splits_per_edge);
   std::vector<std::pair<int, int> > kept;
+  std::vector<double> crossings;
+  std::vector<char> outside(static_cast<std::size_t>(samples), 0);
   std::size_t splits = 0;
   for(std::size_t w = 0; w < work.size(); ++w)
   {
@@ -295,26 +297,53 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     const Eigen::RowVector3d pa = skeleton.positions.row(e.first), pb = skeleton.positions.row(e.second);
     int first = -1, last = -1;
     double deepest = 0.;
-    // an edge that does not meet the surface lies on one side of it, and one sample tells which:
-    // one segment query instead of `samples` inside tests (two thirds of the edges at 1.12M
-    // vertices: 0.68 s -> 0.42 s)
-    const bool one_side = !oracle.segment_meets_surface(pa, pb);
-    if(one_side && oracle.is_inside(pa + (pb - pa) * (double(samples / 2) / (samples + 1))))
+    if(splits_left[static_cast<std::size_t>(origin)] == 0)
     {
       kept.push_back(e);
       continue;
     }
-    for(int s = 1; s <= samples && splits_left[static_cast<std::size_t>(origin)] > 0; ++s)
+    const auto sample = [&](int s) { return Eigen::RowVector3d(pa + (pb - pa) * (double(s) / (samples + 1))); };
+    // The side of each sample: between two crossings of the edge with the surface it does not change,
+    // so one inside test and the crossings tell every sample's side, the same as one test per sample
+    // on a surface without self-intersections. One test instead of 32: the refinement of CGAL's
+    // cheese.off (genus 133, 308 splits) took 1.64 s, now 0.27 s, and on a copy with noise of 2 mean
+    // edge lengths (self-intersecting, 4499 splits) 125 s, now 28 s; the same skeletons. Where a
+    // crossing is fragile or lies at a sample, each sample gets its own test.
+    bool by_crossings = oracle.surface_crossings(pa, pb, crossings);
+    for(std::size_t c = 0; c < crossings.size() && by_crossings; ++c)
     {
-      const Eigen::RowVector3d x = pa + (pb - pa) * (double(s) / (samples + 1));
-      if(!oracle.is_inside(x))
+      const double at = crossings[c] * (samples + 1);
+      by_crossings = std::abs(at - std::round(at)) > 1e-9 * (samples + 1);
+    }
+    if(by_crossings)
+    {
+      // the middle sample where the edge does not meet the surface (as before crossings were used),
+      // else the first
+      const int reference = crossings.empty() ? samples / 2 : 1;
+      const auto crossings_before = [&](int s) {
+        return std::lower_bound(crossings.begin(), crossings.end(), double(s) / (samples + 1)) - crossings.begin();
+      };
+      const bool reference_inside = oracle.is_inside(sample(reference));
+      if(crossings.empty() && reference_inside)
+      {
+        kept.push_back(e);
+        continue;
+      }
+      const std::ptrdiff_t before_reference = crossings_before(reference);
+      for(int s = 1; s <= samples; ++s)
+        outside[static_cast<std::size_t>(s - 1)] = ((crossings_before(s) - before_reference) % 2 == 0) != reference_inside;
+    }
+    else
+      for(int s = 1; s <= samples; ++s)
+        outside[static_cast<std::size_t>(s - 1)] = !oracle.is_inside(sample(s));
+    for(int s = 1; s <= samples; ++s)
+      if(outside[static_cast<std::size_t>(s - 1)])
       {
         if(first < 0)
           first = s;
         last = s;
-        deepest = std::max(deepest, oracle.distance_to_surface(x));
+        deepest = std::max(deepest, oracle.distance_to_surface(sample(s)));
       }
-    }
     // an edge that only grazes the surface is left alone: whether it does is decided by rounding
     // (a rotated copy of the mesh would split it differently), and it hardly leaves the shape
     double reach = 0.; // how far from the edge its split point may lie (below)
