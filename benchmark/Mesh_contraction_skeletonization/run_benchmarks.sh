@@ -96,6 +96,12 @@ if [ "$run_quality" = 1 ]; then
   python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" > "$results/topology.md.partial"
   mv "$results/topology.md.partial" "$results/topology.md"
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology.date"
+  # the same meshes with noise of 0.5 mean edge lengths along the normals (the quality table's noise)
+  echo "== topology survey under noise" >&2
+  load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+  python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" --noise 0.5 --seed 1 > "$results/topology_noisy.md.partial"
+  mv "$results/topology_noisy.md.partial" "$results/topology_noisy.md"
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology_noisy.date"
 fi
 
 # === Scaling (issue 5).
@@ -270,6 +276,12 @@ computes from the file (Euler characteristic). Listed: the meshes where they dif
 tool warned (it must: "homotopic": false in the JSON and a warning on stderr).
 
 $(section "$results/topology.md" "$results/topology.date")
+
+The same survey on copies of the meshes with Gaussian noise of 0.5 mean edge lengths along the
+vertex normals (\`topology_survey.py --noise 0.5 --seed 1\`; the genus is that of the file), with the
+tool's wall-clock time and node count on each clean mesh and its noisy copy.
+
+$(section "$results/topology_noisy.md" "$results/topology_noisy.date")
 
 ## Scaling: whole pipeline on Loop-subdivided meshes (issue 5)
 
