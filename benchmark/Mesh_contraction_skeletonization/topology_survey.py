@@ -164,7 +164,7 @@ def main(argv):
                 continue
             doc = json.load(open(out))
             if clean is not None:
-                timings.append((name, mesh[0], clean_nodes, clean[1] if clean else None, len(doc["skeleton"]["nodes"]), seconds))
+                timings.append((name, mesh[0], clean_nodes, clean[1], len(doc["skeleton"]["nodes"]), seconds))
             cycles = cycles_per_component(doc["skeleton"])
             warned = "not homotopic" in run.stderr.decode(errors="replace")
             if cycles == genus:
@@ -191,7 +191,7 @@ def main(argv):
     if timings:
         # the largest slow-downs and node-count growths under noise, wall-clock seconds of the tool
         def ratio(a, b):
-            return b / a if a and b is not None else 0.
+            return b / a if a else 0.
         timings.sort(key=lambda t: -ratio(t[3], t[5]))
         print()
         print("Clean against noisy, the 8 largest slow-downs (wall-clock seconds of the tool, nodes):")

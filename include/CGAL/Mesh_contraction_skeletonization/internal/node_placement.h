@@ -302,7 +302,8 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
       kept.push_back(e);
       continue;
     }
-    const auto sample = [&](int s) { return Eigen::RowVector3d(pa + (pb - pa) * (double(s) / (samples + 1))); };
+    // the point at sample position s (1 to `samples`; the split candidates below also use half positions)
+    const auto sample = [&](double s) { return Eigen::RowVector3d(pa + (pb - pa) * (s / (samples + 1))); };
     // The side of each sample: between two crossings of the edge with the surface it does not change,
     // so one inside test and the crossings tell every sample's side, the same as one test per sample
     // on a surface without self-intersections. One test instead of 32: the refinement of CGAL's
@@ -387,7 +388,7 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
       candidates.insert(candidates.begin(), {middle, double(first), double(last)});
     }
     for(const double s : candidates)
-      if(oracle.inside_point_near(pa + (pb - pa) * (s / (samples + 1)), q) && distance_to_segment(q, pa, pb) <= reach
+      if(oracle.inside_point_near(sample(s), q) && distance_to_segment(q, pa, pb) <= reach
          && oracle.is_inside(q))
       {
         found = true;
