@@ -1117,6 +1117,63 @@ BOOST_AUTO_TEST_CASE(terminal_node_goes_to_the_ball_at_its_limb_end)
   BOOST_TEST(c.after_z == c.before_z);
 }
 
+// Terminal centring moves continuously with the input: where the score d(q) - s/2 along the edge has
+// two peaks of nearly the same height, the first maximum jumped from one to the other when the input's
+// rounding changed (a rotated triceratops.off written with 6 digits: 2.3% of the diagonal). A mock
+// distance along the flat-ended tube of the test above: s/2 plus two flat-topped bumps of heights h1
+// (near the end) and h2 (deeper), so the score is the bumps alone.
+namespace {
+struct Two_bump_distance
+{
+  double z0, h1, h2;
+  static double bump(double s, double centre) { return std::min(1., std::max(0., (0.1 - std::abs(s - centre)) / 0.05)); }
+  bool is_inside(const Eigen::RowVector3d&) const { return true; }
+  double distance_to_surface(const Eigen::RowVector3d& q) const
+  {
+    const double s = q(2) - z0;
+    return 0.5 * s + h1 * bump(s, 0.25) + h2 * bump(s, 0.75);
+  }
+};
+
+double terminal_move_along_bumps(double h1, double h2)
+{
+  std::vector<std::pair<double, double> > flat = {{0., -4.}, {0.25, -4.}, {0.5, -4.}, {0.75, -4.}};
+  for(int k = 0; k <= 40; ++k)
+    flat.emplace_back(1., -4. + 0.2 * k);
+  for(double rho : {0.75, 0.5, 0.25, 0.})
+    flat.emplace_back(rho, 4.);
+  const Mesh mesh = make_revolution(flat, 32);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  internal::Index_skeleton skeleton;
+  skeleton.regions.resize(2);
+  for(int v = 0; v < int(indexed.points.rows()); ++v)
+    skeleton.regions[indexed.points(v, 2) < -2.9 ? 0 : 1].push_back(v);
+  skeleton.positions = Eigen::MatrixXd::Zero(2, 3);
+  skeleton.positions(0, 2) = -3.5; // the neighbour at the origin: the move goes along +z
+  skeleton.anchors = skeleton.positions;
+  skeleton.edges = {{0, 1}};
+  const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
+  internal::centre_terminal_nodes(skeleton, indexed, adjacency, Two_bump_distance{-3.5, h1, h2});
+  return skeleton.positions(0, 2) + 3.5;
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(terminal_centring_is_continuous_at_a_tie)
+{
+  // a clear peak: the node goes to it (the first sample of its flat top, within one sample step)
+  const double near_end = terminal_move_along_bumps(1., 0.5);
+  const double deeper = terminal_move_along_bumps(0.5, 1.);
+  BOOST_TEST(std::abs(near_end - 0.2) < 0.04, "clear first peak: moved " << near_end);
+  BOOST_TEST(std::abs(deeper - 0.7) < 0.04, "clear second peak: moved " << deeper);
+  // a tie broken either way by 1e-9: the two results agree, between the peaks (the first maximum
+  // gave the near peak on one side and the deep one on the other, 0.5 apart)
+  const double first_ahead = terminal_move_along_bumps(1. + 1e-9, 1.);
+  const double second_ahead = terminal_move_along_bumps(1., 1. + 1e-9);
+  BOOST_TEST(std::abs(first_ahead - second_ahead) < 1e-6, "tie: " << first_ahead << " against " << second_ahead);
+  BOOST_TEST(first_ahead > near_end + 0.1);
+  BOOST_TEST(first_ahead < deeper - 0.1);
+}
+
 // Medial centring (centre_nodes_on_medial_axis()), on shapes whose skeleton is known. In tubes of
 // revolution around the z axis a regular node off the axis goes to the axis within its plane (its z
 // stays), and so does a junction, which does not slide towards the wide end of a tube that widens

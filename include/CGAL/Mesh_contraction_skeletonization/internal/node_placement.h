@@ -18,8 +18,10 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -196,9 +198,10 @@ std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& 
 /// moves (slope 1) until the ball at q touches the limb's sides, and then stops growing: at a flat end
 /// that point is one limb radius in, at a round end it is the cap's centre, where the medial axis of
 /// such a shape ends. The node moves to the point q = p + s (a - p) / |a - p| that maximises
-/// d(q) - s / 2 over 33 evenly spaced s in [0, reach] (the first maximum), if q is inside. The slope
-/// 1/2 leaves ends that widen slowly where they are (a cone of half-angle below 30 degrees: d grows
-/// at less than half the speed of the move). reach = min(3/4 |a - p|, w), w the width of the region's
+/// d(q) - s / 2 over 33 evenly spaced s in [0, reach], if q is inside; where several peaks of that
+/// score come within one sample step of the best, to their mean weighted by how close (see the code).
+/// The slope 1/2 leaves ends that widen slowly where they are (a cone of half-angle below 30
+/// degrees: d grows at less than half the speed of the move). reach = min(3/4 |a - p|, w), w the width of the region's
 /// boundary loop (`loop_width()` of its vertices that have a mesh edge into another region: the limb's
 /// radius where the end region begins): a short end off a thick part (a nose on a head) goes no
 /// deeper than its own radius instead of into the head, and the node stays apart from its neighbour.
@@ -208,7 +211,7 @@ template <class Oracle>
 std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh,
                                   const Vertex_adjacency& adjacency, const Oracle& oracle)
 {
-  const int steps = 32;
+  constexpr int steps = 32;
   const double slope = 0.5;
   const std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
@@ -227,20 +230,35 @@ std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& 
     if(!(reach > 0.))
       continue;
     const Eigen::RowVector3d direction = (a - p) / length;
-    double best = oracle.distance_to_surface(p);
-    int best_step = 0;
-    for(int i = 1; i <= steps; ++i)
+    std::array<double, steps + 1> score;
+    double best = -std::numeric_limits<double>::infinity();
+    for(int i = 0; i <= steps; ++i)
     {
       const double s = reach * double(i) / steps;
-      const double score = oracle.distance_to_surface(p + s * direction) - slope * s;
-      if(score > best)
-      {
-        best = score;
-        best_step = i;
-      }
+      score[static_cast<std::size_t>(i)] = oracle.distance_to_surface(p + s * direction) - slope * s;
+      best = std::max(best, score[static_cast<std::size_t>(i)]);
     }
-    const Eigen::RowVector3d q = p + (reach * double(best_step) / steps) * direction;
-    if(best_step == 0 || !oracle.is_inside(q))
+    // Where two peaks of the score are nearly as high (an end that widens at about the slope, then
+    // narrows), the first maximum jumped between them under a change of the input's rounding (a
+    // rotated triceratops.off written with 6 digits: a horn's end node 2.3% of the diagonal apart).
+    // So the move is the mean of the peaks (local maxima) weighted by how close each comes to the
+    // best, linearly to 0 at one sample step below it: the node moves continuously with the input, and
+    // with one clear peak (or a score that only falls) it goes to that peak as before.
+    const double tolerance = reach / steps;
+    double weight_sum = 0., weighted_step = 0.;
+    for(int i = 0; i <= steps; ++i)
+    {
+      const std::size_t u = static_cast<std::size_t>(i);
+      const bool peak = (i == 0 || score[u] > score[u - 1]) && (i == steps || score[u] >= score[u + 1]);
+      const double weight = peak ? std::max(0., 1. - (best - score[u]) / tolerance) : 0.;
+      weight_sum += weight;
+      weighted_step += weight * double(i);
+    }
+    const double move = reach * (weighted_step / weight_sum) / steps;
+    if(!(move > 1e-3 * reach))
+      continue;
+    const Eigen::RowVector3d q = p + move * direction;
+    if(!oracle.is_inside(q))
       continue;
     skeleton.positions.row(static_cast<Eigen::Index>(k)) = q;
     ++moved;
