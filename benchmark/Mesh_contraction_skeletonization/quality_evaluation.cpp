@@ -18,7 +18,9 @@
 //     and in thick parts (more nodes in a thick part raise it), the per-vertex mean much less;
 //   - robustness: the change of the skeleton under a random rotation, uniform scaling by 1e-3 and 1e3,
 //     a random vertex and face order, coordinates rounded to single precision (what an STL or a
-//     float PLY file stores: a relative change of at most 6e-8), and Gaussian noise (standard
+//     float PLY file stores: a relative change of at most 6e-8), the rotated mesh with its coordinates
+//     written with 6 significant digits (what `%g` and C++ streams write by default: a user who rotates
+//     a mesh and saves it gets this; a relative change of at most 5e-6), and Gaussian noise (standard
 //     deviation 0.5 mean edge length) along the vertex normals. Change = symmetric Hausdorff distance between the sampled edges of
 //     the two skeletons (each sample to the closest point of the other skeleton's segments) after the
 //     transformation is undone, divided by the bounding-box diagonal of the input mesh.
@@ -68,6 +70,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -448,7 +451,7 @@ struct Method_result
   Topology topo;
   Quality qual;
   // Changes in units of the bounding-box diagonal; empty when not measured.
-  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, noise;
+  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, rotation_6_digits, noise;
 };
 
 struct Mesh_result
@@ -559,6 +562,17 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
                                 return Vec3{double(float(p[0])), double(float(p[1])), double(float(p[2]))};
                               })),
                               [](const Vec3& p) { return p; });
+  // the same rotation, then each coordinate as `%.6g` writes it (a text file's round trip)
+  const auto six_digits = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", x);
+    return std::strtod(text, nullptr);
+  };
+  out.rotation_6_digits = change("rotation_6_digits", runner(map_points(mesh, [&](const Vec3& p) {
+                                   const Vec3 q = rotation.apply(p);
+                                   return Vec3{six_digits(q[0]), six_digits(q[1]), six_digits(q[2])};
+                                 })),
+                                 [&](const Vec3& p) { return rotation.apply_inverse(p); });
   std::mt19937 noise_rng(options.seed + 2);
   out.noise = change("noise", runner(noisy(mesh, 0.5 * mean_edge_length(mesh), noise_rng)), [](const Vec3& p) { return p; });
 }
@@ -681,8 +695,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "\n### Robustness: skeleton change in % of the bounding-box diagonal\n\n"
         << "Each cell: symmetric Hausdorff distance (mean sample distance in parentheses); n = the transformed "
            "run's node count where it differs.\n\n"
-        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | noise 0.5 edge |\n"
-        << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | rotation, 6 digits | noise 0.5 edge |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for(const Mesh_result& r : results)
     {
       if(!r.error.empty())
@@ -693,7 +707,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
         const std::size_t n = m.topo.nodes;
         out << "| " << r.name << " | " << method << " | " << change_cell(m.rotation, n) << " | "
             << change_cell(m.scale_small, n) << " | " << change_cell(m.scale_large, n) << " | "
-            << change_cell(m.order, n) << " | " << change_cell(m.float_rounding, n) << " | " << change_cell(m.noise, n) << " |\n";
+            << change_cell(m.order, n) << " | " << change_cell(m.float_rounding, n) << " | "
+            << change_cell(m.rotation_6_digits, n) << " | " << change_cell(m.noise, n) << " |\n";
       };
       row("ours", r.ours);
       if(r.mcf_run)
@@ -707,6 +722,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
                              std::make_pair("scale x1e3", &method.second->scale_large),
                              std::make_pair("vertex order", &method.second->order),
                              std::make_pair("float coordinates", &method.second->float_rounding),
+                             std::make_pair("rotation, 6 digits", &method.second->rotation_6_digits),
                              std::make_pair("noise", &method.second->noise)})
           if(*t.second && !(*t.second)->ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", " + t.first + ": " + (*t.second)->error + "\n";
@@ -719,9 +735,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   std::size_t counted = 0, counted_pairs = 0;
   double worst_inside = 1.;
   std::string worst_inside_mesh, below_95, centred_worse;
-  double max_rigid = 0., max_noise = 0.;
-  std::size_t failed_rigid = 0, failed_noise = 0;
-  std::string rigid_fail, noise_fail, failed_runs;
+  double max_rigid = 0., max_noise = 0., max_saved = 0.;
+  std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0;
+  std::string rigid_fail, noise_fail, saved_fail, failed_runs;
   for(const Mesh_result& r : results)
   {
     if(!r.error.empty())
@@ -766,6 +782,13 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
         ++failed_noise;
       if(!(noise < 0.02))
         noise_fail += " " + r.name + (std::isfinite(noise) ? " (" + percent(noise) + "%)" : std::string(" (run failed)"));
+      const double saved = r.ours.rotation_6_digits->hausdorff;
+      if(std::isfinite(saved))
+        max_saved = std::max(max_saved, saved);
+      else
+        ++failed_saved;
+      if(!(saved < 0.005))
+        saved_fail += " " + r.name + (std::isfinite(saved) ? " (" + percent(saved) + "%)" : std::string(" (run failed)"));
     }
   }
   const auto verdict = [](bool ok) { return ok ? "met" : "**MISSED**"; };
@@ -793,6 +816,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "| rotation, scaling, vertex order change < 0.5% | max " << percent(max_rigid) << "%"
         << failed_runs_note(failed_rigid) << " | "
         << verdict(rigid_fail.empty()) << " | " << none(rigid_fail) << " |\n";
+    out << "| the same rotation written with 6 digits, change < 0.5% (not in the issue: what a saved copy gives) | max "
+        << percent(max_saved) << "%" << failed_runs_note(failed_saved) << " | " << verdict(saved_fail.empty()) << " | "
+        << none(saved_fail) << " |\n";
     out << "| noise (0.5 mean edge length) change < 2% | max " << percent(max_noise) << "%"
         << failed_runs_note(failed_noise) << " | "
         << verdict(noise_fail.empty()) << " | " << none(noise_fail) << " |\n";
@@ -810,7 +836,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
   std::ofstream out(file);
   out << "mesh,vertices,genus,method,ok,seconds,iterations,converged,nodes,terminals,junctions,cycles,components,"
          "inside_fraction,centredness,vertex_centredness";
-  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "noise"})
+  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "rotation_6_digits", "noise"})
     out << ",hausdorff_" << t << ",mean_change_" << t << ",nodes_" << t;
   out << "\n";
   const auto opt = [](const std::optional<Change>& c) {
@@ -831,7 +857,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
           << m.topo.nodes << ',' << m.topo.terminals << ',' << m.topo.junctions << ',' << m.topo.cycles << ','
           << m.topo.components << ',' << std::setprecision(9) << m.qual.inside_fraction << ',' << m.qual.centredness
           << ',' << m.qual.vertex_centredness << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
-          << ',' << opt(m.float_rounding) << ',' << opt(m.noise) << '\n';
+          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.noise) << '\n';
     };
     row("ours", r.ours);
     if(r.mcf_run)

@@ -262,7 +262,9 @@ Definitions:
   diagonal; in parentheses the mean sample distance, which tells one moved branch from a global
   drift. Transformations: a random rotation (seeded), uniform scaling by 1e-3 and 1e3, a random
   order of vertices and faces, the coordinates rounded to single precision (what an STL file or a
-  float PLY file keeps: a relative change of at most 6e-8), Gaussian noise of standard deviation
+  float PLY file keeps: a relative change of at most 6e-8), the rotated mesh with its coordinates
+  written with 6 significant digits (what \`%g\` and C++ streams write by default, so what a user who
+  rotates a mesh and saves it gets: a relative change of at most 5e-6), Gaussian noise of standard deviation
   0.5 x mean edge length along the vertex normals. CGAL's MCF gives different skeletons from one run to the next on the same
   input, so its robustness numbers vary between runs of the script.
 
