@@ -738,6 +738,16 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   double max_rigid = 0., max_noise = 0., max_saved = 0.;
   std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0;
   std::string rigid_fail, noise_fail, saved_fail, failed_runs;
+  // one change against its target: the largest finite one, the failed runs, the meshes that miss it
+  const auto tally = [](const std::string& mesh, double change, double target, double& largest, std::size_t& failed,
+                        std::string& missing) {
+    if(std::isfinite(change))
+      largest = std::max(largest, change);
+    else
+      ++failed;
+    if(!(change < target))
+      missing += " " + mesh + (std::isfinite(change) ? " (" + percent(change) + "%)" : std::string(" (run failed)"));
+  };
   for(const Mesh_result& r : results)
   {
     if(!r.error.empty())
@@ -769,26 +779,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     {
       const double rigid = std::max({r.ours.rotation->hausdorff, r.ours.scale_small->hausdorff,
                                      r.ours.scale_large->hausdorff, r.ours.order->hausdorff});
-      if(std::isfinite(rigid))
-        max_rigid = std::max(max_rigid, rigid);
-      else
-        ++failed_rigid;
-      if(!(rigid < 0.005))
-        rigid_fail += " " + r.name + (std::isfinite(rigid) ? " (" + percent(rigid) + "%)" : std::string(" (run failed)"));
-      const double noise = r.ours.noise->hausdorff;
-      if(std::isfinite(noise))
-        max_noise = std::max(max_noise, noise);
-      else
-        ++failed_noise;
-      if(!(noise < 0.02))
-        noise_fail += " " + r.name + (std::isfinite(noise) ? " (" + percent(noise) + "%)" : std::string(" (run failed)"));
-      const double saved = r.ours.rotation_6_digits->hausdorff;
-      if(std::isfinite(saved))
-        max_saved = std::max(max_saved, saved);
-      else
-        ++failed_saved;
-      if(!(saved < 0.005))
-        saved_fail += " " + r.name + (std::isfinite(saved) ? " (" + percent(saved) + "%)" : std::string(" (run failed)"));
+      tally(r.name, rigid, 0.005, max_rigid, failed_rigid, rigid_fail);
+      tally(r.name, r.ours.noise->hausdorff, 0.02, max_noise, failed_noise, noise_fail);
+      tally(r.name, r.ours.rotation_6_digits->hausdorff, 0.005, max_saved, failed_saved, saved_fail);
     }
   }
   const auto verdict = [](bool ok) { return ok ? "met" : "**MISSED**"; };
