@@ -1042,13 +1042,20 @@ struct Terminal_move
   std::size_t moved;
 };
 
-// profile: (rho, z) from the south pole (the end) to the north pole; the end region is every vertex
-// below `end_below`
-Terminal_move move_terminal(const std::vector<std::pair<double, double> >& profile, double end_below)
+// the profile (rho, z) of a tube of radius 1 from z = -4 to 4 with flat ends, from the south pole up
+std::vector<std::pair<double, double> > flat_ended_tube_profile()
 {
-  const Mesh mesh = make_revolution(profile, 32);
-  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
-  const internal::Inside_oracle oracle(indexed);
+  std::vector<std::pair<double, double> > flat = {{0., -4.}, {0.25, -4.}, {0.5, -4.}, {0.75, -4.}};
+  for(int k = 0; k <= 40; ++k)
+    flat.emplace_back(1., -4. + 0.2 * k);
+  for(double rho : {0.75, 0.5, 0.25, 0.})
+    flat.emplace_back(rho, 4.);
+  return flat;
+}
+
+// node 0: every vertex below `end_below`, at their mean; node 1: the other vertices, at the origin
+internal::Index_skeleton two_node_end_skeleton(const internal::Indexed_mesh& indexed, double end_below)
+{
   internal::Index_skeleton skeleton;
   skeleton.regions.resize(2);
   for(int v = 0; v < int(indexed.points.rows()); ++v)
@@ -1059,6 +1066,17 @@ Terminal_move move_terminal(const std::vector<std::pair<double, double> >& profi
   skeleton.positions.row(0) /= double(skeleton.regions[0].size());
   skeleton.anchors = skeleton.positions;
   skeleton.edges = {{0, 1}};
+  return skeleton;
+}
+
+// profile: (rho, z) from the south pole (the end) to the north pole; the end region is every vertex
+// below `end_below`
+Terminal_move move_terminal(const std::vector<std::pair<double, double> >& profile, double end_below)
+{
+  const Mesh mesh = make_revolution(profile, 32);
+  const internal::Indexed_mesh indexed = indexed_mesh(mesh);
+  const internal::Inside_oracle oracle(indexed);
+  internal::Index_skeleton skeleton = two_node_end_skeleton(indexed, end_below);
   Terminal_move m;
   m.before_z = skeleton.positions(0, 2);
   m.distance_before = oracle.distance_to_surface(skeleton.positions.row(0));
@@ -1075,12 +1093,7 @@ Terminal_move move_terminal(const std::vector<std::pair<double, double> >& profi
 BOOST_AUTO_TEST_CASE(terminal_node_goes_to_the_ball_at_its_limb_end)
 {
   // flat end at z = -4: a disc, then the tube up to z = 4 and a flat top
-  std::vector<std::pair<double, double> > flat = {{0., -4.}, {0.25, -4.}, {0.5, -4.}, {0.75, -4.}};
-  for(int k = 0; k <= 40; ++k)
-    flat.emplace_back(1., -4. + 0.2 * k);
-  for(double rho : {0.75, 0.5, 0.25, 0.})
-    flat.emplace_back(rho, 4.);
-  const Terminal_move f = move_terminal(flat, -2.9);
+  const Terminal_move f = move_terminal(flat_ended_tube_profile(), -2.9);
   BOOST_TEST(f.distance_before < 0.5); // the region's mean is near the flat end
   BOOST_TEST(f.moved == 1u);
   BOOST_TEST(std::abs(f.after_z - (-3.)) < 0.1, "flat end: node at z = " << f.after_z << ", expected -3");
@@ -1137,24 +1150,13 @@ struct Two_bump_distance
 
 double terminal_move_along_bumps(double h1, double h2)
 {
-  std::vector<std::pair<double, double> > flat = {{0., -4.}, {0.25, -4.}, {0.5, -4.}, {0.75, -4.}};
-  for(int k = 0; k <= 40; ++k)
-    flat.emplace_back(1., -4. + 0.2 * k);
-  for(double rho : {0.75, 0.5, 0.25, 0.})
-    flat.emplace_back(rho, 4.);
-  const Mesh mesh = make_revolution(flat, 32);
+  const Mesh mesh = make_revolution(flat_ended_tube_profile(), 32);
   const internal::Indexed_mesh indexed = indexed_mesh(mesh);
-  internal::Index_skeleton skeleton;
-  skeleton.regions.resize(2);
-  for(int v = 0; v < int(indexed.points.rows()); ++v)
-    skeleton.regions[indexed.points(v, 2) < -2.9 ? 0 : 1].push_back(v);
-  skeleton.positions = Eigen::MatrixXd::Zero(2, 3);
-  skeleton.positions(0, 2) = -3.5; // the neighbour at the origin: the move goes along +z
-  skeleton.anchors = skeleton.positions;
-  skeleton.edges = {{0, 1}};
+  internal::Index_skeleton skeleton = two_node_end_skeleton(indexed, -2.9);
+  const double z0 = skeleton.positions(0, 2); // the neighbour is at the origin: the move goes along +z
   const internal::Vertex_adjacency adjacency(indexed.faces, indexed.number_of_vertices());
-  internal::centre_terminal_nodes(skeleton, indexed, adjacency, Two_bump_distance{-3.5, h1, h2});
-  return skeleton.positions(0, 2) + 3.5;
+  internal::centre_terminal_nodes(skeleton, indexed, adjacency, Two_bump_distance{z0, h1, h2});
+  return skeleton.positions(0, 2) - z0;
 }
 } // namespace
 

@@ -201,9 +201,9 @@ std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& 
 /// d(q) - s / 2 over 33 evenly spaced s in [0, reach], if q is inside; where several peaks of that
 /// score come within one sample step of the best, to their mean weighted by how close (see the code).
 /// The slope 1/2 leaves ends that widen slowly where they are (a cone of half-angle below 30
-/// degrees: d grows at less than half the speed of the move). reach = min(3/4 |a - p|, w), w the width of the region's
-/// boundary loop (`loop_width()` of its vertices that have a mesh edge into another region: the limb's
-/// radius where the end region begins): a short end off a thick part (a nose on a head) goes no
+/// degrees: d grows at less than half the speed of the move). reach = min(3/4 |a - p|, w), w the
+/// width of the region's boundary loop (`loop_width()` of its vertices that have a mesh edge into
+/// another region: the limb's radius where the end region begins): a short end off a thick part (a nose on a head) goes no
 /// deeper than its own radius instead of into the head, and the node stays apart from its neighbour.
 /// The regions are unchanged. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)`
 /// (Inside_oracle.h). Returns the number of nodes moved.
@@ -211,7 +211,7 @@ template <class Oracle>
 std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh,
                                   const Vertex_adjacency& adjacency, const Oracle& oracle)
 {
-  constexpr int steps = 32;
+  constexpr std::size_t steps = 32;
   const double slope = 0.5;
   const std::vector<std::vector<int> > adjacent = node_neighbors(skeleton);
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
@@ -232,11 +232,11 @@ std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& 
     const Eigen::RowVector3d direction = (a - p) / length;
     std::array<double, steps + 1> score;
     double best = -std::numeric_limits<double>::infinity();
-    for(int i = 0; i <= steps; ++i)
+    for(std::size_t i = 0; i <= steps; ++i)
     {
       const double s = reach * double(i) / steps;
-      score[static_cast<std::size_t>(i)] = oracle.distance_to_surface(p + s * direction) - slope * s;
-      best = std::max(best, score[static_cast<std::size_t>(i)]);
+      score[i] = oracle.distance_to_surface(p + s * direction) - slope * s;
+      best = std::max(best, score[i]);
     }
     // Where two peaks of the score are nearly as high (an end that widens at about the slope, then
     // narrows), the first maximum jumped between them under a change of the input's rounding (a
@@ -246,11 +246,10 @@ std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& 
     // with one clear peak (or a score that only falls) it goes to that peak as before.
     const double tolerance = reach / steps;
     double weight_sum = 0., weighted_step = 0.;
-    for(int i = 0; i <= steps; ++i)
+    for(std::size_t i = 0; i <= steps; ++i)
     {
-      const std::size_t u = static_cast<std::size_t>(i);
-      const bool peak = (i == 0 || score[u] > score[u - 1]) && (i == steps || score[u] >= score[u + 1]);
-      const double weight = peak ? std::max(0., 1. - (best - score[u]) / tolerance) : 0.;
+      const bool peak = (i == 0 || score[i] > score[i - 1]) && (i == steps || score[i] >= score[i + 1]);
+      const double weight = peak ? std::max(0., 1. - (best - score[i]) / tolerance) : 0.;
       weight_sum += weight;
       weighted_step += weight * double(i);
     }
