@@ -77,6 +77,11 @@ public:
     }
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
     tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
+    if(mesh.points.rows() > 0)
+    {
+      box_centre_ = 0.5 * (mesh.points.colwise().minCoeff() + mesh.points.colwise().maxCoeff());
+      box_diagonal_ = bounding_box_diagonal(mesh.points);
+    }
   }
 
   /// Strictly inside: a node on the surface is not centred either, so it counts as outside.
@@ -85,7 +90,11 @@ public:
   /// one misses every edge and vertex, and never returned on a degenerate hole-filled tube the fuzzer
   /// found; here a ray that grazes an edge, a vertex or a face's plane is discarded and the next of
   /// seven fixed directions is tried; if all graze, the point counts as outside (the caller then
-  /// looks for another candidate).
+  /// looks for another candidate). Each ray is queried as a segment from `p` to beyond the mesh's
+  /// bounding box: the same faces, but CGAL filters segment-triangle tests with static bounds and
+  /// ray-triangle tests only with interval arithmetic (the refinement of a self-intersecting copy of
+  /// CGAL's cheese.off, with 4499 edge splits, took 20.8-21.4 s with rays and 18.0-18.1 s with
+  /// segments, the same skeleton).
   bool is_inside(const Eigen::RowVector3d& p) const
   {
     constexpr int ray_count = 7;
@@ -97,6 +106,8 @@ public:
       return false;
     std::vector<Mesh::Face_index> hits;
     int inside_votes = 0, outside_votes = 0;
+    // every point beyond this distance from p is outside the bounding box
+    const double reach = (p - box_centre_).norm() + box_diagonal_;
     for(int r = 0; r < ray_count; ++r)
     {
       // stop once the rays left cannot change the majority: the answer is the one all seven
@@ -107,7 +118,8 @@ public:
       const double* dir = directions[r];
       const Eigen::RowVector3d d = Eigen::RowVector3d(dir[0], dir[1], dir[2]).normalized();
       hits.clear();
-      tree_->all_intersected_primitives(K::Ray_3(Point(p(0), p(1), p(2)), K::Vector_3(d(0), d(1), d(2))),
+      const Eigen::RowVector3d far = p + reach * d;
+      tree_->all_intersected_primitives(K::Segment_3(Point(p(0), p(1), p(2)), Point(far(0), far(1), far(2))),
                                         std::back_inserter(hits));
       std::size_t crossings = 0;
       bool grazing = false;
@@ -293,6 +305,8 @@ private:
   std::unique_ptr<Tree> tree_;
   double inward_sign_ = -1.;
   double tolerance_ = 0.;
+  Eigen::RowVector3d box_centre_ = Eigen::RowVector3d::Zero();
+  double box_diagonal_ = 0.;
 };
 
 } // namespace Mesh_contraction_internal
