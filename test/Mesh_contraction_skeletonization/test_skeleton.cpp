@@ -21,6 +21,7 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/node_placement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/region_slicing.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <algorithm>
@@ -747,6 +748,60 @@ BOOST_AUTO_TEST_SUITE_END()
 
 // =====================================================================================================
 BOOST_AUTO_TEST_SUITE(refinement)
+
+// The refinement's inside test (ray parity, each ray walking the AABB tree with our own tests in double
+// precision) gives CGAL's exact Side_of_triangle_mesh answer on meshes that do not intersect
+// themselves: at points just inside and just outside every vertex (along its normal, a tenth of its
+// shortest edge away), where rays pass close to many faces, and at points spread over the bounding box.
+BOOST_DATA_TEST_CASE(inside_test_agrees_with_side_of_triangle_mesh,
+                     bdata::make(std::vector<std::string>{"elephant.off", "eight.off", "knot.off", "rotor.off", "gen:torus",
+                                                          "gen:c_shape", "gen:star5"}),
+                     name)
+{
+  const Mesh& mesh = *pipeline(name).mesh;
+  const internal::Inside_oracle oracle(indexed_mesh(mesh));
+  const CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
+  std::vector<Point> points;
+  for(Vertex v : mesh.vertices())
+  {
+    Vector normal(0., 0., 0.);
+    double shortest = std::numeric_limits<double>::infinity();
+    for(auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+    {
+      normal = normal + CGAL::cross_product(mesh.point(mesh.target(mesh.next(h))) - mesh.point(v),
+                                            mesh.point(mesh.source(h)) - mesh.point(v));
+      shortest = std::min(shortest, std::sqrt(CGAL::squared_distance(mesh.point(v), mesh.point(mesh.source(h)))));
+    }
+    const double length = std::sqrt(normal.squared_length());
+    if(!(length > 0.))
+      continue;
+    for(double sign : {-1., 1.})
+      points.push_back(mesh.point(v) + normal * (sign * 0.1 * shortest / length));
+  }
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0., 1.);
+  for(int k = 0; k < 2000; ++k)
+    points.emplace_back(box.xmin() + unit(random) * (box.xmax() - box.xmin()), box.ymin() + unit(random) * (box.ymax() - box.ymin()),
+                        box.zmin() + unit(random) * (box.zmax() - box.zmin()));
+  std::size_t compared = 0, inside = 0, disagreements = 0;
+  for(const Point& q : points)
+  {
+    const CGAL::Bounded_side exact = side(q);
+    if(exact == CGAL::ON_BOUNDARY)
+      continue;
+    const bool ours = oracle.is_inside(Eigen::RowVector3d(q.x(), q.y(), q.z()));
+    ++compared;
+    inside += ours ? 1 : 0;
+    if(ours != (exact == CGAL::ON_BOUNDED_SIDE) && ++disagreements <= 3)
+      BOOST_TEST_MESSAGE(name << ": at " << q << " ours says " << (ours ? "inside" : "outside"));
+  }
+  BOOST_TEST_MESSAGE(name << ": " << compared << " points, " << inside << " inside, " << disagreements << " disagreements");
+  BOOST_TEST(disagreements == 0u, name << ": " << disagreements << " of " << compared << " points on the other side");
+  // both sides are represented, so the comparison says something
+  BOOST_TEST(inside > compared / 10, name << ": " << inside << " of " << compared << " inside");
+  BOOST_TEST(compared - inside > compared / 10, name << ": " << compared - inside << " of " << compared << " outside");
+}
 
 // The paper admits that centring a node at its region's boundary displacements can leave it outside
 // a C-shaped cross-section; ours moves such a node back inside. Forced case: one node whose region

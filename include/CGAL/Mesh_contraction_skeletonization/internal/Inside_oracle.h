@@ -81,6 +81,7 @@ public:
     {
       box_centre_ = 0.5 * (mesh.points.colwise().minCoeff() + mesh.points.colwise().maxCoeff());
       box_diagonal_ = bounding_box_diagonal(mesh.points);
+      box_margin_ = 1e-9 * box_diagonal_ + 1e-300;
     }
   }
 
@@ -90,11 +91,12 @@ public:
   /// one misses every edge and vertex, and never returned on a degenerate hole-filled tube the fuzzer
   /// found; here a ray that grazes an edge, a vertex or a face's plane is discarded and the next of
   /// seven fixed directions is tried; if all graze, the point counts as outside (the caller then
-  /// looks for another candidate). Each ray is queried as a segment from `p` to beyond the mesh's
-  /// bounding box: the same faces, but CGAL filters segment-triangle tests with static bounds and
-  /// ray-triangle tests only with interval arithmetic (the refinement of a self-intersecting copy of
-  /// CGAL's cheese.off, with 4499 edge splits, took 20.8-21.4 s with rays and 18.0-18.1 s with
-  /// segments, the same skeleton).
+  /// looks for another candidate). Each ray walks the tree with our own tests in double precision
+  /// (`Ray_crossings`) instead of CGAL's listing query, which runs an exact filtered predicate on
+  /// every box and face it visits; a face that our test finds fragile is settled by CGAL's exact
+  /// segment-triangle test, as before. The refinement of a self-intersecting copy of CGAL's cheese.off
+  /// (4499 edge splits, most of the time in inside tests) took 20.8-21.4 s with CGAL's ray query,
+  /// 18.0-18.1 s with its segment query, and 10.2 s now, the same skeleton.
   bool is_inside(const Eigen::RowVector3d& p) const
   {
     constexpr int ray_count = 7;
@@ -104,10 +106,7 @@ public:
                                                     {-0.2357, 0.9428, -0.2357}};
     if(tree_->empty())
       return false;
-    std::vector<Mesh::Face_index> hits;
     int inside_votes = 0, outside_votes = 0;
-    // every point beyond this distance from p is outside the bounding box
-    const double reach = (p - box_centre_).norm() + box_diagonal_;
     for(int r = 0; r < ray_count; ++r)
     {
       // stop once the rays left cannot change the majority: the answer is the one all seven
@@ -116,25 +115,11 @@ public:
       if(inside_votes > outside_votes + rays_left || outside_votes >= inside_votes + rays_left)
         break;
       const double* dir = directions[r];
-      const Eigen::RowVector3d d = Eigen::RowVector3d(dir[0], dir[1], dir[2]).normalized();
-      hits.clear();
-      const Eigen::RowVector3d far = p + reach * d;
-      tree_->all_intersected_primitives(K::Segment_3(Point(p(0), p(1), p(2)), Point(far(0), far(1), far(2))),
-                                        std::back_inserter(hits));
-      std::size_t crossings = 0;
-      bool grazing = false;
-      for(Mesh::Face_index f : hits)
-      {
-        const int hit = ray_hits_face(p, d, f);
-        if(hit < 0)
-        {
-          grazing = true;
-          break;
-        }
-        crossings += static_cast<std::size_t>(hit);
-      }
-      if(grazing)
+      Ray_crossings ray(*this, p, Eigen::RowVector3d(dir[0], dir[1], dir[2]).normalized());
+      tree_->traversal(0, ray);
+      if(ray.fragile)
         continue;
+      const std::size_t crossings = ray.crossings;
       if(crossings % 2 == 1)
         ++inside_votes;
       else
@@ -231,17 +216,73 @@ public:
   }
 
 private:
-  // Moller-Trumbore in double: 1 if the ray p + t d (t > 0) crosses face f's interior, 0 if it
-  // misses, -1 if the answer is fragile (near an edge or vertex, near-parallel, or p on the face).
-  int ray_hits_face(const Eigen::RowVector3d& p, const Eigen::RowVector3d& d, Mesh::Face_index f) const
+  // Traversal traits for `AABB_tree::traversal()` (public, though marked internal in CGAL 5.5; CGAL's
+  // own listing and counting queries are built on it): counts the faces that the ray p + t d (t > 0)
+  // crosses, or stops at the first fragile one. Boxes are tested by slabs in double, enlarged by 1e-9
+  // of the mesh's diagonal so that rounding never drops a box the ray meets; faces by
+  // `line_hits_face()`.
+  struct Ray_crossings
   {
-    double t = 0.;
-    const int hit = line_hits_face(p, d, f, t);
-    if(hit != 1)
-      return hit;
-    if(std::abs(t) <= tolerance_)
-      return -1;
-    return t > 0. ? 1 : 0;
+    const Inside_oracle& oracle;
+    Eigen::RowVector3d p, d;
+    std::size_t crossings = 0;
+    bool fragile = false;
+
+    Ray_crossings(const Inside_oracle& o, const Eigen::RowVector3d& from, const Eigen::RowVector3d& direction)
+      : oracle(o), p(from), d(direction)
+    {}
+    bool go_further() const { return !fragile; }
+    template <class Query>
+    void intersection(const Query&, const Primitive& primitive)
+    {
+      double t = 0.;
+      const int hit = oracle.line_hits_face(p, d, primitive.id(), t);
+      if(hit == 0 || (hit == 1 && t < -oracle.tolerance_))
+        return; // misses, or crosses the line behind p
+      if(hit == 1 && t > oracle.tolerance_)
+      {
+        ++crossings;
+        return;
+      }
+      // too close to call in double: as before, only a face that the ray meets (CGAL's exact
+      // segment-triangle test, to beyond the bounding box) makes the ray fragile
+      fragile = oracle.exactly_meets(p, d, primitive.id());
+    }
+    template <class Query, class Node>
+    bool do_intersect(const Query&, const Node& node) const
+    {
+      const CGAL::Bbox_3& box = node.bbox();
+      const double margin = oracle.box_margin_;
+      double entry = 0., exit = std::numeric_limits<double>::infinity();
+      for(int axis = 0; axis < 3; ++axis)
+      {
+        const double lo = box.min(axis) - margin, hi = box.max(axis) + margin;
+        if(d(axis) == 0.)
+        {
+          if(p(axis) < lo || p(axis) > hi)
+            return false;
+          continue;
+        }
+        double t0 = (lo - p(axis)) / d(axis), t1 = (hi - p(axis)) / d(axis);
+        if(t0 > t1)
+          std::swap(t0, t1);
+        entry = std::max(entry, t0);
+        exit = std::min(exit, t1);
+        if(entry > exit)
+          return false;
+      }
+      return true;
+    }
+  };
+
+  // Whether the segment from p along d to beyond the bounding box meets face f (CGAL's exact test).
+  bool exactly_meets(const Eigen::RowVector3d& p, const Eigen::RowVector3d& d, Mesh::Face_index f) const
+  {
+    const Eigen::RowVector3d far = p + ((p - box_centre_).norm() + box_diagonal_) * d;
+    const auto h = halfedge(f, mesh_);
+    const K::Triangle_3 triangle(mesh_.point(source(h, mesh_)), mesh_.point(target(h, mesh_)),
+                                 mesh_.point(target(next(h, mesh_), mesh_)));
+    return CGAL::do_intersect(K::Segment_3(Point(p(0), p(1), p(2)), Point(far(0), far(1), far(2))), triangle);
   }
 
   // The line p + t d (d of unit length) against face f: 1 if it crosses the face's interior, at t;
@@ -307,6 +348,7 @@ private:
   double tolerance_ = 0.;
   Eigen::RowVector3d box_centre_ = Eigen::RowVector3d::Zero();
   double box_diagonal_ = 0.;
+  double box_margin_ = 0.;
 };
 
 } // namespace Mesh_contraction_internal
