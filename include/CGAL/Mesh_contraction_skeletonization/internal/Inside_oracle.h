@@ -108,7 +108,7 @@ public:
                                                     {0.1961, -0.9806, 0.0123}, {0.3015, 0.3015, -0.9045},
                                                     {-0.4082, -0.8165, -0.4082}, {0.9487, 0.0012, -0.3162},
                                                     {-0.2357, 0.9428, -0.2357}};
-    if(tree_->empty())
+    if(tree_->empty() || !p.allFinite())
       return false;
     // the rays in the order of their way out of the bounding box, shortest first: a ray's cost grows
     // with the boxes it passes, and the majority of all seven does not depend on the order
