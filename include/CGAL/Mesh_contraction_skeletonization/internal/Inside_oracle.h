@@ -78,13 +78,12 @@ public:
       tree_->build();
     }
     inward_sign_ = signed_volume(mesh.faces, mesh.points) >= 0. ? -1. : 1.;
-    tolerance_ = 1e-9 * bounding_box_diagonal(mesh.points);
+    box_diagonal_ = bounding_box_diagonal(mesh.points);
+    tolerance_ = 1e-9 * box_diagonal_;
     if(mesh.points.rows() > 0)
     {
-      box_centre_ = 0.5 * (mesh.points.colwise().minCoeff() + mesh.points.colwise().maxCoeff());
-      box_diagonal_ = bounding_box_diagonal(mesh.points);
-      box_margin_ = 1e-9 * box_diagonal_ + 1e-300;
-      box_extent_ = mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff();
+      box_min_ = mesh.points.colwise().minCoeff();
+      box_max_ = mesh.points.colwise().maxCoeff();
     }
   }
 
@@ -118,7 +117,7 @@ public:
       double exit = std::numeric_limits<double>::infinity();
       for(int axis = 0; axis < 3; ++axis)
       {
-        const double bound = box_centre_(axis) + (directions[r][axis] > 0. ? 0.5 : -0.5) * box_extent_(axis);
+        const double bound = directions[r][axis] > 0. ? box_max_(axis) : box_min_(axis);
         exit = std::min(exit, std::max(0., (bound - p(axis)) / directions[r][axis]));
       }
       order[static_cast<std::size_t>(r)] = {exit, r};
@@ -270,7 +269,7 @@ private:
     bool do_intersect(const Query&, const Node& node) const
     {
       const CGAL::Bbox_3& box = node.bbox();
-      const double margin = oracle.box_margin_;
+      const double margin = oracle.tolerance_;
       double entry = 0., exit = std::numeric_limits<double>::infinity();
       for(int axis = 0; axis < 3; ++axis)
       {
@@ -296,7 +295,7 @@ private:
   // Whether the segment from p along d to beyond the bounding box meets face f (CGAL's exact test).
   bool exactly_meets(const Eigen::RowVector3d& p, const Eigen::RowVector3d& d, Mesh::Face_index f) const
   {
-    const Eigen::RowVector3d far = p + ((p - box_centre_).norm() + box_diagonal_) * d;
+    const Eigen::RowVector3d far = p + ((p - 0.5 * (box_min_ + box_max_)).norm() + box_diagonal_) * d;
     const auto h = halfedge(f, mesh_);
     const K::Triangle_3 triangle(mesh_.point(source(h, mesh_)), mesh_.point(target(h, mesh_)),
                                  mesh_.point(target(next(h, mesh_), mesh_)));
@@ -364,10 +363,8 @@ private:
   std::unique_ptr<Tree> tree_;
   double inward_sign_ = -1.;
   double tolerance_ = 0.;
-  Eigen::RowVector3d box_centre_ = Eigen::RowVector3d::Zero();
   double box_diagonal_ = 0.;
-  double box_margin_ = 0.;
-  Eigen::RowVector3d box_extent_ = Eigen::RowVector3d::Zero();
+  Eigen::RowVector3d box_min_ = Eigen::RowVector3d::Zero(), box_max_ = Eigen::RowVector3d::Zero();
 };
 
 } // namespace Mesh_contraction_internal
