@@ -764,19 +764,14 @@ BOOST_DATA_TEST_CASE(inside_test_agrees_with_side_of_triangle_mesh,
   std::vector<Point> points;
   for(Vertex v : mesh.vertices())
   {
-    Vector normal(0., 0., 0.);
+    const Vector normal = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, mesh);
+    if(normal == CGAL::NULL_VECTOR)
+      continue;
     double shortest = std::numeric_limits<double>::infinity();
     for(auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
-    {
-      normal = normal + CGAL::cross_product(mesh.point(mesh.target(mesh.next(h))) - mesh.point(v),
-                                            mesh.point(mesh.source(h)) - mesh.point(v));
       shortest = std::min(shortest, std::sqrt(CGAL::squared_distance(mesh.point(v), mesh.point(mesh.source(h)))));
-    }
-    const double length = std::sqrt(normal.squared_length());
-    if(!(length > 0.))
-      continue;
     for(double sign : {-1., 1.})
-      points.push_back(mesh.point(v) + normal * (sign * 0.1 * shortest / length));
+      points.push_back(mesh.point(v) + normal * (sign * 0.1 * shortest));
   }
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
   std::mt19937 random(7);
