@@ -21,7 +21,8 @@
 //     float PLY file stores: a relative change of at most 6e-8), the rotated mesh with its coordinates
 //     written with 6 significant digits (what `%g` and C++ streams write by default: a user who rotates
 //     a mesh and saves it gets this; a relative change of at most 5e-6), and Gaussian noise (standard
-//     deviation 0.5 mean edge length) along the vertex normals. Change = symmetric Hausdorff distance between the sampled edges of
+//     deviation 0.5 mean edge length) along the vertex normals, on several copies with their own
+//     noise (--noise-copies). Change = symmetric Hausdorff distance between the sampled edges of
 //     the two skeletons (each sample to the closest point of the other skeleton's segments) after the
 //     transformation is undone, divided by the bounding-box diagonal of the input mesh.
 // and a summary of issue 4's targets.
@@ -32,6 +33,11 @@
 //   --no-mcf-robustness    transformed runs for our skeleton only
 //   --samples-per-edge S   interior samples per skeleton edge (default 20)
 //   --seed N               seed of the rotation, shuffle and noise (default 1)
+//   --noise-copies K       noisy copies per mesh (default 3): the first with the noise of seed N (the
+//                          noise column), the others with their own; one copy's change depends on
+//                          where its noise happened to create or remove a branch, so the table also
+//                          gives the mean and the range over the copies, and the target is judged on
+//                          the worst copy
 //   --csv FILE             also write one CSV row per mesh and method
 //   --unrefined            evaluate our skeleton as the surgery leaves it, before the embedding
 //                          refinement (to see which step a difference comes from)
@@ -452,7 +458,32 @@ struct Method_result
   Quality qual;
   // Changes in units of the bounding-box diagonal; empty when not measured.
   std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, rotation_6_digits, noise;
+  std::vector<Change> noise_copies; // noise first, then the other copies (--noise-copies)
 };
+
+// Hausdorff distances of the noisy copies: mean, smallest and largest (infinite if a run failed).
+struct Copies_summary
+{
+  double mean = 0., smallest = 0., largest = 0., mean_of_means = 0.;
+};
+
+Copies_summary summarize(const std::vector<Change>& copies)
+{
+  Copies_summary s;
+  if(copies.empty())
+    return s;
+  s.smallest = std::numeric_limits<double>::infinity();
+  for(const Change& c : copies)
+  {
+    s.mean += c.hausdorff;
+    s.mean_of_means += c.mean;
+    s.smallest = std::min(s.smallest, c.hausdorff);
+    s.largest = std::max(s.largest, c.hausdorff);
+  }
+  s.mean /= static_cast<double>(copies.size());
+  s.mean_of_means /= static_cast<double>(copies.size());
+  return s;
+}
 
 struct Mesh_result
 {
@@ -497,10 +528,20 @@ std::string change_cell(const std::optional<Change>& c, std::size_t reference_no
   return cell;
 }
 
+// The noisy copies' Hausdorff distances: "mean (smallest-largest)" in % of the diagonal.
+std::string copies_cell(const std::vector<Change>& copies)
+{
+  if(copies.empty())
+    return "-";
+  const Copies_summary s = summarize(copies);
+  return percent(s.mean) + " (" + percent(s.smallest) + "-" + percent(s.largest) + ")";
+}
+
 struct Options
 {
   bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false, uniform_proxy = false;
   std::size_t per_edge = 20;
+  std::size_t noise_copies = 3;
   double perturb = 0.; // > 0: noise of that many mean edge lengths on the input before everything
   std::size_t proxy_vertex_count = std::size_t(-1); // the package's default; 0: no proxy
   unsigned seed = 1;
@@ -574,7 +615,15 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
                                  })),
                                  [&](const Vec3& p) { return rotation.apply_inverse(p); });
   std::mt19937 noise_rng(options.seed + 2);
-  out.noise = change("noise", runner(noisy(mesh, 0.5 * mean_edge_length(mesh), noise_rng)), [](const Vec3& p) { return p; });
+  const double noise_sigma = 0.5 * mean_edge_length(mesh);
+  out.noise = change("noise", runner(noisy(mesh, noise_sigma, noise_rng)), [](const Vec3& p) { return p; });
+  out.noise_copies.assign(1, *out.noise);
+  for(std::size_t c = 1; c < options.noise_copies; ++c)
+  {
+    std::mt19937 copy_rng(options.seed + 2 + 1000 * static_cast<unsigned>(c));
+    const std::string name = "noise_" + std::to_string(c + 1);
+    out.noise_copies.push_back(*change(name.c_str(), runner(noisy(mesh, noise_sigma, copy_rng)), [](const Vec3& p) { return p; }));
+  }
 }
 
 Mesh_result evaluate(const std::string& path, const Options& options)
@@ -695,8 +744,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "\n### Robustness: skeleton change in % of the bounding-box diagonal\n\n"
         << "Each cell: symmetric Hausdorff distance (mean sample distance in parentheses); n = the transformed "
            "run's node count where it differs.\n\n"
-        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | rotation, 6 digits | noise 0.5 edge |\n"
-        << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | rotation, 6 digits | noise 0.5 edge "
+           "| noise, " << options.noise_copies << " copies: mean (smallest-largest) |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for(const Mesh_result& r : results)
     {
       if(!r.error.empty())
@@ -708,7 +758,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
         out << "| " << r.name << " | " << method << " | " << change_cell(m.rotation, n) << " | "
             << change_cell(m.scale_small, n) << " | " << change_cell(m.scale_large, n) << " | "
             << change_cell(m.order, n) << " | " << change_cell(m.float_rounding, n) << " | "
-            << change_cell(m.rotation_6_digits, n) << " | " << change_cell(m.noise, n) << " |\n";
+            << change_cell(m.rotation_6_digits, n) << " | " << change_cell(m.noise, n) << " | " << copies_cell(m.noise_copies)
+            << " |\n";
       };
       row("ours", r.ours);
       if(r.mcf_run)
@@ -735,7 +786,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   std::size_t counted = 0, counted_pairs = 0;
   double worst_inside = 1.;
   std::string worst_inside_mesh, below_95, centred_worse;
-  double max_rigid = 0., max_noise = 0., max_saved = 0.;
+  double max_rigid = 0., max_noise = 0., max_saved = 0., noise_mean_sum = 0.;
+  std::size_t noise_meshes = 0;
   std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0;
   std::string rigid_fail, noise_fail, saved_fail, failed_runs;
   // one change against its target: the largest finite one, the failed runs, the meshes that miss it
@@ -780,7 +832,10 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
       const double rigid = std::max({r.ours.rotation->hausdorff, r.ours.scale_small->hausdorff,
                                      r.ours.scale_large->hausdorff, r.ours.order->hausdorff});
       tally(r.name, rigid, 0.005, max_rigid, failed_rigid, rigid_fail);
-      tally(r.name, r.ours.noise->hausdorff, 0.02, max_noise, failed_noise, noise_fail);
+      const Copies_summary copies = summarize(r.ours.noise_copies);
+      tally(r.name, copies.largest, 0.02, max_noise, failed_noise, noise_fail);
+      noise_mean_sum += copies.mean;
+      ++noise_meshes;
       tally(r.name, r.ours.rotation_6_digits->hausdorff, 0.005, max_saved, failed_saved, saved_fail);
     }
   }
@@ -812,8 +867,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "| the same rotation written with 6 digits, change < 0.5% (not in the issue: what a saved copy gives) | max "
         << percent(max_saved) << "%" << failed_runs_note(failed_saved) << " | " << verdict(saved_fail.empty()) << " | "
         << none(saved_fail) << " |\n";
-    out << "| noise (0.5 mean edge length) change < 2% | max " << percent(max_noise) << "%"
-        << failed_runs_note(failed_noise) << " | "
+    out << "| noise (0.5 mean edge length) change < 2%, the worst of " << options.noise_copies << " copies | max "
+        << percent(max_noise) << "%" << failed_runs_note(failed_noise) << " (mean over meshes and copies "
+        << percent(noise_meshes > 0 ? noise_mean_sum / double(noise_meshes) : 0.) << "%) | "
         << verdict(noise_fail.empty()) << " | " << none(noise_fail) << " |\n";
   }
   if(!failed_runs.empty())
@@ -831,7 +887,18 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
          "inside_fraction,centredness,vertex_centredness";
   for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "rotation_6_digits", "noise"})
     out << ",hausdorff_" << t << ",mean_change_" << t << ",nodes_" << t;
-  out << "\n";
+  out << ",noise_copies,hausdorff_noise_copies_mean,hausdorff_noise_copies_max,mean_change_noise_copies_mean\n";
+  const auto copies_csv = [](const std::vector<Change>& copies) {
+    std::ostringstream s;
+    if(!copies.empty())
+    {
+      const Copies_summary c = summarize(copies);
+      s << std::setprecision(9) << c.mean << ',' << c.largest << ',' << c.mean_of_means;
+    }
+    else
+      s << ",,";
+    return s.str();
+  };
   const auto opt = [](const std::optional<Change>& c) {
     std::ostringstream s;
     if(c)
@@ -850,7 +917,8 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
           << m.topo.nodes << ',' << m.topo.terminals << ',' << m.topo.junctions << ',' << m.topo.cycles << ','
           << m.topo.components << ',' << std::setprecision(9) << m.qual.inside_fraction << ',' << m.qual.centredness
           << ',' << m.qual.vertex_centredness << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
-          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.noise) << '\n';
+          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.noise) << ','
+          << m.noise_copies.size() << ',' << copies_csv(m.noise_copies) << '\n';
     };
     row("ours", r.ours);
     if(r.mcf_run)
@@ -861,7 +929,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
 int usage(const char* program)
 {
   std::cerr << "usage: " << program
-            << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--csv FILE]"
+            << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--noise-copies K] [--csv FILE]"
                " [--unrefined] [--proxy-vertex-count N] [--uniform-proxy] [--perturb S] [--skeleton-dir DIR]"
                " mesh.off [mesh.off ...]\n";
   return 2;
@@ -881,6 +949,12 @@ int main(int argc, char** argv)
     else if(a == "--no-mcf-robustness") options.mcf_robustness = false;
     else if(a == "--samples-per-edge" && has_value) options.per_edge = std::stoul(argv[++i]);
     else if(a == "--seed" && has_value) options.seed = static_cast<unsigned>(std::stoul(argv[++i]));
+    else if(a == "--noise-copies" && has_value)
+    {
+      options.noise_copies = std::stoul(argv[++i]);
+      if(options.noise_copies < 1)
+        return usage(argv[0]);
+    }
     else if(a == "--csv" && has_value) options.csv = argv[++i];
     else if(a == "--unrefined") options.unrefined = true;
     else if(a == "--proxy-vertex-count" && has_value) options.proxy_vertex_count = std::stoul(argv[++i]);

@@ -265,7 +265,10 @@ Definitions:
   float PLY file keeps: a relative change of at most 6e-8), the rotated mesh with its coordinates
   written with 6 significant digits (what \`%g\` and C++ streams write by default, so what a user who
   rotates a mesh and saves it gets: a relative change of at most 5e-6), Gaussian noise of standard deviation
-  0.5 x mean edge length along the vertex normals. CGAL's MCF gives different skeletons from one run to the next on the same
+  0.5 x mean edge length along the vertex normals. The noise is drawn for 3 copies of each mesh: the
+  noise column is the first copy (the same noise as in earlier runs), the next column the mean and
+  the range of the Hausdorff distances over the 3; one copy's change depends on where its noise
+  happened to make or remove a branch, so the target is judged on the worst copy. CGAL's MCF gives different skeletons from one run to the next on the same
   input, so its robustness numbers vary between runs of the script.
 
 $(section "$results/quality.md" "$results/quality.date")
