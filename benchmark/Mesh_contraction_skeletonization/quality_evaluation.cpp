@@ -464,7 +464,7 @@ struct Method_result
 // Hausdorff distances of the noisy copies: mean, smallest and largest (infinite if a run failed).
 struct Copies_summary
 {
-  double mean = 0., smallest = 0., largest = 0., mean_of_means = 0.;
+  double mean = 0., smallest = 0., largest = 0., mean_sample_distance = 0.;
 };
 
 Copies_summary summarize(const std::vector<Change>& copies)
@@ -476,12 +476,12 @@ Copies_summary summarize(const std::vector<Change>& copies)
   for(const Change& c : copies)
   {
     s.mean += c.hausdorff;
-    s.mean_of_means += c.mean;
+    s.mean_sample_distance += c.mean;
     s.smallest = std::min(s.smallest, c.hausdorff);
     s.largest = std::max(s.largest, c.hausdorff);
   }
   s.mean /= static_cast<double>(copies.size());
-  s.mean_of_means /= static_cast<double>(copies.size());
+  s.mean_sample_distance /= static_cast<double>(copies.size());
   return s;
 }
 
@@ -777,6 +777,12 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
                              std::make_pair("noise", &method.second->noise)})
           if(*t.second && !(*t.second)->ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", " + t.first + ": " + (*t.second)->error + "\n";
+    for(const Mesh_result& r : results)
+      for(const auto& method : {std::make_pair("ours", &r.ours), std::make_pair("MCF", &r.mcf)})
+        for(std::size_t c = 1; c < method.second->noise_copies.size(); ++c) // copy 1 is "noise" above
+          if(!method.second->noise_copies[c].ok)
+            failures += std::string("- ") + r.name + ", " + method.first + ", noise copy " + std::to_string(c + 1) + ": "
+                      + method.second->noise_copies[c].error + "\n";
     if(!failures.empty())
       out << "\nFailed transformed runs:\n\n" << failures;
   }
@@ -893,7 +899,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
     if(!copies.empty())
     {
       const Copies_summary c = summarize(copies);
-      s << std::setprecision(9) << c.mean << ',' << c.largest << ',' << c.mean_of_means;
+      s << std::setprecision(9) << c.mean << ',' << c.largest << ',' << c.mean_sample_distance;
     }
     else
       s << ",,";
