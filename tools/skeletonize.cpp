@@ -661,8 +661,13 @@ int main(int argc, char** argv)
   {
     // Messages from the reader start with the file name; the library's own (validation, solver)
     // do not, so name the file here.
-    const std::string what = e.what();
+    std::string what = e.what();
     const bool named = what.compare(0, options.input.size(), options.input) == 0;
+    // The library names its named parameter; a user of the tool needs the option.
+    const std::string library_hint = " (the named parameter fill_holes(true) closes them)";
+    const std::size_t hint = what.find(library_hint);
+    if(hint != std::string::npos)
+      what.replace(hint, library_hint.size(), " (--fill-holes closes them)");
     std::cerr << program << ": error: " << (named ? "" : options.input + ": ") << what << "\n";
     return e.kind() == CGAL::Mesh_contraction_skeletonization_error::INVALID_PARAMETER ? EXIT_USAGE : EXIT_BAD_INPUT;
   }

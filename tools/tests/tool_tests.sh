@@ -122,7 +122,7 @@ octahedron)
   check o.json 6 --components 1 --cycles 0 --svg o.svg
   ;;
 hole)
-  run 3 m/cube_open1.off; stderr_has "m/cube_open1.off: .*1 boundary loop"; one_line
+  run 3 m/cube_open1.off; stderr_has "m/cube_open1.off: .*1 boundary loop \\(--fill-holes closes them\\)"; one_line
   run 3 m/cube_open2.off; stderr_has "2 boundary loops"
   run 0 m/cube_open1.off --fill-holes --json h.json --correspondence h.csv
   stderr_has "holes filled"

@@ -1257,7 +1257,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   if(!loops.empty() && !fill)
     throw Error(Error::OPEN_MESH, name + ": the mesh is not closed: it has " + std::to_string(loops.size())
                                     + " boundary loop" + (loops.size() > 1 ? "s" : "")
-                                    + " (fill them with the fill_holes option)");
+                                    + " (the named parameter fill_holes(true) closes them)");
   const auto hole_filling_failed = [&]() {
     return Error(Error::OPEN_MESH, name + ": hole filling failed on one of the " + std::to_string(loops.size())
                                      + " boundary loops");
