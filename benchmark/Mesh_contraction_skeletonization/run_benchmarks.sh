@@ -102,6 +102,12 @@ if [ "$run_quality" = 1 ]; then
   python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" --noise 0.5 --seed 1 > "$results/topology_noisy.md.partial"
   mv "$results/topology_noisy.md.partial" "$results/topology_noisy.md"
   echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology_noisy.date"
+  # the same meshes through the fast path (issue 5): a proxy of a third of each mesh's vertices
+  echo "== topology survey on proxies" >&2
+  load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+  python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" --proxy-third > "$results/topology_proxy.md.partial"
+  mv "$results/topology_proxy.md.partial" "$results/topology_proxy.md"
+  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology_proxy.date"
 fi
 
 # === Scaling (issue 5).
@@ -287,6 +293,13 @@ vertex normals (\`topology_survey.py --noise 0.5 --seed 1\`; the genus is that o
 tool's wall-clock time and node count on each clean mesh and its noisy copy.
 
 $(section "$results/topology_noisy.md" "$results/topology_noisy.date")
+
+The same survey through the fast path for large meshes (issue 5): every mesh of at least 300
+vertices contracted on a proxy of a third of its vertices (\`topology_survey.py --proxy-third\`, the
+tool's \`--proxy-vertices\`). The data set's meshes with many tunnels are all below the default proxy
+threshold (40000 vertices), so this is where the proxy meets them.
+
+$(section "$results/topology_proxy.md" "$results/topology_proxy.date")
 
 ## Scaling: whole pipeline on Loop-subdivided meshes (issue 5)
 

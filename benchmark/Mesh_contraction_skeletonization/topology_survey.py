@@ -7,8 +7,12 @@
 # (standard deviation) along the vertex normals, seeded by --seed N (default 1) and the file's name:
 # noise leaves the genus as it is, and a noisy scan must keep its tunnels. The table then also gives
 # the node counts and times, clean and noisy.
+# With --proxy-third, every mesh of at least 300 vertices is contracted on a proxy of a third of its
+# vertices (`--proxy-vertices`, whose smallest value is 100; the tool uses a proxy above twice that
+# size): the fast path for large meshes (issue 5) must keep the genus too, and the data set's meshes
+# with many tunnels (cheese.off: 133) are all below the default threshold of 40000 vertices.
 #
-# usage: topology_survey.py TOOL MESH_DIR [--timeout SECONDS] [--noise S [--seed N]]
+# usage: topology_survey.py TOOL MESH_DIR [--timeout SECONDS] [--noise S [--seed N]] [--proxy-third]
 import collections
 import json
 import math
@@ -115,11 +119,11 @@ def short(values):
     return str(values) if len(values) <= 4 else "%d components, sum %d" % (len(values), sum(values))
 
 
-def run_tool(tool, path, out, timeout):
+def run_tool(tool, path, out, timeout, extra=()):
     """(completed process, seconds), or None on timeout."""
     start = time.monotonic()
     try:
-        run = subprocess.run([tool, path, "--json", out, "--quiet"], capture_output=True, timeout=timeout)
+        run = subprocess.run([tool, path, "--json", out, "--quiet"] + list(extra), capture_output=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return None
     return run, time.monotonic() - start
@@ -130,6 +134,9 @@ def main(argv):
     timeout = int(argv[argv.index("--timeout") + 1]) if "--timeout" in argv else 300
     noise = float(argv[argv.index("--noise") + 1]) if "--noise" in argv else 0.
     seed = int(argv[argv.index("--seed") + 1]) if "--seed" in argv else 1
+    proxy_third = "--proxy-third" in argv
+    smallest_for_proxy = 300  # a third of it is the tool's smallest proxy size
+    too_small = []
     rows, surveyed, matching, skipped, matching_with_tunnels = [], 0, 0, [], []
     timings = []  # (name, vertices, clean nodes, clean s, noisy nodes, noisy s) with --noise
     with tempfile.TemporaryDirectory() as work:
@@ -146,13 +153,19 @@ def main(argv):
                 continue
             path = os.path.join(mesh_dir, name)
             out = os.path.join(work, "s.json")
+            extra = []
+            if proxy_third:
+                if mesh[0] < smallest_for_proxy:
+                    too_small.append(name)
+                    continue
+                extra = ["--proxy-vertices", str(mesh[0] // 3)]
             clean = None
             if noise > 0.:
                 clean = run_tool(tool, path, out, timeout)
                 clean_nodes = len(json.load(open(out))["skeleton"]["nodes"]) if clean and clean[0].returncode == 0 else None
                 path = os.path.join(work, name)
                 write_noisy_copy(mesh[2], mesh[1], noise, random.Random("%d %s" % (seed, name)), path)
-            result = run_tool(tool, path, out, timeout)
+            result = run_tool(tool, path, out, timeout, extra)
             if result is None:
                 rows.append((name, mesh[0], short(genus), "timeout", ""))
                 continue
@@ -184,10 +197,15 @@ def main(argv):
     what = "closed 2-manifold triangle meshes"
     if noise > 0.:
         what += " with noise of %g mean edge lengths along the normals (seed %d)" % (noise, seed)
+    if proxy_third:
+        what += " contracted on a proxy of a third of their vertices"
     print("%d of %d %s: skeleton cycles = genus on every component; "
           "%d of them have tunnels: %s. %d other OFF files skipped (open, non-manifold, polygonal or "
           "unreadable here)." % (matching, surveyed, what, len(matching_with_tunnels), ", ".join(matching_with_tunnels),
                                  len(skipped)))
+    if too_small:
+        print("%d of the closed 2-manifold triangle meshes have fewer than %d vertices and were left out "
+              "(too small for a proxy)." % (len(too_small), smallest_for_proxy))
     if timings:
         # the largest slow-downs and node-count growths under noise, wall-clock seconds of the tool
         def ratio(a, b):

@@ -1734,12 +1734,14 @@ BOOST_AUTO_TEST_CASE(named_parameters_match_setters)
 // connectivity_surgery() on a fresh object contracts first; the node positions of the surgery are
 // contracted positions of vertices.
 // Issue 5: large meshes are contracted on a simplified proxy. Forced here on CGAL's elephant (2775
-// vertices) and eight (766) with a proxy of a third of their vertices: the proxy must keep the
+// vertices), eight (315), turbine (9210, genus 11) and cheese (8629, genus 133: its proxy keeps 133
+// tunnels in 2876 vertices) with a proxy of a third of their vertices: the proxy must keep the
 // topology (cycles = genus, one component), every input vertex must land in exactly one node, and
 // the nodes must be inside the mesh. The geometry is not the direct solve's: a proxy this coarse
 // changes the contraction's sampling (the Hausdorff distance to the direct skeleton is printed; the
 // quality at real sizes, 20k-vertex proxies of 44k-416k meshes, is compared in benchmark/RESULTS.md).
-BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping, bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
+BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping,
+                     bdata::make(std::vector<std::string>{"elephant.off", "eight.off", "turbine.off", "cheese.off"}), name)
 {
   const Pipeline& direct = pipeline(name);
   Skeletonization skeletonization(*direct.mesh);
