@@ -22,4 +22,12 @@ if(MCS_BUILD_TESTS)
                    -DPROGRAM=$<TARGET_FILE:mcs_quality_evaluation>
                    -DMESH=${MCS_MESH_DIR}/elephant.off
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/quality_smoke_test.cmake)
+  # Keeps the scaling curve's script working on the report it is drawn from (it fails when it finds
+  # no row with numbers).
+  find_program(MCS_PYTHON3 python3)
+  if(MCS_PYTHON3)
+    add_test(NAME benchmark_plot_scaling
+             COMMAND ${MCS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_scaling.py
+                     ${CMAKE_CURRENT_SOURCE_DIR}/RESULTS.md ${CMAKE_CURRENT_BINARY_DIR}/scaling_test.svg)
+  endif()
 endif()

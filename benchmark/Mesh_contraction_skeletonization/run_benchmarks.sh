@@ -222,6 +222,12 @@ if [ -z "$notes" ]; then
   notes="$(printf '%s\n%s\n%s' '<!-- analysis begin -->' '_No analysis written yet._' '<!-- analysis end -->')"
 fi
 
+# The scaling curve (issue 5: "show the curve"), an SVG next to the report, drawn from the table.
+scaling_figure=""
+if [ -f "$results/scaling.md" ] && python3 "$here/plot_scaling.py" "$results/scaling.md" "$(dirname "$output")/scaling.svg"; then
+  scaling_figure='![The scaling series: seconds, microseconds per vertex and peak memory against the number of vertices, ours and MCF (log scales)](scaling.svg)'
+fi
+
 tmp="$output.partial"
 {
   cat <<EOF
@@ -314,6 +320,8 @@ vertices: \`--max-vertices 1700000\`), man at level 3 (1.12M); default up to 104
 for all up to 1.12M.
 
 $(section "$results/scaling.md" "$results/scaling.date")
+
+$scaling_figure
 
 ## Fast path vs direct solve (issue 5)
 
