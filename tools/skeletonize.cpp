@@ -664,7 +664,7 @@ int main(int argc, char** argv)
     std::string what = e.what();
     const bool named = what.compare(0, options.input.size(), options.input) == 0;
     // The library names its named parameter; a user of the tool needs the option.
-    const std::string library_hint = " (the named parameter fill_holes(true) closes them)";
+    const std::string library_hint = CGAL::Mesh_contraction_internal::open_mesh_hint;
     const std::size_t hint = what.find(library_hint);
     if(hint != std::string::npos)
       what.replace(hint, library_hint.size(), " (--fill-holes closes them)");

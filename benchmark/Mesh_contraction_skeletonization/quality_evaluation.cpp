@@ -768,6 +768,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     std::string failures;
     for(const Mesh_result& r : results)
       for(const auto& method : {std::make_pair("ours", &r.ours), std::make_pair("MCF", &r.mcf)})
+      {
         for(const auto& t : {std::make_pair("rotation", &method.second->rotation),
                              std::make_pair("scale x1e-3", &method.second->scale_small),
                              std::make_pair("scale x1e3", &method.second->scale_large),
@@ -777,12 +778,11 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
                              std::make_pair("noise", &method.second->noise)})
           if(*t.second && !(*t.second)->ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", " + t.first + ": " + (*t.second)->error + "\n";
-    for(const Mesh_result& r : results)
-      for(const auto& method : {std::make_pair("ours", &r.ours), std::make_pair("MCF", &r.mcf)})
         for(std::size_t c = 1; c < method.second->noise_copies.size(); ++c) // copy 1 is "noise" above
           if(!method.second->noise_copies[c].ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", noise copy " + std::to_string(c + 1) + ": "
                       + method.second->noise_copies[c].error + "\n";
+      }
     if(!failures.empty())
       out << "\nFailed transformed runs:\n\n" << failures;
   }

@@ -135,6 +135,10 @@ struct Triangle_mesh_repair_report
 
 namespace Mesh_contraction_internal {
 
+// The end of the error for an open mesh without `fill_holes(true)`; the command-line tool replaces
+// it with its own option's name.
+constexpr const char* open_mesh_hint = " (the named parameter fill_holes(true) closes them)";
+
 typedef Mesh_contraction_skeletonization_error Error;
 
 inline std::string lowercase_extension(const std::string& fname)
@@ -1257,7 +1261,7 @@ void repair_triangle_mesh(const std::vector<Point>& points, const PolygonRange& 
   if(!loops.empty() && !fill)
     throw Error(Error::OPEN_MESH, name + ": the mesh is not closed: it has " + std::to_string(loops.size())
                                     + " boundary loop" + (loops.size() > 1 ? "s" : "")
-                                    + " (the named parameter fill_holes(true) closes them)");
+                                    + Mesh_contraction_internal::open_mesh_hint);
   const auto hole_filling_failed = [&]() {
     return Error(Error::OPEN_MESH, name + ": hole filling failed on one of the " + std::to_string(loops.size())
                                      + " boundary loops");
