@@ -42,6 +42,20 @@ else()
   message(STATUS "OpenMesh not found (apt-get install libopenmesh-dev): OpenMesh is not tested")
 endif()
 
+# CHOLMOD (Debian's libsuitesparse-dev, installed by scripts/install_dependencies.sh): the api suite
+# then also runs the contraction with CHOLMOD's supernodal factorization plugged in through
+# Eigen_normal_equation_solver_traits, as the user manual describes.
+find_path(MCS_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(MCS_CHOLMOD_LIBRARY cholmod)
+if(MCS_CHOLMOD_INCLUDE_DIR AND MCS_CHOLMOD_LIBRARY)
+  target_compile_definitions(test_contraction PRIVATE MCS_TEST_CHOLMOD)
+  target_include_directories(test_contraction PRIVATE ${MCS_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(test_contraction PRIVATE ${MCS_CHOLMOD_LIBRARY})
+  message(STATUS "CHOLMOD found: test_contraction checks it as a solver model")
+else()
+  message(STATUS "CHOLMOD not found (apt-get install libsuitesparse-dev): CHOLMOD is not tested")
+endif()
+
 # Sections 5 and 6: the skeleton's topology, mapping, determinism, refinement and radii.
 mcs_add_boost_test(test_skeleton
   SOURCES test_skeleton.cpp

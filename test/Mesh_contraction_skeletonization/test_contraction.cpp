@@ -30,6 +30,10 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/generators.h>
 
+#ifdef MCS_TEST_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -809,6 +813,168 @@ BOOST_AUTO_TEST_CASE(invalid_input_throws)
   Skeletonization s(cached_mesh("eight.off"));
   Skeleton skeleton;
   expect_error([&] { s.refine_embedding(skeleton); }, E::WRONG_STEP_ORDER, "refinement before surgery");
+}
+
+
+// === The solver concept (NormalEquationSolverTraits), with models other than the default
+
+// Wraps the default model and records what the contraction asks of it; `fail_factorizations` makes
+// that many factorizations fail, `non_finite_solves` that many solves return NaN. The contraction
+// default-constructs its model, hence the counters of the whole process.
+struct Solver_log
+{
+  std::size_t analyses = 0, factorizations = 0, solves = 0, guesses_with_wrong_size = 0;
+  std::size_t fail_factorizations = 0, non_finite_solves = 0;
+  Eigen::Index rows = 0;
+};
+Solver_log solver_log;
+
+struct Recording_solver_traits
+{
+  typedef CGAL::Eigen_normal_equation_solver_traits<>::Matrix Matrix;
+  typedef CGAL::Eigen_normal_equation_solver_traits<>::Dense_matrix Dense_matrix;
+  bool analyze_pattern(const Matrix& m)
+  {
+    ++solver_log.analyses;
+    solver_log.rows = m.rows();
+    return solver_.analyze_pattern(m);
+  }
+  bool factorize(const Matrix& m)
+  {
+    ++solver_log.factorizations;
+    if(solver_log.fail_factorizations > 0)
+    {
+      --solver_log.fail_factorizations;
+      return false;
+    }
+    return solver_.factorize(m);
+  }
+  bool solve(const Dense_matrix& b, Dense_matrix& x)
+  {
+    ++solver_log.solves;
+    // the concept: on entry x holds the current positions, one row per vertex
+    if(x.rows() != solver_log.rows || b.rows() != solver_log.rows || !x.allFinite())
+      ++solver_log.guesses_with_wrong_size;
+    const bool ok = solver_.solve(b, x);
+    if(solver_log.non_finite_solves > 0)
+    {
+      --solver_log.non_finite_solves;
+      x(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    }
+    return ok;
+  }
+  CGAL::Eigen_normal_equation_solver_traits<> solver_;
+};
+
+typedef CGAL::Mesh_contraction_skeletonization<Mesh, CGAL::Default, CGAL::Default, Recording_solver_traits>
+  Recorded_skeletonization;
+
+// The calls come as the concept says: the pattern analysed once per contraction (again after a
+// restart), then one factorization and one solve per iteration, on n x n systems; and a model that
+// computes what the default computes gives the default's result, bit for bit.
+BOOST_AUTO_TEST_CASE(solver_concept_call_order)
+{
+  const Mesh& mesh = cached_mesh("elephant.off");
+  solver_log = Solver_log();
+  Recorded_skeletonization s(mesh);
+  s.contract_until_convergence();
+  BOOST_TEST(solver_log.analyses == 1u);
+  BOOST_TEST(solver_log.factorizations == s.iterations());
+  BOOST_TEST(solver_log.solves == s.iterations());
+  BOOST_TEST(solver_log.rows == Eigen::Index(mesh.number_of_vertices()));
+  BOOST_TEST(solver_log.guesses_with_wrong_size == 0u);
+  BOOST_TEST(s.iterations() == cached_contraction("elephant.off").iterations);
+  Skeletonization reference(mesh);
+  reference.contract_until_convergence();
+  std::size_t different = 0;
+  for(Vertex v : mesh.vertices())
+    different += s.contracted_point(v) != reference.contracted_point(v);
+  BOOST_TEST(different == 0u);
+
+  s.set_contraction_strength(4e-3); // a restart: the pattern is analysed again
+  s.contract_geometry();
+  BOOST_TEST(solver_log.analyses == 2u);
+}
+
+// A failed factorization is retried with W_L halved (the matrix is then better conditioned), and
+// the contraction goes on; so is a solution with a non-finite entry.
+BOOST_AUTO_TEST_CASE(solver_failures_are_retried)
+{
+  const Mesh& mesh = cached_mesh("eight.off");
+  for(int kind = 0; kind < 2; ++kind)
+  {
+    solver_log = Solver_log();
+    (kind == 0 ? solver_log.fail_factorizations : solver_log.non_finite_solves) = 2;
+    Recorded_skeletonization s(mesh);
+    s.contract_until_convergence();
+    BOOST_TEST(s.is_converged());
+    BOOST_TEST(solver_log.factorizations == s.iterations() + 2u);
+    Skeleton skeleton;
+    s(skeleton);
+    const Skeleton_invariants inv = invariants(skeleton);
+    BOOST_TEST(inv.cycles == long(total_genus(mesh)), inv.str()); // eight.off: genus 2
+    BOOST_TEST(inv.components == 1u);
+  }
+}
+
+// A solver that keeps failing stops the contraction with SOLVER_FAILURE after the first attempt and
+// seven retries, and leaves the contracted positions as they were before that iteration.
+BOOST_AUTO_TEST_CASE(persistent_solver_failure_throws)
+{
+  const Mesh& mesh = cached_mesh("eight.off");
+  solver_log = Solver_log();
+  Recorded_skeletonization s(mesh);
+  s.contract_geometry();
+  std::vector<Point> before;
+  for(Vertex v : mesh.vertices())
+    before.push_back(s.contracted_point(v));
+  solver_log.fail_factorizations = std::numeric_limits<std::size_t>::max();
+  const std::size_t factorizations = solver_log.factorizations;
+  bool thrown = false;
+  try
+  {
+    s.contract_geometry();
+  }
+  catch(const CGAL::Mesh_contraction_skeletonization_error& e)
+  {
+    thrown = e.kind() == CGAL::Mesh_contraction_skeletonization_error::SOLVER_FAILURE;
+  }
+  BOOST_TEST(thrown);
+  BOOST_TEST(solver_log.factorizations - factorizations == 8u);
+  BOOST_TEST(s.iterations() == 1u);
+  std::size_t moved = 0, k = 0;
+  for(Vertex v : mesh.vertices())
+    moved += s.contracted_point(v) != before[k++];
+  BOOST_TEST(moved == 0u);
+}
+
+// Other Eigen solvers plug in through Eigen_normal_equation_solver_traits: Eigen's LLT, and CHOLMOD's
+// supernodal factorization where the build found it (the manual's "Solver concept" names it; it is
+// faster than the default only for direct solves of about 100k vertices and more). Rounding differs
+// from the default's, so the skeleton is compared by its topology and mapping.
+template <class SolverTraits>
+void check_other_solver(const std::string& name)
+{
+  const Mesh& mesh = cached_mesh(name);
+  CGAL::Mesh_contraction_skeletonization<Mesh, CGAL::Default, CGAL::Default, SolverTraits> s(mesh);
+  typename CGAL::Mesh_contraction_skeletonization<Mesh, CGAL::Default, CGAL::Default, SolverTraits>::Skeleton skeleton;
+  s(skeleton);
+  BOOST_TEST(s.is_converged());
+  const Skeleton_invariants inv = invariants(skeleton);
+  BOOST_TEST(inv.cycles == long(total_genus(mesh)), name << ": " << inv.str());
+  BOOST_TEST(inv.components == 1u);
+  std::size_t mapped = 0;
+  for(auto node : CGAL::make_range(vertices(skeleton)))
+    mapped += skeleton[node].vertices.size();
+  BOOST_TEST(mapped == mesh.number_of_vertices());
+}
+
+BOOST_DATA_TEST_CASE(other_eigen_solvers_plug_in, bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
+{
+  check_other_solver<CGAL::Eigen_normal_equation_solver_traits<Eigen::SimplicialLLT<Eigen::SparseMatrix<double> > > >(name);
+#ifdef MCS_TEST_CHOLMOD
+  check_other_solver<CGAL::Eigen_normal_equation_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > > >(name);
+#endif
 }
 
 BOOST_AUTO_TEST_SUITE_END()
