@@ -68,8 +68,9 @@ def panel(series, column, title, x0, y0, width, height):
     ly = lambda y: y0 + height - height * (math.log(y) - math.log(ylo)) / (math.log(yhi) - math.log(ylo))
     out = ['<rect x="%.1f" y="%.1f" width="%.1f" height="%.1f" fill="none" stroke="#888"/>' % (x0, y0, width, height),
            '<text x="%.1f" y="%.1f" font-size="14" text-anchor="middle">%s</text>' % (x0 + width / 2, y0 - 10, title)]
-    for v in ticks(xlo, xhi):
-        if str(v)[0] == "1" or len(ticks(xlo, xhi)) < 8:
+    x_ticks = ticks(xlo, xhi)
+    for v in x_ticks:
+        if str(v)[0] == "1" or len(x_ticks) < 8:
             out.append('<line x1="%.1f" y1="%.1f" x2="%.1f" y2="%.1f" stroke="#ddd"/>' % (lx(v), y0, lx(v), y0 + height))
             out.append('<text x="%.1f" y="%.1f" font-size="11" text-anchor="middle">%s</text>' % (lx(v), y0 + height + 15, label(v)))
     for v in ticks(ylo, yhi):

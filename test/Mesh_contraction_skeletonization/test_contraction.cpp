@@ -815,7 +815,6 @@ BOOST_AUTO_TEST_CASE(invalid_input_throws)
   expect_error([&] { s.refine_embedding(skeleton); }, E::WRONG_STEP_ORDER, "refinement before surgery");
 }
 
-
 // === The solver concept (NormalEquationSolverTraits), with models other than the default
 
 // Wraps the default model and records what the contraction asks of it; `fail_factorizations` makes
@@ -823,7 +822,7 @@ BOOST_AUTO_TEST_CASE(invalid_input_throws)
 // default-constructs its model, hence the counters of the whole process.
 struct Solver_log
 {
-  std::size_t analyses = 0, factorizations = 0, solves = 0, guesses_with_wrong_size = 0;
+  std::size_t analyses = 0, factorizations = 0, solves = 0, malformed_solve_arguments = 0;
   std::size_t fail_factorizations = 0, non_finite_solves = 0;
   Eigen::Index rows = 0;
 };
@@ -852,9 +851,9 @@ struct Recording_solver_traits
   bool solve(const Dense_matrix& b, Dense_matrix& x)
   {
     ++solver_log.solves;
-    // the concept: on entry x holds the current positions, one row per vertex
+    // the concept: b has one row per vertex, and on entry x holds the current positions
     if(x.rows() != solver_log.rows || b.rows() != solver_log.rows || !x.allFinite())
-      ++solver_log.guesses_with_wrong_size;
+      ++solver_log.malformed_solve_arguments;
     const bool ok = solver_.solve(b, x);
     if(solver_log.non_finite_solves > 0)
     {
@@ -882,7 +881,7 @@ BOOST_AUTO_TEST_CASE(solver_concept_call_order)
   BOOST_TEST(solver_log.factorizations == s.iterations());
   BOOST_TEST(solver_log.solves == s.iterations());
   BOOST_TEST(solver_log.rows == Eigen::Index(mesh.number_of_vertices()));
-  BOOST_TEST(solver_log.guesses_with_wrong_size == 0u);
+  BOOST_TEST(solver_log.malformed_solve_arguments == 0u);
   BOOST_TEST(s.iterations() == cached_contraction("elephant.off").iterations);
   Skeletonization reference(mesh);
   reference.contract_until_convergence();
@@ -930,16 +929,8 @@ BOOST_AUTO_TEST_CASE(persistent_solver_failure_throws)
     before.push_back(s.contracted_point(v));
   solver_log.fail_factorizations = std::numeric_limits<std::size_t>::max();
   const std::size_t factorizations = solver_log.factorizations;
-  bool thrown = false;
-  try
-  {
-    s.contract_geometry();
-  }
-  catch(const CGAL::Mesh_contraction_skeletonization_error& e)
-  {
-    thrown = e.kind() == CGAL::Mesh_contraction_skeletonization_error::SOLVER_FAILURE;
-  }
-  BOOST_TEST(thrown);
+  expect_error([&] { s.contract_geometry(); }, CGAL::Mesh_contraction_skeletonization_error::SOLVER_FAILURE,
+               "a solver that always fails");
   BOOST_TEST(solver_log.factorizations - factorizations == 8u);
   BOOST_TEST(s.iterations() == 1u);
   std::size_t moved = 0, k = 0;
@@ -955,18 +946,17 @@ BOOST_AUTO_TEST_CASE(persistent_solver_failure_throws)
 template <class SolverTraits>
 void check_other_solver(const std::string& name)
 {
+  typedef CGAL::Mesh_contraction_skeletonization<Mesh, CGAL::Default, CGAL::Default, SolverTraits> Solver_skeletonization;
   const Mesh& mesh = cached_mesh(name);
-  CGAL::Mesh_contraction_skeletonization<Mesh, CGAL::Default, CGAL::Default, SolverTraits> s(mesh);
-  typename CGAL::Mesh_contraction_skeletonization<Mesh, CGAL::Default, CGAL::Default, SolverTraits>::Skeleton skeleton;
+  Solver_skeletonization s(mesh);
+  typename Solver_skeletonization::Skeleton skeleton;
   s(skeleton);
   BOOST_TEST(s.is_converged());
   const Skeleton_invariants inv = invariants(skeleton);
   BOOST_TEST(inv.cycles == long(total_genus(mesh)), name << ": " << inv.str());
   BOOST_TEST(inv.components == 1u);
-  std::size_t mapped = 0;
-  for(auto node : CGAL::make_range(vertices(skeleton)))
-    mapped += skeleton[node].vertices.size();
-  BOOST_TEST(mapped == mesh.number_of_vertices());
+  const std::string partition = check_partition(skeleton, mesh);
+  BOOST_TEST(partition.empty(), name << ": " << partition);
 }
 
 BOOST_DATA_TEST_CASE(other_eigen_solvers_plug_in, bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
