@@ -681,12 +681,15 @@ Similarity in_diagonals(Similarity similarity, double diagonal)
 // frame, elephant's rotated skeleton moved by 0.89% and femur's by 4.2%). CGAL's pipe.off has several
 // farthest vertices within rounding of each other: the frame is then the candidate whose sorted
 // canonical coordinates come first (without that rule, a rotated pipe's skeleton moved by 27% of the
-// diagonal).
+// diagonal). A copy 1000 diagonals from the origin (a georeferenced scan) too: with the frame's origin
+// a plain mean of the vertices, its rounding moved the nodes of the dino and homer (by less than 1e-6 of
+// the diagonal) and of the femur (0.16%), and took a node from pipe.off's skeleton.
 BOOST_DATA_TEST_CASE(skeleton_under_similarity,
                      bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "homer.off", "femur.off", "pipe.off"})
                        * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), uniform_scaling(1e-120),
                                                              uniform_scaling(1e120), random_rotation(1),
-                                                             random_rotation(7), translation(2.5, -1.5, 4.)}),
+                                                             random_rotation(7), translation(2.5, -1.5, 4.),
+                                                             translation(1e3, -2e3, 1.5e3)}),
                      name, transform)
 {
   const Pipeline& reference = pipeline(name);

@@ -29,6 +29,14 @@
 // same canonical coordinates for its candidates, so the same skeleton up to that symmetry, and a
 // skeleton that is not itself symmetric then moves with the pose; so does a shape with more near
 // ties than the candidates allowed (a sphere), which keeps the frame of its farthest vertex.
+// Far from the origin (a scan in georeferenced coordinates, 1e3 to 1e6 of its size from zero): a
+// plain sum of the coordinates rounds at their magnitude, so the mean came out about 1e-11 of the
+// shape's size off, every canonical coordinate moved by that much, and about one in a thousand
+// crossed a boundary of the grid. Copies translated by 1000 diagonals then changed the skeleton by
+// 1.1% (elephant), 4.9% (femur), 2.3% (man) and 0.8% (armadillo) of the diagonal. The mean is taken in
+// two passes, the second summing the small offsets from the first: the same copies now change it by
+// 0.000%, 0.000%, 0.000% and 0.38%. What remains is the input's own rounding (a coordinate of 1e6
+// keeps about 1e-10 of a shape 1 across), a change made by the file, not by the pipeline.
 // The frame is never visible to the user: positions, displacements and radii are mapped back before
 // they leave the class.
 
@@ -114,10 +122,15 @@ Canonical_frame canonical_frame(const Points& p)
     std::min<std::size_t>(256, std::max<std::size_t>(8, 4000000 / static_cast<std::size_t>(std::max<Eigen::Index>(n, 1))));
   if(n < 3)
     return Canonical_frame();
-  Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
+  // the mean in two passes: the first one's rounding grows with the coordinates' distance from zero,
+  // the second sums the small offsets from it (see the file comment, "Far from the origin")
+  Eigen::RowVector3d origin = Eigen::RowVector3d::Zero(), correction = Eigen::RowVector3d::Zero();
   for(Eigen::Index i = 0; i < n; ++i)
     origin += p.row(i);
   origin /= double(n);
+  for(Eigen::Index i = 0; i < n; ++i)
+    correction += p.row(i) - origin;
+  origin += correction / double(n);
 
   // farthest vertex; exact ties go to the first in canonical order
   Eigen::Index far_index = 0;
