@@ -20,7 +20,9 @@
 //     a random vertex and face order, coordinates rounded to single precision (what an STL or a
 //     float PLY file stores: a relative change of at most 6e-8), the rotated mesh with its coordinates
 //     written with 6 significant digits (what `%g` and C++ streams write by default: a user who rotates
-//     a mesh and saves it gets this; a relative change of at most 5e-6), and Gaussian noise (standard
+//     a mesh and saves it gets this; a relative change of at most 5e-6), a translation by 1000
+//     bounding-box diagonals (a scan in georeferenced coordinates: its coordinates keep about 1e-13 of
+//     the shape's size), and Gaussian noise (standard
 //     deviation 0.5 mean edge length) along the vertex normals, on several copies with their own
 //     noise (--noise-copies). Change = symmetric Hausdorff distance between the sampled edges of
 //     the two skeletons (each sample to the closest point of the other skeleton's segments) after the
@@ -457,7 +459,7 @@ struct Method_result
   Topology topo;
   Quality qual;
   // Changes in units of the bounding-box diagonal; empty when not measured.
-  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, rotation_6_digits, noise;
+  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, rotation_6_digits, far_translation, noise;
   std::vector<Change> noise_copies; // noise first, then the other copies (--noise-copies)
 };
 
@@ -614,6 +616,13 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
                                    return Vec3{six_digits(q[0]), six_digits(q[1]), six_digits(q[2])};
                                  })),
                                  [&](const Vec3& p) { return rotation.apply_inverse(p); });
+  // 1000 diagonals away, along a fixed unit vector (0.6, -0.48, 0.64): a scan in georeferenced
+  // coordinates, whose doubles keep about 1e-13 of the shape's size
+  const Vec3 far{600. * diagonal, -480. * diagonal, 640. * diagonal};
+  out.far_translation = change("translation", runner(map_points(mesh, [&](const Vec3& p) {
+                                 return Vec3{p[0] + far[0], p[1] + far[1], p[2] + far[2]};
+                               })),
+                               [&](const Vec3& p) { return Vec3{p[0] - far[0], p[1] - far[1], p[2] - far[2]}; });
   std::mt19937 noise_rng(options.seed + 2);
   const double noise_sigma = 0.5 * mean_edge_length(mesh);
   out.noise = change("noise", runner(noisy(mesh, noise_sigma, noise_rng)), [](const Vec3& p) { return p; });
@@ -744,9 +753,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "\n### Robustness: skeleton change in % of the bounding-box diagonal\n\n"
         << "Each cell: symmetric Hausdorff distance (mean sample distance in parentheses); n = the transformed "
            "run's node count where it differs.\n\n"
-        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | rotation, 6 digits | noise 0.5 edge "
-           "| noise, " << options.noise_copies << " copies: mean (smallest-largest) |\n"
-        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+        << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | rotation, 6 digits "
+           "| translation by 1000 diagonals | noise 0.5 edge | noise, " << options.noise_copies << " copies: mean (smallest-largest) |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for(const Mesh_result& r : results)
     {
       if(!r.error.empty())
@@ -758,7 +767,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
         out << "| " << r.name << " | " << method << " | " << change_cell(m.rotation, n) << " | "
             << change_cell(m.scale_small, n) << " | " << change_cell(m.scale_large, n) << " | "
             << change_cell(m.order, n) << " | " << change_cell(m.float_rounding, n) << " | "
-            << change_cell(m.rotation_6_digits, n) << " | " << change_cell(m.noise, n) << " | " << copies_cell(m.noise_copies)
+            << change_cell(m.rotation_6_digits, n) << " | " << change_cell(m.far_translation, n) << " | "
+            << change_cell(m.noise, n) << " | " << copies_cell(m.noise_copies)
             << " |\n";
       };
       row("ours", r.ours);
@@ -775,6 +785,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
                              std::make_pair("vertex order", &method.second->order),
                              std::make_pair("float coordinates", &method.second->float_rounding),
                              std::make_pair("rotation, 6 digits", &method.second->rotation_6_digits),
+                             std::make_pair("translation by 1000 diagonals", &method.second->far_translation),
                              std::make_pair("noise", &method.second->noise)})
           if(*t.second && !(*t.second)->ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", " + t.first + ": " + (*t.second)->error + "\n";
@@ -792,10 +803,10 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   std::size_t counted = 0, counted_pairs = 0;
   double worst_inside = 1.;
   std::string worst_inside_mesh, below_95, centred_worse;
-  double max_rigid = 0., max_noise = 0., max_saved = 0., noise_mean_sum = 0.;
+  double max_rigid = 0., max_noise = 0., max_saved = 0., max_far = 0., noise_mean_sum = 0.;
   std::size_t noise_meshes = 0;
-  std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0;
-  std::string rigid_fail, noise_fail, saved_fail, failed_runs;
+  std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0, failed_far = 0;
+  std::string rigid_fail, noise_fail, saved_fail, far_fail, failed_runs;
   // one change against its target: the largest finite one, the failed runs, the meshes that miss it
   const auto tally = [](const std::string& mesh, double change, double target, double& largest, std::size_t& failed,
                         std::string& missing) {
@@ -843,6 +854,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
       noise_mean_sum += copies.mean;
       ++noise_meshes;
       tally(r.name, r.ours.rotation_6_digits->hausdorff, 0.005, max_saved, failed_saved, saved_fail);
+      tally(r.name, r.ours.far_translation->hausdorff, 0.005, max_far, failed_far, far_fail);
     }
   }
   const auto verdict = [](bool ok) { return ok ? "met" : "**MISSED**"; };
@@ -873,6 +885,9 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "| the same rotation written with 6 digits, change < 0.5% (not in the issue: what a saved copy gives) | max "
         << percent(max_saved) << "%" << failed_runs_note(failed_saved) << " | " << verdict(saved_fail.empty()) << " | "
         << none(saved_fail) << " |\n";
+    out << "| translation by 1000 diagonals, change < 0.5% (not in the issue: a scan in georeferenced coordinates) | max "
+        << percent(max_far) << "%" << failed_runs_note(failed_far) << " | " << verdict(far_fail.empty()) << " | "
+        << none(far_fail) << " |\n";
     out << "| noise (0.5 mean edge length) change < 2%, the worst of " << options.noise_copies << " copies | max "
         << percent(max_noise) << "%" << failed_runs_note(failed_noise) << " (mean over meshes and copies "
         << percent(noise_meshes > 0 ? noise_mean_sum / double(noise_meshes) : 0.) << "%) | "
@@ -891,7 +906,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
   std::ofstream out(file);
   out << "mesh,vertices,genus,method,ok,seconds,iterations,converged,nodes,terminals,junctions,cycles,components,"
          "inside_fraction,centredness,vertex_centredness";
-  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "rotation_6_digits", "noise"})
+  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "rotation_6_digits", "translation", "noise"})
     out << ",hausdorff_" << t << ",mean_change_" << t << ",nodes_" << t;
   out << ",noise_copies,hausdorff_noise_copies_mean,hausdorff_noise_copies_max,mean_change_noise_copies_mean\n";
   const auto copies_csv = [](const std::vector<Change>& copies) {
@@ -923,7 +938,8 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
           << m.topo.nodes << ',' << m.topo.terminals << ',' << m.topo.junctions << ',' << m.topo.cycles << ','
           << m.topo.components << ',' << std::setprecision(9) << m.qual.inside_fraction << ',' << m.qual.centredness
           << ',' << m.qual.vertex_centredness << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
-          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.noise) << ','
+          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.far_translation) << ','
+          << opt(m.noise) << ','
           << m.noise_copies.size() << ',' << copies_csv(m.noise_copies) << '\n';
     };
     row("ours", r.ours);

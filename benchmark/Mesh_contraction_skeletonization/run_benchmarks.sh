@@ -276,7 +276,9 @@ Definitions:
   order of vertices and faces, the coordinates rounded to single precision (what an STL file or a
   float PLY file keeps: a relative change of at most 6e-8), the rotated mesh with its coordinates
   written with 6 significant digits (what \`%g\` and C++ streams write by default, so what a user who
-  rotates a mesh and saves it gets: a relative change of at most 5e-6), Gaussian noise of standard deviation
+  rotates a mesh and saves it gets: a relative change of at most 5e-6), a translation by 1000
+  bounding-box diagonals (a scan in georeferenced coordinates, whose doubles keep about 1e-13 of the
+  shape's size), Gaussian noise of standard deviation
   0.5 x mean edge length along the vertex normals. The noise is drawn for 3 copies of each mesh: the
   noise column is the first copy (the same noise as in earlier runs), the next column the mean and
   the range of the Hausdorff distances over the 3; one copy's change depends on where its noise
