@@ -22,7 +22,8 @@
 //     written with 6 significant digits (what `%g` and C++ streams write by default: a user who rotates
 //     a mesh and saves it gets this; a relative change of at most 5e-6), a translation by 1000
 //     bounding-box diagonals (a scan in georeferenced coordinates: its coordinates keep about 1e-13 of
-//     the shape's size), and Gaussian noise (standard
+//     the shape's size), the mirror image (x -> -x, the faces reversed so that they face out; what a
+//     rigger who mirrors a character gets), and Gaussian noise (standard
 //     deviation 0.5 mean edge length) along the vertex normals, on several copies with their own
 //     noise (--noise-copies). Change = symmetric Hausdorff distance between the sampled edges of
 //     the two skeletons (each sample to the closest point of the other skeleton's segments) after the
@@ -68,6 +69,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -459,7 +461,7 @@ struct Method_result
   Topology topo;
   Quality qual;
   // Changes in units of the bounding-box diagonal; empty when not measured.
-  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, rotation_6_digits, far_translation, noise;
+  std::optional<Change> rotation, scale_small, scale_large, order, float_rounding, rotation_6_digits, far_translation, mirror, noise;
   std::vector<Change> noise_copies; // noise first, then the other copies (--noise-copies)
 };
 
@@ -623,6 +625,11 @@ void measure_robustness(const Mesh& mesh, const Graph& reference, double diagona
                                  return Vec3{p[0] + far[0], p[1] + far[1], p[2] + far[2]};
                                })),
                                [&](const Vec3& p) { return Vec3{p[0] - far[0], p[1] - far[1], p[2] - far[2]}; });
+  // the mirror image in the plane x = 0, its faces reversed so that they still face out
+  const auto mirror_x = [](const Vec3& p) { return Vec3{-p[0], p[1], p[2]}; };
+  Mesh mirrored = map_points(mesh, mirror_x);
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(mirrored);
+  out.mirror = change("mirror", runner(mirrored), mirror_x);
   std::mt19937 noise_rng(options.seed + 2);
   const double noise_sigma = 0.5 * mean_edge_length(mesh);
   out.noise = change("noise", runner(noisy(mesh, noise_sigma, noise_rng)), [](const Vec3& p) { return p; });
@@ -754,8 +761,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
         << "Each cell: symmetric Hausdorff distance (mean sample distance in parentheses); n = the transformed "
            "run's node count where it differs.\n\n"
         << "| mesh | method | rotation | scale x1e-3 | scale x1e3 | vertex order | float coordinates | rotation, 6 digits "
-           "| translation by 1000 diagonals | noise 0.5 edge | noise, " << options.noise_copies << " copies: mean (smallest-largest) |\n"
-        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+           "| translation by 1000 diagonals | mirror image | noise 0.5 edge | noise, " << options.noise_copies << " copies: mean (smallest-largest) |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for(const Mesh_result& r : results)
     {
       if(!r.error.empty())
@@ -768,6 +775,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
             << change_cell(m.scale_small, n) << " | " << change_cell(m.scale_large, n) << " | "
             << change_cell(m.order, n) << " | " << change_cell(m.float_rounding, n) << " | "
             << change_cell(m.rotation_6_digits, n) << " | " << change_cell(m.far_translation, n) << " | "
+            << change_cell(m.mirror, n) << " | "
             << change_cell(m.noise, n) << " | " << copies_cell(m.noise_copies)
             << " |\n";
       };
@@ -786,6 +794,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
                              std::make_pair("float coordinates", &method.second->float_rounding),
                              std::make_pair("rotation, 6 digits", &method.second->rotation_6_digits),
                              std::make_pair("translation by 1000 diagonals", &method.second->far_translation),
+                             std::make_pair("mirror image", &method.second->mirror),
                              std::make_pair("noise", &method.second->noise)})
           if(*t.second && !(*t.second)->ok)
             failures += std::string("- ") + r.name + ", " + method.first + ", " + t.first + ": " + (*t.second)->error + "\n";
@@ -803,10 +812,10 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   std::size_t counted = 0, counted_pairs = 0;
   double worst_inside = 1.;
   std::string worst_inside_mesh, below_95, centred_worse;
-  double max_rigid = 0., max_noise = 0., max_saved = 0., max_far = 0., noise_mean_sum = 0.;
+  double max_rigid = 0., max_noise = 0., max_saved = 0., max_far = 0., max_mirror = 0., noise_mean_sum = 0.;
   std::size_t noise_meshes = 0;
-  std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0, failed_far = 0;
-  std::string rigid_fail, noise_fail, saved_fail, far_fail, failed_runs;
+  std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0, failed_far = 0, failed_mirror = 0;
+  std::string rigid_fail, noise_fail, saved_fail, far_fail, mirror_fail, failed_runs;
   // one change against its target: the largest finite one, the failed runs, the meshes that miss it
   const auto tally = [](const std::string& mesh, double change, double target, double& largest, std::size_t& failed,
                         std::string& missing) {
@@ -855,6 +864,7 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
       ++noise_meshes;
       tally(r.name, r.ours.rotation_6_digits->hausdorff, 0.005, max_saved, failed_saved, saved_fail);
       tally(r.name, r.ours.far_translation->hausdorff, 0.005, max_far, failed_far, far_fail);
+      tally(r.name, r.ours.mirror->hausdorff, 0.005, max_mirror, failed_mirror, mirror_fail);
     }
   }
   const auto verdict = [](bool ok) { return ok ? "met" : "**MISSED**"; };
@@ -888,6 +898,8 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     out << "| translation by 1000 diagonals, change < 0.5% (not in the issue: a scan in georeferenced coordinates) | max "
         << percent(max_far) << "%" << failed_runs_note(failed_far) << " | " << verdict(far_fail.empty()) << " | "
         << none(far_fail) << " |\n";
+    out << "| mirror image, change < 0.5% (not in the issue: a mirrored character) | max " << percent(max_mirror) << "%"
+        << failed_runs_note(failed_mirror) << " | " << verdict(mirror_fail.empty()) << " | " << none(mirror_fail) << " |\n";
     out << "| noise (0.5 mean edge length) change < 2%, the worst of " << options.noise_copies << " copies | max "
         << percent(max_noise) << "%" << failed_runs_note(failed_noise) << " (mean over meshes and copies "
         << percent(noise_meshes > 0 ? noise_mean_sum / double(noise_meshes) : 0.) << "%) | "
@@ -906,7 +918,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
   std::ofstream out(file);
   out << "mesh,vertices,genus,method,ok,seconds,iterations,converged,nodes,terminals,junctions,cycles,components,"
          "inside_fraction,centredness,vertex_centredness";
-  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "rotation_6_digits", "translation", "noise"})
+  for(const char* t : {"rotation", "scale_1e-3", "scale_1e3", "order", "float", "rotation_6_digits", "translation", "mirror", "noise"})
     out << ",hausdorff_" << t << ",mean_change_" << t << ",nodes_" << t;
   out << ",noise_copies,hausdorff_noise_copies_mean,hausdorff_noise_copies_max,mean_change_noise_copies_mean\n";
   const auto copies_csv = [](const std::vector<Change>& copies) {
@@ -938,7 +950,7 @@ void write_csv(const std::vector<Mesh_result>& results, const std::string& file)
           << m.topo.nodes << ',' << m.topo.terminals << ',' << m.topo.junctions << ',' << m.topo.cycles << ','
           << m.topo.components << ',' << std::setprecision(9) << m.qual.inside_fraction << ',' << m.qual.centredness
           << ',' << m.qual.vertex_centredness << ',' << opt(m.rotation) << ',' << opt(m.scale_small) << ',' << opt(m.scale_large) << ',' << opt(m.order)
-          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.far_translation) << ','
+          << ',' << opt(m.float_rounding) << ',' << opt(m.rotation_6_digits) << ',' << opt(m.far_translation) << ',' << opt(m.mirror) << ','
           << opt(m.noise) << ','
           << m.noise_copies.size() << ',' << copies_csv(m.noise_copies) << '\n';
     };

@@ -635,15 +635,29 @@ private:
     std::vector<Mesh_contraction_internal::Triangle> faces;
     Mesh_contraction_internal::extract_and_validate(tmesh_, vpm_, traits_, input_vertices_, xyz, faces);
     // Every step runs in the shape's own frame, so that a rotated or rescaled input gives the same
-    // skeleton, rotated or rescaled (internal/Canonical_frame.h). The frame is computed over the
-    // vertices in canonical order, then the canonical mesh is built from the new coordinates.
-    frame_ = Mesh_contraction_internal::canonical_frame(
-      Mesh_contraction_internal::positions_in_order(xyz, Mesh_contraction_internal::canonical_vertex_order(xyz, faces)));
+    // skeleton, rotated or rescaled, and a mirror image the mirrored skeleton (internal/Canonical_frame.h).
+    // The frame is computed over the vertices in canonical order (the faces break ties between a
+    // frame and its mirror image), then the canonical mesh is built from the new coordinates.
+    const std::vector<std::size_t> order = Mesh_contraction_internal::canonical_vertex_order(xyz, faces);
+    std::vector<int> position_in_order(xyz.size(), -1);
+    for(std::size_t c = 0; c < order.size(); ++c)
+      position_in_order[order[c]] = static_cast<int>(c);
+    std::vector<Mesh_contraction_internal::Triangle> faces_in_order;
+    faces_in_order.reserve(faces.size());
+    for(const Mesh_contraction_internal::Triangle& f : faces)
+      faces_in_order.push_back({position_in_order[static_cast<std::size_t>(f[0])], position_in_order[static_cast<std::size_t>(f[1])],
+                                position_in_order[static_cast<std::size_t>(f[2])]});
+    frame_ = Mesh_contraction_internal::canonical_frame(Mesh_contraction_internal::positions_in_order(xyz, order), &faces_in_order);
     for(std::array<double, 3>& p : xyz)
     {
       const Eigen::RowVector3d q = frame_.to_canonical(Eigen::RowVector3d(p[0], p[1], p[2]));
       p = {q(0), q(1), q(2)};
     }
+    // a left-handed frame mirrors the mesh: reversed faces keep it facing the same way (and give a
+    // mirrored copy the very same canonical mesh)
+    if(frame_.is_reflection())
+      for(Mesh_contraction_internal::Triangle& f : faces)
+        std::swap(f[1], f[2]);
     mesh_ = Mesh_contraction_internal::make_canonical_indexed_mesh(xyz, faces);
     canonical_of_vertex_.reserve(mesh_.number_of_vertices());
     for(std::size_t c = 0; c < mesh_.input_index.size(); ++c)

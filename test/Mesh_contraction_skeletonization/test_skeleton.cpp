@@ -22,6 +22,7 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/node_placement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/region_slicing.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 
 #include <algorithm>
@@ -683,19 +684,25 @@ Similarity in_diagonals(Similarity similarity, double diagonal)
 // canonical coordinates come first (without that rule, a rotated pipe's skeleton moved by 27% of the
 // diagonal). A copy 1000 diagonals from the origin (a georeferenced scan) too: with the frame's origin
 // a plain mean of the vertices, its rounding moved the nodes of the dino and homer (by less than 1e-6 of
-// the diagonal) and of the femur (0.16%), and took a node from pipe.off's skeleton.
+// the diagonal) and of the femur (0.16%), and took a node from pipe.off's skeleton. And a mirror image
+// (its faces reversed, so that they face out): its skeleton is the mirror image of the original's,
+// since the frame takes the handedness whose canonical coordinates come first (with a right-handed
+// frame always, the mirrored femur's skeleton was 4.9% of the diagonal off).
 BOOST_DATA_TEST_CASE(skeleton_under_similarity,
                      bdata::make(std::vector<std::string>{"elephant.off", "dino.off", "homer.off", "femur.off", "pipe.off"})
                        * bdata::make(std::vector<Similarity>{uniform_scaling(1e-3), uniform_scaling(1e3), uniform_scaling(1e-120),
                                                              uniform_scaling(1e120), random_rotation(1),
                                                              random_rotation(7), translation(2.5, -1.5, 4.),
-                                                             translation(1e3, -2e3, 1.5e3)}),
+                                                             translation(1e3, -2e3, 1.5e3), random_reflection(3)}),
                      name, transform)
 {
   const Pipeline& reference = pipeline(name);
   const double diagonal = bbox_diagonal(*reference.mesh);
   const Similarity similarity = in_diagonals(transform, diagonal);
-  const std::unique_ptr<Pipeline> p = run_pipeline(transformed(*reference.mesh, similarity));
+  Mesh moved = transformed(*reference.mesh, similarity);
+  if(similarity.is_reflection())
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(moved);
+  const std::unique_ptr<Pipeline> p = run_pipeline(moved);
   const auto back = [&similarity](Skeleton s) {
     for(auto v : CGAL::make_range(boost::vertices(s)))
     {

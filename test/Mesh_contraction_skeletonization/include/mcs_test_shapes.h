@@ -321,6 +321,12 @@ struct Similarity
                  scale * (r[3] * x + r[4] * y + r[5] * z) + translation[1],
                  scale * (r[6] * x + r[7] * y + r[8] * z) + translation[2]);
   }
+  /// Whether the map is a mirror image (the rotation part has determinant -1).
+  bool is_reflection() const
+  {
+    const auto& r = rotation;
+    return r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) + r[2] * (r[3] * r[7] - r[4] * r[6]) < 0.;
+  }
   Point inverse(const Point& q) const
   {
     const double x = (q.x() - translation[0]) / scale, y = (q.y() - translation[1]) / scale,
@@ -374,6 +380,17 @@ inline Similarity random_rotation(unsigned seed)
                 2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
                 2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
   t.name = "random rotation (seed " + std::to_string(seed) + ")";
+  return t;
+}
+
+/// A mirror image: x -> -x, then the rotation of `random_rotation(seed)` (an orthogonal map of
+/// determinant -1). A mesh mapped by it faces inwards until its faces are reversed.
+inline Similarity random_reflection(unsigned seed)
+{
+  Similarity t = random_rotation(seed);
+  for(int row = 0; row < 3; ++row)
+    t.rotation[static_cast<std::size_t>(3 * row)] = -t.rotation[static_cast<std::size_t>(3 * row)]; // R diag(-1, 1, 1)
+  t.name = "mirror image (seed " + std::to_string(seed) + ")";
   return t;
 }
 

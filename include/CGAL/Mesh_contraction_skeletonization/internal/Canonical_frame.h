@@ -13,7 +13,7 @@
 //   origin  the mean of the vertices;
 //   e1      towards the vertex farthest from the origin (scale = that distance);
 //   e2      towards the vertex farthest from the line (origin, e1), made orthogonal to e1;
-//   e3      e1 x e2 (a right-handed frame, so mirror images stay mirror images).
+//   e3      e1 x e2 or -(e1 x e2), the one whose canonical coordinates come first (below).
 // Canonical coordinates lie in [-1, 1]. They are then rounded to multiples of 2^-26 (1.5e-8 of the
 // shape's radius, about the precision of a float): a rotated or rescaled copy lands on the very
 // same doubles, except for a coordinate whose rounding differs by the ~1e-15 left by the frame's
@@ -29,6 +29,16 @@
 // same canonical coordinates for its candidates, so the same skeleton up to that symmetry, and a
 // skeleton that is not itself symmetric then moves with the pose; so does a shape with more near
 // ties than the candidates allowed (a sphere), which keeps the frame of its farthest vertex.
+// Mirror images: with e3 = e1 x e2 always, a mirrored copy (x -> -x, its faces reversed to keep them
+// facing out) had canonical coordinates (x, y, -z), another input bit for bit, and its skeleton was
+// not the mirror image of the original's: 1.1% of the diagonal apart on the elephant, 4.9% on the
+// femur. The mirrored copy's two candidates are the original's, swapped: (x, y, z) and (x, y, -z),
+// exactly (negation is exact, and so is the grid's rounding of it). So the frame takes the candidate
+// whose third coordinates, sorted, come first against the other's (in practice: whose most negative
+// third coordinate reaches farther than the most positive), both copies get the same canonical
+// coordinates, and the canonical mesh of a left-handed frame has its faces reversed, so that the
+// two canonical meshes are the same, faces included. The skeleton maps back through the frame:
+// the mirrored copy's is the mirror image of the original's.
 // Far from the origin (a scan in georeferenced coordinates, 1e3 to 1e6 of its size from zero): a
 // plain sum of the coordinates rounds at their magnitude, so the mean came out about 1e-11 of the
 // shape's size off, every canonical coordinate moved by that much, and about one in a thousand
@@ -42,6 +52,8 @@
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CANONICAL_FRAME_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CANONICAL_FRAME_H
+
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 
 #include <Eigen/Dense>
 
@@ -70,6 +82,9 @@ struct Canonical_frame
     return Eigen::RowVector3d(snap(q(0)), snap(q(1)), snap(q(2)));
   }
   Eigen::RowVector3d point_to_input(const Eigen::RowVector3d& q) const { return origin + scale * (q * axes); }
+  /// Whether the frame is left-handed (e3 = -(e1 x e2)): the canonical mesh is then a mirror image of
+  /// the input, and its faces are reversed to keep their orientation.
+  bool is_reflection() const { return axes.determinant() < 0.; }
   Eigen::RowVector3d vector_to_input(const Eigen::RowVector3d& d) const { return scale * (d * axes); }
   double length_to_input(double length) const { return scale * length; }
 
@@ -94,6 +109,86 @@ inline Canonical_frame frame_from_axes(const Eigen::RowVector3d& origin, const E
   return frame;
 }
 
+/// `frame` with its third axis reversed (a left-handed frame, or back).
+inline Canonical_frame mirrored(Canonical_frame frame)
+{
+  frame.axes.row(2) = -frame.axes.row(2);
+  return frame;
+}
+
+/// The canonical coordinates of the points `p` under `frame`, sorted.
+template <class Points>
+std::vector<std::array<double, 3> > sorted_canonical_coordinates(const Canonical_frame& frame, const Points& p)
+{
+  std::vector<std::array<double, 3> > mapped(static_cast<std::size_t>(p.rows()));
+  for(Eigen::Index i = 0; i < p.rows(); ++i)
+  {
+    const Eigen::RowVector3d q = frame.to_canonical(p.row(i));
+    mapped[static_cast<std::size_t>(i)] = {{q(0), q(1), q(2)}};
+  }
+  std::sort(mapped.begin(), mapped.end());
+  return mapped;
+}
+
+/// The faces of the canonical mesh that `frame` makes of the points `p` and the faces `faces` (which
+/// index `p`), as the class builds it: reversed for a left-handed frame, in canonical order.
+template <class Points>
+std::vector<Triangle> canonical_faces(const Canonical_frame& frame, const Points& p, std::vector<Triangle> faces)
+{
+  std::vector<std::array<double, 3> > xyz(static_cast<std::size_t>(p.rows()));
+  for(Eigen::Index i = 0; i < p.rows(); ++i)
+  {
+    const Eigen::RowVector3d q = frame.to_canonical(p.row(i));
+    xyz[static_cast<std::size_t>(i)] = {{q(0), q(1), q(2)}};
+  }
+  if(frame.is_reflection())
+    for(Triangle& f : faces)
+      std::swap(f[1], f[2]);
+  return make_canonical_indexed_mesh(xyz, faces).faces;
+}
+
+/// Whether frame `a` makes a canonical mesh that comes before frame `b`'s: by the sorted canonical
+/// coordinates (`a_points`, `b_points`), and where those are the same (the shape's vertices are their
+/// own image), by the canonical faces, if `faces` are given: a mesh whose vertices are symmetric
+/// need not have symmetric triangles (CGAL's pipe.off).
+template <class Points>
+bool comes_first(const Canonical_frame& a, const std::vector<std::array<double, 3> >& a_points,
+                 const Canonical_frame& b, const std::vector<std::array<double, 3> >& b_points, const Points& p,
+                 const std::vector<Triangle>* faces)
+{
+  if(a_points != b_points)
+    return a_points < b_points;
+  return faces != nullptr && canonical_faces(a, p, *faces) < canonical_faces(b, p, *faces);
+}
+
+/// `frame` or its mirror image, whichever makes the canonical mesh that comes first (see the file
+/// comment, "Mirror images"): the two have the same first two coordinates and opposite third ones,
+/// so the sorted third coordinates {z} and {-z} are compared, from the smallest: almost always the
+/// smallest z against minus the largest decides, in one pass. Where the third coordinates are
+/// symmetric, `comes_first()` decides; where the canonical meshes are the same too, the shape is its
+/// own mirror image and either frame gives the same skeleton.
+template <class Points>
+Canonical_frame choose_handedness(const Canonical_frame& frame, const Points& p, const std::vector<Triangle>* faces)
+{
+  const Eigen::Index n = p.rows();
+  if(n == 0)
+    return frame;
+  std::vector<double> z(static_cast<std::size_t>(n));
+  for(Eigen::Index i = 0; i < n; ++i)
+    z[static_cast<std::size_t>(i)] = frame.to_canonical(p.row(i))(2);
+  const auto extremes = std::minmax_element(z.begin(), z.end());
+  if(*extremes.first != -*extremes.second)
+    return *extremes.first < -*extremes.second ? frame : mirrored(frame);
+  std::sort(z.begin(), z.end());
+  for(std::size_t k = 0; k < z.size(); ++k)
+    if(z[k] != -z[z.size() - 1 - k])
+      return z[k] < -z[z.size() - 1 - k] ? frame : mirrored(frame);
+  const Canonical_frame other = mirrored(frame);
+  return comes_first(other, sorted_canonical_coordinates(other, p), frame, sorted_canonical_coordinates(frame, p), p, faces)
+           ? other
+           : frame;
+}
+
 /// The frame of the file comment for the points `p`, which must be given in an order that does not
 /// depend on the input's order (the canonical one). Returns the identity frame for fewer than three
 /// points or points that do not span a plane (the caller has already rejected such meshes).
@@ -112,7 +207,7 @@ inline Canonical_frame frame_from_axes(const Eigen::RowVector3d& origin, const E
 /// first coordinate that differs, however little: the float copies of `couplingdown.off` and
 /// `sphere.off` then moved by 9.2% and 11.9% of the diagonal instead of 0.000% and 0.134%.
 template <class Points>
-Canonical_frame canonical_frame(const Points& p)
+Canonical_frame canonical_frame(const Points& p, const std::vector<Triangle>* faces = nullptr)
 {
   const double tie = 1e-12;
   const Eigen::Index n = p.rows();
@@ -189,28 +284,26 @@ Canonical_frame canonical_frame(const Points& p)
     // no tie, or too many: the frame without the tie rule (the single candidate, where there is one)
     const Eigen::RowVector3d e1 = axis(far_index);
     const Eigen::Index second = farthest_from_axis(e1, nullptr);
-    return second < 0 ? Canonical_frame() : frame_from_axes(origin, e1, orthogonal(second, e1), scale);
+    return second < 0 ? Canonical_frame() : choose_handedness(frame_from_axes(origin, e1, orthogonal(second, e1), scale), p, faces);
   }
 
-  // the candidate whose sorted canonical coordinates come first
-  std::vector<std::array<double, 3> > best, mapped(static_cast<std::size_t>(n));
-  std::size_t winner = 0;
-  for(std::size_t c = 0; c < candidates.size(); ++c)
+  // the candidate, or its mirror image, whose canonical mesh comes first (`comes_first()`; a mirrored
+  // copy's candidates are the mirror images of these); on a complete tie the first one, right-handed
+  // ones first
+  std::vector<std::array<double, 3> > best;
+  Canonical_frame winner;
+  const std::size_t count = candidates.size();
+  for(std::size_t c = 0; c < 2 * count; ++c)
   {
-    for(Eigen::Index i = 0; i < n; ++i)
-    {
-      const Eigen::RowVector3d q = candidates[c].to_canonical(p.row(i));
-      mapped[static_cast<std::size_t>(i)] = {{q(0), q(1), q(2)}};
-    }
-    std::sort(mapped.begin(), mapped.end());
-    if(c == 0 || mapped < best)
+    const Canonical_frame frame = c < count ? candidates[c] : mirrored(candidates[c - count]);
+    std::vector<std::array<double, 3> > mapped = sorted_canonical_coordinates(frame, p);
+    if(c == 0 || comes_first(frame, mapped, winner, best, p, faces))
     {
       best.swap(mapped);
-      mapped.resize(static_cast<std::size_t>(n));
-      winner = c;
+      winner = frame;
     }
   }
-  return candidates[winner];
+  return winner;
 }
 
 } // namespace Mesh_contraction_internal
