@@ -278,7 +278,8 @@ Definitions:
   written with 6 significant digits (what \`%g\` and C++ streams write by default, so what a user who
   rotates a mesh and saves it gets: a relative change of at most 5e-6), a translation by 1000
   bounding-box diagonals (a scan in georeferenced coordinates, whose doubles keep about 1e-13 of the
-  shape's size), Gaussian noise of standard deviation
+  shape's size), the mirror image (x -> -x, its faces reversed so that they face out: a mirrored
+  character), Gaussian noise of standard deviation
   0.5 x mean edge length along the vertex normals. The noise is drawn for 3 copies of each mesh: the
   noise column is the first copy (the same noise as in earlier runs), the next column the mean and
   the range of the Hausdorff distances over the 3; one copy's change depends on where its noise
