@@ -33,11 +33,12 @@
 // facing out) had canonical coordinates (x, y, -z), another input bit for bit, and its skeleton was
 // not the mirror image of the original's: 1.1% of the diagonal apart on the elephant, 4.9% on the
 // femur. The mirrored copy's two candidates are the original's, swapped: (x, y, z) and (x, y, -z),
-// exactly (negation is exact, and so is the grid's rounding of it). So the frame takes the candidate
-// whose third coordinates, sorted, come first against the other's (in practice: whose most negative
-// third coordinate reaches farther than the most positive), both copies get the same canonical
-// coordinates, and the canonical mesh of a left-handed frame has its faces reversed, so that the
-// two canonical meshes are the same, faces included. The skeleton maps back through the frame:
+// on the very same doubles as for a rotated copy (negation is exact, and so is the grid's rounding
+// of it). So the frame takes the candidate whose third coordinates, sorted, come first against the
+// other's (in practice: whose most negative third coordinate reaches farther than the most
+// positive; on a tie, the sorted points, then the canonical faces), both copies get the same
+// canonical coordinates, and the canonical mesh of a left-handed frame has its faces reversed, so
+// that the two canonical meshes are the same, faces included. The skeleton maps back through the frame:
 // the mirrored copy's is the mirror image of the original's.
 // Far from the origin (a scan in georeferenced coordinates, 1e3 to 1e6 of its size from zero): a
 // plain sum of the coordinates rounds at their magnitude, so the mean came out about 1e-11 of the
