@@ -812,20 +812,40 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   std::size_t counted = 0, counted_pairs = 0;
   double worst_inside = 1.;
   std::string worst_inside_mesh, below_95, centred_worse;
-  double max_rigid = 0., max_noise = 0., max_saved = 0., max_far = 0., max_mirror = 0., noise_mean_sum = 0.;
+  double noise_mean_sum = 0.;
   std::size_t noise_meshes = 0;
-  std::size_t failed_rigid = 0, failed_noise = 0, failed_saved = 0, failed_far = 0, failed_mirror = 0;
-  std::string rigid_fail, noise_fail, saved_fail, far_fail, mirror_fail, failed_runs;
-  // one change against its target: the largest finite one, the failed runs, the meshes that miss it
-  const auto tally = [](const std::string& mesh, double change, double target, double& largest, std::size_t& failed,
-                        std::string& missing) {
-    if(std::isfinite(change))
-      largest = std::max(largest, change);
-    else
-      ++failed;
-    if(!(change < target))
-      missing += " " + mesh + (std::isfinite(change) ? " (" + percent(change) + "%)" : std::string(" (run failed)"));
+  std::string failed_runs;
+  // one change against its target, over the meshes: the largest finite one, the failed runs, the
+  // meshes that miss it
+  struct Tally
+  {
+    double largest = 0.;
+    std::size_t failed = 0;
+    std::string missing;
+    void add(const std::string& mesh, double change, double target)
+    {
+      if(std::isfinite(change))
+        largest = std::max(largest, change);
+      else
+        ++failed;
+      if(!(change < target))
+        missing += " " + mesh + (std::isfinite(change) ? " (" + percent(change) + "%)" : std::string(" (run failed)"));
+    }
   };
+  Tally rigid, noise;
+  // the exact transformations that are not in the issue, each against the same 0.5%
+  struct Extra_target
+  {
+    const char* label;
+    std::optional<Change> Method_result::*change;
+    Tally tally;
+  };
+  std::vector<Extra_target> extra_targets{
+    {"the same rotation written with 6 digits, change < 0.5% (not in the issue: what a saved copy gives)",
+     &Method_result::rotation_6_digits, {}},
+    {"translation by 1000 diagonals, change < 0.5% (not in the issue: a scan in georeferenced coordinates)",
+     &Method_result::far_translation, {}},
+    {"mirror image, change < 0.5% (not in the issue: a mirrored character)", &Method_result::mirror, {}}};
   for(const Mesh_result& r : results)
   {
     if(!r.error.empty())
@@ -855,16 +875,15 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
     }
     if(r.ours.rotation)
     {
-      const double rigid = std::max({r.ours.rotation->hausdorff, r.ours.scale_small->hausdorff,
-                                     r.ours.scale_large->hausdorff, r.ours.order->hausdorff});
-      tally(r.name, rigid, 0.005, max_rigid, failed_rigid, rigid_fail);
+      rigid.add(r.name, std::max({r.ours.rotation->hausdorff, r.ours.scale_small->hausdorff, r.ours.scale_large->hausdorff,
+                                  r.ours.order->hausdorff}),
+                0.005);
       const Copies_summary copies = summarize(r.ours.noise_copies);
-      tally(r.name, copies.largest, 0.02, max_noise, failed_noise, noise_fail);
+      noise.add(r.name, copies.largest, 0.02);
       noise_mean_sum += copies.mean;
       ++noise_meshes;
-      tally(r.name, r.ours.rotation_6_digits->hausdorff, 0.005, max_saved, failed_saved, saved_fail);
-      tally(r.name, r.ours.far_translation->hausdorff, 0.005, max_far, failed_far, far_fail);
-      tally(r.name, r.ours.mirror->hausdorff, 0.005, max_mirror, failed_mirror, mirror_fail);
+      for(Extra_target& t : extra_targets)
+        t.tally.add(r.name, (r.ours.*t.change)->hausdorff, 0.005);
     }
   }
   const auto verdict = [](bool ok) { return ok ? "met" : "**MISSED**"; };
@@ -886,24 +905,19 @@ void print_tables(const std::vector<Mesh_result>& results, const Options& option
   }
   if(options.robustness && counted > 0)
   {
-    const auto failed_runs_note = [](std::size_t n) {
-      return n == 0 ? std::string() : ", " + std::to_string(n) + " failed run" + (n > 1 ? "s" : "");
+    // "| label | max X%[, n failed runs][note] | verdict | meshes |"
+    const auto target_row = [&](const std::string& label, const Tally& t, const std::string& note) {
+      const std::string failed =
+        t.failed == 0 ? std::string() : ", " + std::to_string(t.failed) + " failed run" + (t.failed > 1 ? "s" : "");
+      out << "| " << label << " | max " << percent(t.largest) << "%" << failed << note << " | "
+          << verdict(t.missing.empty()) << " | " << none(t.missing) << " |\n";
     };
-    out << "| rotation, scaling, vertex order change < 0.5% | max " << percent(max_rigid) << "%"
-        << failed_runs_note(failed_rigid) << " | "
-        << verdict(rigid_fail.empty()) << " | " << none(rigid_fail) << " |\n";
-    out << "| the same rotation written with 6 digits, change < 0.5% (not in the issue: what a saved copy gives) | max "
-        << percent(max_saved) << "%" << failed_runs_note(failed_saved) << " | " << verdict(saved_fail.empty()) << " | "
-        << none(saved_fail) << " |\n";
-    out << "| translation by 1000 diagonals, change < 0.5% (not in the issue: a scan in georeferenced coordinates) | max "
-        << percent(max_far) << "%" << failed_runs_note(failed_far) << " | " << verdict(far_fail.empty()) << " | "
-        << none(far_fail) << " |\n";
-    out << "| mirror image, change < 0.5% (not in the issue: a mirrored character) | max " << percent(max_mirror) << "%"
-        << failed_runs_note(failed_mirror) << " | " << verdict(mirror_fail.empty()) << " | " << none(mirror_fail) << " |\n";
-    out << "| noise (0.5 mean edge length) change < 2%, the worst of " << options.noise_copies << " copies | max "
-        << percent(max_noise) << "%" << failed_runs_note(failed_noise) << " (mean over meshes and copies "
-        << percent(noise_meshes > 0 ? noise_mean_sum / double(noise_meshes) : 0.) << "%) | "
-        << verdict(noise_fail.empty()) << " | " << none(noise_fail) << " |\n";
+    target_row("rotation, scaling, vertex order change < 0.5%", rigid, "");
+    for(const Extra_target& t : extra_targets)
+      target_row(t.label, t.tally, "");
+    target_row("noise (0.5 mean edge length) change < 2%, the worst of " + std::to_string(options.noise_copies) + " copies",
+               noise,
+               " (mean over meshes and copies " + percent(noise_meshes > 0 ? noise_mean_sum / double(noise_meshes) : 0.) + "%)");
   }
   if(!failed_runs.empty())
     out << "| pipeline runs on every mesh | failed on" << failed_runs << " | **MISSED** | " << failed_runs.substr(1) << " |\n";

@@ -117,9 +117,9 @@ inline Canonical_frame mirrored(Canonical_frame frame)
   return frame;
 }
 
-/// The canonical coordinates of the points `p` under `frame`, sorted.
+/// The canonical coordinates of the points `p` under `frame`, in the order of `p`.
 template <class Points>
-std::vector<std::array<double, 3> > sorted_canonical_coordinates(const Canonical_frame& frame, const Points& p)
+std::vector<std::array<double, 3> > canonical_coordinates(const Canonical_frame& frame, const Points& p)
 {
   std::vector<std::array<double, 3> > mapped(static_cast<std::size_t>(p.rows()));
   for(Eigen::Index i = 0; i < p.rows(); ++i)
@@ -127,6 +127,14 @@ std::vector<std::array<double, 3> > sorted_canonical_coordinates(const Canonical
     const Eigen::RowVector3d q = frame.to_canonical(p.row(i));
     mapped[static_cast<std::size_t>(i)] = {{q(0), q(1), q(2)}};
   }
+  return mapped;
+}
+
+/// The canonical coordinates of the points `p` under `frame`, sorted.
+template <class Points>
+std::vector<std::array<double, 3> > sorted_canonical_coordinates(const Canonical_frame& frame, const Points& p)
+{
+  std::vector<std::array<double, 3> > mapped = canonical_coordinates(frame, p);
   std::sort(mapped.begin(), mapped.end());
   return mapped;
 }
@@ -136,16 +144,10 @@ std::vector<std::array<double, 3> > sorted_canonical_coordinates(const Canonical
 template <class Points>
 std::vector<Triangle> canonical_faces(const Canonical_frame& frame, const Points& p, std::vector<Triangle> faces)
 {
-  std::vector<std::array<double, 3> > xyz(static_cast<std::size_t>(p.rows()));
-  for(Eigen::Index i = 0; i < p.rows(); ++i)
-  {
-    const Eigen::RowVector3d q = frame.to_canonical(p.row(i));
-    xyz[static_cast<std::size_t>(i)] = {{q(0), q(1), q(2)}};
-  }
   if(frame.is_reflection())
     for(Triangle& f : faces)
       std::swap(f[1], f[2]);
-  return make_canonical_indexed_mesh(xyz, faces).faces;
+  return make_canonical_indexed_mesh(canonical_coordinates(frame, p), faces).faces;
 }
 
 /// Whether frame `a` makes a canonical mesh that comes before frame `b`'s: by the sorted canonical
