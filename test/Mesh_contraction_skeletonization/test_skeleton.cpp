@@ -457,6 +457,54 @@ BOOST_AUTO_TEST_CASE(thin_arms_on_a_ball_end_in_terminals)
   BOOST_TEST(terminals.size() <= k + k / 4, i.str());
 }
 
+// A vessel tree (four levels of bifurcating capsules, each level 0.6 times as thick as the one before:
+// radii 0.15 down to 0.032, 18k vertices), a shape with a known answer: one terminal at each of the 8
+// leaf ends and at the root's end, one junction at each of the 7 bifurcations, no cycle. Checked at
+// full resolution and through a proxy of 4000 vertices (the fast path of a large mesh), where the
+// leaves are 4 proxy edges across: a proxy that lost the thin end of a branch would lose terminals,
+// and one that merged two bifurcations would lose a junction.
+BOOST_AUTO_TEST_CASE(vessel_tree_has_a_node_at_every_bifurcation_and_end)
+{
+  const std::vector<Tree_branch> branches = vessel_tree_branches(4);
+  const Mesh mesh = make_vessel_tree(branches, 0.012);
+  std::vector<std::pair<Point, double> > ends{{branches.front().start, branches.front().radius}}, forks;
+  for(const Tree_branch& b : branches)
+  {
+    bool leaf = true;
+    for(const Tree_branch& c : branches)
+      leaf = leaf && !(c.start == b.end);
+    (leaf ? ends : forks).emplace_back(b.end, b.radius);
+  }
+  BOOST_TEST_REQUIRE(ends.size() == 9u);
+  BOOST_TEST_REQUIRE(forks.size() == 7u);
+  for(const std::size_t proxy : {std::size_t(0), std::size_t(4000)})
+  {
+    Skeletonization s(mesh);
+    s.set_proxy_vertex_count(proxy);
+    BOOST_TEST(s.uses_proxy() == (proxy > 0));
+    Skeleton skeleton;
+    s(skeleton);
+    const Skeleton_invariants i = invariants(skeleton);
+    BOOST_TEST(i.terminals == ends.size(), "proxy " << proxy << ": " << i.str());
+    BOOST_TEST(i.junctions == forks.size(), "proxy " << proxy << ": " << i.str());
+    BOOST_TEST(i.cycles == 0);
+    BOOST_TEST(i.components == 1u);
+    BOOST_TEST(check_partition(skeleton, mesh) == "");
+    // each end has a terminal, and each bifurcation a junction, within two radii of its branch
+    const auto nearest = [&](const Point& p, bool terminal) {
+      double best = std::numeric_limits<double>::infinity();
+      for(std::size_t n = 0; n < num_vertices(skeleton); ++n)
+        if((degree(n, skeleton) == 1) == terminal && (terminal || degree(n, skeleton) >= 3))
+          best = std::min(best, std::sqrt(CGAL::squared_distance(skeleton[n].point, p)));
+      return best;
+    };
+    for(const auto& e : ends)
+      BOOST_TEST(nearest(e.first, true) < 2. * e.second, "proxy " << proxy << ": end " << e.first << ", nearest terminal at " << nearest(e.first, true));
+    for(const auto& f : forks)
+      BOOST_TEST(nearest(f.first, false) < 2. * f.second, "proxy " << proxy << ": fork " << f.first << ", nearest junction at " << nearest(f.first, false));
+  }
+}
+
 // The rule itself, on a hand-made skeleton: a terminal node of fewer than 4 vertices goes into its
 // neighbour (here a spur of one vertex on the centre, and a chain of two small nodes that goes
 // away node by node); a terminal of 4 or more stays, and so does a component of two nodes.

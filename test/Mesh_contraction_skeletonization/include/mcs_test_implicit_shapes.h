@@ -7,7 +7,8 @@
 //   - double torus (genus 2): a tube around a figure-eight curve;
 //   - k-armed star: a ball with k capsule-shaped arms (k terminal nodes expected);
 //   - C-shaped tube: a thick tube bent along 270 degrees of a circle, whose centre of mass lies
-//     outside it (the paper's failure case for the embedding refinement, Section 6).
+//     outside it (the paper's failure case for the embedding refinement, Section 6);
+//   - vessel tree: capsules that bifurcate and thin level by level (a vessel, a plant, a dendrite).
 
 #ifndef MCS_TEST_IMPLICIT_SHAPES_H
 #define MCS_TEST_IMPLICIT_SHAPES_H
@@ -25,6 +26,7 @@
 #include <CGAL/Random.h>
 
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -160,6 +162,52 @@ inline Mesh make_c_shape(double tube_radius = 0.3)
     return d - tube_radius;
   };
   return mesh_implicit(f, Point(1., 0., 0.), 2.2 + tube_radius, 0.05, 0.005);
+}
+
+/// One branch of `vessel_tree_branches()`: a segment and the radius of the capsule around it.
+struct Tree_branch
+{
+  Point start, end;
+  double radius;
+};
+
+/// The branches of a vessel tree (or a plant, or a neuron's dendrite): a root of length 1 and radius
+/// `root_radius` up the z axis, and at every branch end two children, each `length_ratio` as long and
+/// `radius_ratio` as thick, at 34 degrees either side of their parent, in a plane turned by 75
+/// degrees at every level (so that the tree has no symmetry plane); `levels` levels in all, so
+/// 2^levels - 1 branches, 2^(levels - 1) leaves and 2^(levels - 1) - 1 bifurcations.
+inline std::vector<Tree_branch> vessel_tree_branches(int levels, double root_radius = 0.15,
+                                                     double radius_ratio = 0.6, double length_ratio = 0.8)
+{
+  std::vector<Tree_branch> branches;
+  const auto unit = [](const Vector& v) { return v / std::sqrt(v.squared_length()); };
+  const std::function<void(const Point&, const Vector&, double, double, int, double)> grow =
+    [&](const Point& start, const Vector& direction, double length, double radius, int level, double turn) {
+      const Point end = start + length * direction;
+      branches.push_back({start, end, radius});
+      if(level + 1 >= levels)
+        return;
+      const Vector u = unit(CGAL::cross_product(direction, std::abs(direction.x()) < 0.9 ? Vector(1., 0., 0.) : Vector(0., 1., 0.)));
+      const Vector side = std::cos(turn) * u + std::sin(turn) * CGAL::cross_product(direction, u);
+      for(const double angle : {-0.6, 0.6})
+        grow(end, unit(std::cos(angle) * direction + std::sin(angle) * side), length * length_ratio,
+             radius * radius_ratio, level + 1, turn + 1.3);
+    };
+  grow(Point(0., 0., 0.), Vector(0., 0., 1.), 1., root_radius, 0, 0.);
+  return branches;
+}
+
+/// The union of the capsules of `vessel_tree_branches()` (fillets of 0.02 where they meet), meshed
+/// with edges of about `size`: a tree whose branches thin by `radius_ratio` at every bifurcation.
+inline Mesh make_vessel_tree(const std::vector<Tree_branch>& branches, double size)
+{
+  const auto f = [branches](const Point& p) {
+    double d = std::numeric_limits<double>::infinity();
+    for(const Tree_branch& b : branches)
+      d = smooth_min(d, distance_to_segment(p, b.start, b.end) - b.radius, 0.02);
+    return d;
+  };
+  return mesh_implicit(f, Point(0., 0., 0.5), 3.5, size, size / 10.);
 }
 
 } // namespace mcs_test
