@@ -157,8 +157,9 @@ public:
         force_one_collapse();
         continue;
       }
-      const Entry e = queue_.top();
-      queue_.pop();
+      const Entry e = queue_.front();
+      std::pop_heap(queue_.begin(), queue_.end(), Collapse_entry_greater());
+      queue_.pop_back();
       if(!is_current(e) || !complex_.has_face(e.source, e.target))
         continue;
       if(version_[static_cast<std::size_t>(e.source)] != e.source_version
@@ -208,8 +209,27 @@ private:
 
   void push(int i, int j)
   {
-    queue_.push(Entry{cost(i, j), i, j, eager_version_[static_cast<std::size_t>(i)],
-                      version_[static_cast<std::size_t>(i)], version_[static_cast<std::size_t>(j)]});
+    if(queue_.size() >= compaction_size_)
+      drop_stale_entries();
+    queue_.push_back(Entry{cost(i, j), i, j, eager_version_[static_cast<std::size_t>(i)],
+                           version_[static_cast<std::size_t>(i)], version_[static_cast<std::size_t>(j)]});
+    std::push_heap(queue_.begin(), queue_.end(), Collapse_entry_greater());
+  }
+
+  // Most entries go stale before they are popped (94% of the pops on man.off: an end collapsed, or
+  // the source's edges were re-queued eagerly), and each such pop sifted a heap of up to 176k
+  // entries. Once the queue has doubled since the last pass, the entries that can never be current
+  // again are dropped in one linear pass. Both conditions of `is_current()` are final (a collapsed
+  // vertex never comes back, an eager version only grows), and the entries left pop in the same
+  // order (the comparator orders by cost, then source and target; entries equal in all three are
+  // one edge, and whichever of them pops first, the same collapse follows), so the surgery does the
+  // same collapses in the same order.
+  void drop_stale_entries()
+  {
+    queue_.erase(std::remove_if(queue_.begin(), queue_.end(), [this](const Entry& e) { return !is_current(e); }),
+                 queue_.end());
+    std::make_heap(queue_.begin(), queue_.end(), Collapse_entry_greater());
+    compaction_size_ = std::max<std::size_t>(1024, 2 * queue_.size());
   }
 
   void push_out_edges(int i)
@@ -531,7 +551,8 @@ private:
   unsigned stamp_ = 0;
   std::vector<int> touched_;
   std::vector<int> common_, squashed_;
-  std::priority_queue<Entry, std::vector<Entry>, Collapse_entry_greater> queue_;
+  std::vector<Entry> queue_; // a heap in Collapse_entry_greater's order: the cheapest collapse first
+  std::size_t compaction_size_ = 1024;
   std::vector<std::pair<int, int> > collapses_;
   std::size_t forced_collapses_ = 0;
   bool exact_rule_only_ = false;
