@@ -494,7 +494,7 @@ BOOST_AUTO_TEST_CASE(vessel_tree_has_a_node_at_every_bifurcation_and_end)
     const auto nearest = [&](const Point& p, bool terminal) {
       double best = std::numeric_limits<double>::infinity();
       for(std::size_t n = 0; n < num_vertices(skeleton); ++n)
-        if((degree(n, skeleton) == 1) == terminal && (terminal || degree(n, skeleton) >= 3))
+        if(terminal ? degree(n, skeleton) == 1 : degree(n, skeleton) >= 3)
           best = std::min(best, std::sqrt(CGAL::squared_distance(skeleton[n].point, p)));
       return best;
     };
