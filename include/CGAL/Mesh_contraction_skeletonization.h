@@ -327,6 +327,14 @@ public:
   /// Sets whether terminal branches inside their junction's ball are merged into the junction.
   void set_merge_branches_inside_junction_balls(bool merge) { merge_inside_branches_ = merge; }
 
+  /// Whether `refine_embedding()` merges the end of a terminal branch into a node further in when the
+  /// surface the end maps to lies within that node's largest inside ball (10% tolerance): the end of
+  /// a round part, such as the poles of a sphere, whose skeleton would otherwise run from pole to
+  /// pole (our addition to Section 6, see the user manual, "Spurs"). Default: true.
+  bool merges_round_ends() const { return merge_round_ends_; }
+  /// Sets whether round ends inside an inner node's ball are merged into that node.
+  void set_merge_round_ends(bool merge) { merge_round_ends_ = merge; }
+
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
   /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
@@ -537,7 +545,8 @@ public:
   /// joins chains of regular nodes and cuts long regions into slices, moves nodes that lie outside
   /// the input mesh back inside, moves regular nodes and junctions towards the medial axis, moves
   /// terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
-  /// inside their junction's ball into the junction, splits edges that leave the mesh, computes the
+  /// inside their junction's ball into the junction and round ends into the node whose ball holds
+  /// their surface, splits edges that leave the mesh, computes the
   /// radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
   void refine_embedding(Skeleton& skeleton)
@@ -565,6 +574,9 @@ public:
     number_of_merged_branches_ = merge_inside_branches_ ? Mesh_contraction_internal::merge_branches_inside_junction_balls(
                                                             refined, *oracle_, number_of_merged_branch_nodes_)
                                                         : 0;
+    if(merge_round_ends_)
+      number_of_merged_branches_ += Mesh_contraction_internal::merge_ends_inside_inner_balls(
+        refined, *oracle_, mesh_.points, Mesh_contraction_internal::round_end_tolerance, number_of_merged_branch_nodes_);
     number_of_edge_splits_ = split_edges_ ? Mesh_contraction_internal::split_edges_leaving_the_mesh(refined, *oracle_, mesh_.points) : 0;
     Mesh_contraction_internal::compute_radii(refined, mesh_.points);
     to_skeleton(refined, skeleton);
@@ -574,9 +586,10 @@ public:
   /// had fewer than 4 input vertices (see `set_merge_small_terminal_nodes()`).
   std::size_t number_of_merged_terminal_nodes() const { return number_of_merged_terminals_; }
   /// Terminal branches that the last `refine_embedding()` merged into their junction because they
-  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`).
+  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`), and round ends merged
+  /// into a node further in (see `set_merge_round_ends()`).
   std::size_t number_of_merged_branches() const { return number_of_merged_branches_; }
-  /// The nodes those branches had.
+  /// The nodes those branches and ends had.
   std::size_t number_of_merged_branch_nodes() const { return number_of_merged_branch_nodes_; }
   /// Junction merges done by the last `refine_embedding()`.
   std::size_t number_of_junction_merges() const { return number_of_merges_; }
@@ -788,6 +801,7 @@ private:
   bool centre_terminals_ = true;
   bool merge_small_terminals_ = true;
   bool merge_inside_branches_ = true;
+  bool merge_round_ends_ = true;
   bool centre_at_loops_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;

@@ -625,6 +625,54 @@ BOOST_AUTO_TEST_CASE(branches_inside_their_junction_ball_are_merged)
   BOOST_TEST(regions_hold_each_vertex_once(skeleton, next_vertex));
 }
 
+// Round ends, on a hand-made skeleton with a made-up shape: a ball of radius 10 at the origin with an
+// arm of radius 2 along +x from x = 10 to 40. A path 0-1-2-3 from the arm's end (x = 38) through the
+// ball's centre (node 2) to the ball's far side (node 3, x = -9), each region 5 points at its node's
+// own spot on the surface. Node 3's surface lies inside node 2's ball: merged into 2, which becomes
+// the end. The arm's end (node 0) lies 8 from node 1 (ball radius 2): kept.
+BOOST_AUTO_TEST_CASE(round_ends_inside_an_inner_ball_are_merged)
+{
+  struct Made_up_shape
+  {
+    bool is_inside(const Eigen::RowVector3d&) const { return true; }
+    double distance_to_surface(const Eigen::RowVector3d& p) const { return p(0) > 10. ? 2. : std::max(0., 10. - p.norm()); }
+  };
+  const std::vector<Eigen::RowVector3d> positions = {{38, 0, 0}, {30, 0, 0}, {0, 0, 0}, {-9, 0, 0}};
+  // the surface points of each region: the arm's end cap, a band of the arm, the ball's equator,
+  // the ball's far cap
+  const std::vector<std::vector<Eigen::RowVector3d> > surface = {
+    {{40, 0, 0}, {38, 2, 0}, {38, -2, 0}, {38, 0, 2}, {38, 0, -2}},
+    {{30, 2, 0}, {30, -2, 0}, {30, 0, 2}, {30, 0, -2}, {31, 2, 0}},
+    {{0, 10, 0}, {0, -10, 0}, {0, 0, 10}, {0, 0, -10}, {6, 8, 0}},
+    {{-10, 0, 0}, {-9.5, 3, 0}, {-9.5, -3, 0}, {-9.5, 0, 3}, {-9.5, 0, -3}}};
+  internal::Index_skeleton skeleton;
+  internal::Positions points(20, 3);
+  int next_vertex = 0;
+  for(std::size_t k = 0; k < positions.size(); ++k)
+  {
+    std::vector<int> region;
+    for(const Eigen::RowVector3d& q : surface[k])
+    {
+      points.row(next_vertex) = q;
+      region.push_back(next_vertex++);
+    }
+    skeleton.add_node(positions[k], region);
+  }
+  skeleton.edges = {{0, 1}, {1, 2}, {2, 3}};
+  std::size_t nodes_removed = 0;
+  const std::size_t merged =
+    internal::merge_ends_inside_inner_balls(skeleton, Made_up_shape(), points, internal::round_end_tolerance, nodes_removed);
+  BOOST_TEST(merged == 1u);
+  BOOST_TEST(nodes_removed == 1u);
+  BOOST_TEST_REQUIRE(skeleton.number_of_nodes() == 3u);
+  for(std::size_t k = 0; k < 3; ++k)
+    BOOST_TEST((skeleton.positions.row(static_cast<Eigen::Index>(k)) == positions[k]), "node " << k);
+  BOOST_TEST(skeleton.regions[2].size() == 10u);
+  const std::vector<std::pair<int, int> > edges = {{0, 1}, {1, 2}};
+  BOOST_TEST((skeleton.edges == edges));
+  BOOST_TEST(regions_hold_each_vertex_once(skeleton, next_vertex));
+}
+
 // The skeleton of a torus is its core circle: every node and edge sample near it (within a quarter
 // of the tube radius), and the circle covered (every point of the circle near the skeleton).
 BOOST_AUTO_TEST_CASE(torus_skeleton_is_the_core_circle)
@@ -674,6 +722,42 @@ BOOST_AUTO_TEST_CASE(capsule_radius_is_the_tube_radius)
     }
   }
   BOOST_TEST(checked >= 3u, "only " << checked << " nodes on the cylindrical part");
+}
+
+// A sphere's medial axis is its centre: a UV sphere's contraction runs towards its polar axis, and
+// without the round-end rule the skeleton was a line from pole to pole (the UV sphere of CGAL's data
+// set: 14 nodes, the farthest 0.9 radii from the centre). With it every node lies near the centre. A
+// capsule keeps both ends (the ball at a cap's centre holds the cap, but the tube behind it is as
+// thick: no bulb): a terminal in each cap, between its centre and its pole.
+BOOST_AUTO_TEST_CASE(a_sphere_shrinks_to_its_centre_and_a_capsule_keeps_its_ends)
+{
+  const double R = 1.;
+  const std::unique_ptr<Pipeline> p = run_pipeline(make_sphere(R, 48, 24));
+  const auto farthest_from_centre = [](const Skeleton& g) {
+    double d = 0.;
+    for(auto n : CGAL::make_range(boost::vertices(g)))
+      d = std::max(d, std::sqrt(CGAL::to_double((g[n].point - CGAL::ORIGIN).squared_length())));
+    return d;
+  };
+  BOOST_TEST(p->skeletonization->number_of_merged_branches() >= 1u);
+  BOOST_TEST(farthest_from_centre(p->refined) <= 0.15 * R, num_vertices(p->refined) << " nodes");
+  Skeletonization& s = *p->skeletonization;
+  s.set_merge_round_ends(false);
+  Skeleton without;
+  s.refine_embedding(without);
+  s.set_merge_round_ends(true);
+  BOOST_TEST(farthest_from_centre(without) > 0.5 * R, "without the rule: " << num_vertices(without) << " nodes");
+
+  const double r = capsule_radius(), half = 0.5 * capsule_length();
+  const Skeleton& capsule = pipeline("gen:capsule").refined;
+  std::vector<double> ends;
+  for(auto n : CGAL::make_range(boost::vertices(capsule)))
+    if(degree(n, capsule) == 1)
+      ends.push_back(capsule[n].point.z());
+  BOOST_TEST_REQUIRE(ends.size() == 2u);
+  std::sort(ends.begin(), ends.end());
+  BOOST_TEST((ends[0] <= -half && ends[0] >= -half - r), "south end at z = " << ends[0]);
+  BOOST_TEST((ends[1] >= half && ends[1] <= half + r), "north end at z = " << ends[1]);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -1736,10 +1820,12 @@ BOOST_DATA_TEST_CASE(terminal_centring_makes_terminals_deeper, bdata::make(std::
   BOOST_TEST_REQUIRE(s.number_of_merged_branches() == 0u, name << ": the comparison needs a skeleton without branch merges");
   s.set_centre_terminal_nodes(false);
   s.set_merge_branches_inside_junction_balls(false);
+  s.set_merge_round_ends(false);
   Skeleton without;
   s.refine_embedding(without);
   s.set_centre_terminal_nodes(true);
   s.set_merge_branches_inside_junction_balls(true);
+  s.set_merge_round_ends(true);
   BOOST_TEST(s.number_of_centred_terminal_nodes() == 0u);
   const double without_centring = mean_terminal_depth(without, oracle, outside_before);
   BOOST_TEST(with_centring > without_centring, name << ": terminal depth / radius " << without_centring << " without, " << with_centring << " with");

@@ -172,6 +172,141 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
   return merged;
 }
 
+
+/// How far past an inner node's ball the surface of a round end may lie, relative to the ball's
+/// radius (a polyhedral sphere's vertices lie farther from its centre than its faces, 4% on CGAL's
+/// `sphere966.off`, and a node medially centred on a coarse mesh sits a little off the centre), and
+/// how much wider than the branch behind it that ball must be.
+constexpr double round_end_tolerance = 0.1;
+
+/// Our addition, after `merge_branches_inside_junction_balls()`: the end of a terminal branch whose
+/// surface lies inside the largest empty ball of a node further in, where that ball is wider than the
+/// branch behind it (a bulb), is merged into that node.
+///
+/// Why: where a part is round (a sphere, a head, a fist), the surgery can leave a branch that runs
+/// on to the surface inside the part's own ball. On a UV sphere (CGAL's `sphere966.off`) that was a
+/// line of 14 nodes from pole to pole, where the medial axis is one point; the rule before this one
+/// only looks at branches that end in a junction. Such an end stands for no protrusion: the surface
+/// it maps to is no farther from the inner node than that node is from the surface.
+///
+/// A limb keeps its end. Its tip lies beyond the ball of every node more than a cap's depth behind
+/// it; and where a node's ball holds a round end (on a capsule, a node at a cap's centre), the tube
+/// behind that node is as thick as the ball, so it is no bulb. That is why the ball must be wider:
+/// every node of the path past p_i that lies outside p_i's ball (the junction at its end excepted,
+/// whose ball is the body's) must be thinner by the tolerance. Without that test the capsule's ends
+/// stood on the edge of the rule (the pole 1.098 ball radii from a node just before a cap's centre,
+/// the bound 1.1), where rounding would decide.
+///
+/// How: for each terminal t, the path t = p_0, ..., p_K to the first node that is not regular (a
+/// junction, or the other end of a branch without junctions); the deepest p_i (i >= 1, largest i)
+/// inside the mesh such that every vertex of the regions of p_0 .. p_{i-1} lies within
+/// (1 + `tolerance`) d(p_i) of p_i, d the distance to the surface, and every node p_q (q > i, not a
+/// junction) farther than d(p_i) from p_i has (1 + `tolerance`) d(p_q) <= d(p_i). Those nodes are merged into p_i:
+/// their vertices join its region and p_i keeps its position, so every input vertex stays in exactly
+/// one node; only a terminal branch goes, so neither the cycles nor the components change, and a
+/// junction keeps two edges or more. A component of two nodes keeps both. Each round takes paths
+/// that share no node, terminals in index order (indices are canonical); rounds repeat until nothing
+/// merges. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h). Returns
+/// the number of ends merged and adds the number of nodes they had to `nodes_removed`.
+template <class Oracle>
+std::size_t merge_ends_inside_inner_balls(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points,
+                                          double tolerance, std::size_t& nodes_removed)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
+  std::vector<char> alive(m, 1);
+  std::vector<double> ball(m, -1.);
+  const auto ball_radius = [&](std::size_t j) {
+    if(ball[j] < 0.)
+    {
+      const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(j));
+      ball[j] = oracle.is_inside(p) ? oracle.distance_to_surface(p) : 0.;
+    }
+    return ball[j];
+  };
+  std::size_t merged = 0;
+  std::vector<char> touched(m, 0);
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    std::fill(touched.begin(), touched.end(), 0);
+    for(std::size_t t = 0; t < m; ++t)
+    {
+      if(!alive[t] || adjacency[t].size() != 1 || touched[t])
+        continue;
+      std::vector<int> path(1, static_cast<int>(t));
+      const int end = follow_regular_nodes(adjacency, static_cast<int>(t), adjacency[t][0], path);
+      path.push_back(end);
+      bool free_path = true;
+      for(int k : path)
+        free_path = free_path && !touched[static_cast<std::size_t>(k)];
+      if(!free_path)
+        continue;
+      const std::size_t K = path.size() - 1;
+      const bool end_is_junction = adjacency[static_cast<std::size_t>(end)].size() >= 3;
+      std::size_t chosen = 0;
+      for(std::size_t i = K; i >= 1 && chosen == 0; --i)
+      {
+        const std::size_t c = static_cast<std::size_t>(path[i]);
+        const double radius = ball_radius(c);
+        if(!(radius > 0.))
+          continue;
+        const double bound = (1. + tolerance) * radius;
+        const Eigen::RowVector3d pc = skeleton.positions.row(static_cast<Eigen::Index>(c));
+        bool covered = true;
+        for(std::size_t q = 0; q < i && covered; ++q)
+          for(int v : skeleton.regions[static_cast<std::size_t>(path[q])])
+            if((points.row(v) - pc).norm() > bound)
+            {
+              covered = false;
+              break;
+            }
+        // a bulb, not a tube: every node beyond the ball is thinner by the tolerance (on a capsule
+        // the ball at a cap's centre holds the cap, but the tube behind it is as thick)
+        for(std::size_t q = i + 1; q <= K && covered; ++q)
+        {
+          const std::size_t b = static_cast<std::size_t>(path[q]);
+          if(q == K && end_is_junction)
+            break;
+          if((skeleton.positions.row(static_cast<Eigen::Index>(b)) - pc).norm() > radius
+             && ball_radius(b) * (1. + tolerance) > radius)
+            covered = false;
+        }
+        if(covered)
+          chosen = i;
+      }
+      if(chosen == 0)
+        continue;
+      if(chosen == K && !end_is_junction && K + 1 == 2)
+        continue; // two nodes alone: keep the component's two ends
+      const std::size_t c = static_cast<std::size_t>(path[chosen]);
+      std::vector<int>& region = skeleton.regions[c];
+      for(std::size_t q = 0; q < chosen; ++q)
+      {
+        const std::size_t k = static_cast<std::size_t>(path[q]);
+        region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
+        skeleton.regions[k].clear();
+        for(int w : adjacency[k])
+        {
+          std::vector<int>& a = adjacency[static_cast<std::size_t>(w)];
+          a.erase(std::find(a.begin(), a.end(), static_cast<int>(k)));
+        }
+        adjacency[k].clear();
+        alive[k] = 0;
+        ++nodes_removed;
+      }
+      std::sort(region.begin(), region.end());
+      for(int k : path)
+        touched[static_cast<std::size_t>(k)] = 1;
+      ++merged;
+      changed = true;
+    }
+  }
+  if(merged > 0)
+    remove_dead_nodes(skeleton, alive, adjacency);
+  return merged;
+}
+
 } // namespace Mesh_contraction_internal
 } // namespace CGAL
 
