@@ -335,6 +335,16 @@ public:
   /// Sets whether round ends inside an inner node's ball are merged into that node.
   void set_merge_round_ends(bool merge) { merge_round_ends_ = merge; }
 
+  /// Whether `refine_embedding()` reduces a component of the skeleton that is a tree and whose surface
+  /// is round (its vertices within 5% of their best-fit sphere's radius from it, once averaged over
+  /// two one-rings, which removes per-vertex noise) to one node at that sphere's centre: the medial
+  /// axis of a ball is its centre, where the contraction would leave a line in a direction that the
+  /// triangulation or the noise decides (our addition to Section 6, see the user manual, "Spurs").
+  /// Default: true.
+  bool collapses_round_components() const { return collapse_round_components_; }
+  /// Sets whether round components are reduced to one node.
+  void set_collapse_round_components(bool collapse) { collapse_round_components_ = collapse; }
+
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
   /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
@@ -546,7 +556,7 @@ public:
   /// the input mesh back inside, moves regular nodes and junctions towards the medial axis, moves
   /// terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
   /// inside their junction's ball into the junction and round ends into the node whose ball holds
-  /// their surface, splits edges that leave the mesh, computes the
+  /// their surface, reduces round components to one node, splits edges that leave the mesh, computes the
   /// radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
   void refine_embedding(Skeleton& skeleton)
@@ -577,6 +587,10 @@ public:
     if(merge_round_ends_)
       number_of_merged_branches_ += Mesh_contraction_internal::merge_ends_inside_inner_balls(
         refined, *oracle_, mesh_.points, Mesh_contraction_internal::round_end_tolerance, number_of_merged_branch_nodes_);
+    if(collapse_round_components_)
+      number_of_merged_branches_ += Mesh_contraction_internal::collapse_round_components(
+        refined, mesh_.points, mesh_.faces, adjacency, *oracle_, Mesh_contraction_internal::round_component_spread,
+        number_of_merged_branch_nodes_);
     number_of_edge_splits_ = split_edges_ ? Mesh_contraction_internal::split_edges_leaving_the_mesh(refined, *oracle_, mesh_.points) : 0;
     Mesh_contraction_internal::compute_radii(refined, mesh_.points);
     to_skeleton(refined, skeleton);
@@ -586,8 +600,9 @@ public:
   /// had fewer than 4 input vertices (see `set_merge_small_terminal_nodes()`).
   std::size_t number_of_merged_terminal_nodes() const { return number_of_merged_terminals_; }
   /// Terminal branches that the last `refine_embedding()` merged into their junction because they
-  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`), and round ends merged
-  /// into a node further in (see `set_merge_round_ends()`).
+  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`), round ends merged
+  /// into a node further in (see `set_merge_round_ends()`) and round components reduced to one node
+  /// (see `set_collapse_round_components()`).
   std::size_t number_of_merged_branches() const { return number_of_merged_branches_; }
   /// The nodes those branches and ends had.
   std::size_t number_of_merged_branch_nodes() const { return number_of_merged_branch_nodes_; }
@@ -802,6 +817,7 @@ private:
   bool merge_small_terminals_ = true;
   bool merge_inside_branches_ = true;
   bool merge_round_ends_ = true;
+  bool collapse_round_components_ = true;
   bool centre_at_loops_ = true;
   Solver_traits solver_;
   std::unique_ptr<Mesh_contraction_internal::Geometry_contraction<Solver_traits> > contraction_;

@@ -724,29 +724,58 @@ BOOST_AUTO_TEST_CASE(capsule_radius_is_the_tube_radius)
   BOOST_TEST(checked >= 3u, "only " << checked << " nodes on the cylindrical part");
 }
 
-// A sphere's medial axis is its centre: a UV sphere's contraction runs towards its polar axis, and
-// without the round-end rule the skeleton was a line from pole to pole (the UV sphere of CGAL's data
-// set: 14 nodes, the farthest 0.9 radii from the centre). With it every node lies near the centre. A
-// capsule keeps both ends (the ball at a cap's centre holds the cap, but the tube behind it is as
-// thick: no bulb): a terminal in each cap, between its centre and its pole.
+// A sphere's medial axis is its centre. A UV sphere's contraction runs towards its polar axis, and
+// without the two round-part rules the skeleton was a line from pole to pole (the UV sphere of CGAL's
+// data set: 14 nodes, the farthest 0.9 radii from the centre). With them it is one node at the
+// centre, and so it stays under noise of 0.5 mean edge lengths along the normals (before: a line in
+// a direction the noise decided, 12-30% of the diagonal from the clean skeleton on the data set's
+// spheres). The round-end rule alone already keeps every node near this sphere's centre. A prolate
+// spheroid 1.5 : 1 : 1 is no ball: it keeps a line along its long axis (its medial segment reaches
+// 0.83 minor radii from the centre). A capsule keeps both ends (the ball at a cap's centre holds the
+// cap, but the tube behind it is as thick: no bulb): a terminal in each cap, between its centre and
+// its pole.
 BOOST_AUTO_TEST_CASE(a_sphere_shrinks_to_its_centre_and_a_capsule_keeps_its_ends)
 {
   const double R = 1.;
-  const std::unique_ptr<Pipeline> p = run_pipeline(make_sphere(R, 48, 24));
   const auto farthest_from_centre = [](const Skeleton& g) {
     double d = 0.;
     for(auto n : CGAL::make_range(boost::vertices(g)))
       d = std::max(d, std::sqrt(CGAL::to_double((g[n].point - CGAL::ORIGIN).squared_length())));
     return d;
   };
-  BOOST_TEST(p->skeletonization->number_of_merged_branches() >= 1u);
-  BOOST_TEST(farthest_from_centre(p->refined) <= 0.15 * R, num_vertices(p->refined) << " nodes");
+  const Mesh sphere = make_sphere(R, 48, 24);
+  const std::unique_ptr<Pipeline> p = run_pipeline(sphere);
+  BOOST_TEST(num_vertices(p->refined) == 1u);
+  BOOST_TEST(farthest_from_centre(p->refined) <= 0.02 * R);
+  BOOST_TEST(p->refined[0].vertices.size() == num_vertices(sphere));
+  BOOST_TEST(std::abs(p->refined[0].radius - R) <= 0.02 * R);
   Skeletonization& s = *p->skeletonization;
+  s.set_collapse_round_components(false);
+  Skeleton round_ends_only;
+  s.refine_embedding(round_ends_only);
   s.set_merge_round_ends(false);
   Skeleton without;
   s.refine_embedding(without);
   s.set_merge_round_ends(true);
-  BOOST_TEST(farthest_from_centre(without) > 0.5 * R, "without the rule: " << num_vertices(without) << " nodes");
+  s.set_collapse_round_components(true);
+  BOOST_TEST(farthest_from_centre(round_ends_only) <= 0.15 * R, num_vertices(round_ends_only) << " nodes");
+  BOOST_TEST(farthest_from_centre(without) > 0.5 * R, "without the rules: " << num_vertices(without) << " nodes");
+  for(unsigned seed : {1u, 2u, 3u})
+  {
+    const std::unique_ptr<Pipeline> noisy = run_pipeline(with_normal_noise(sphere, 0.5, seed));
+    BOOST_TEST(num_vertices(noisy->refined) == 1u, "noise seed " << seed);
+    BOOST_TEST(farthest_from_centre(noisy->refined) <= 0.05 * R, "noise seed " << seed);
+  }
+  const std::unique_ptr<Pipeline> spheroid =
+    run_pipeline(transformed(sphere, [](const Point& q) { return Point(q.x(), q.y(), 1.5 * q.z()); }));
+  double z_low = 0., z_high = 0.;
+  for(auto n : CGAL::make_range(boost::vertices(spheroid->refined)))
+  {
+    z_low = std::min(z_low, spheroid->refined[n].point.z());
+    z_high = std::max(z_high, spheroid->refined[n].point.z());
+  }
+  BOOST_TEST(num_vertices(spheroid->refined) >= 2u);
+  BOOST_TEST((z_low <= -0.4 * R && z_high >= 0.4 * R), "the spheroid's skeleton spans z in [" << z_low << ", " << z_high << "]");
 
   const double r = capsule_radius(), half = 0.5 * capsule_length();
   const Skeleton& capsule = pipeline("gen:capsule").refined;

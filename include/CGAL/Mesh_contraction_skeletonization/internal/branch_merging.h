@@ -14,8 +14,12 @@
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_BRANCH_MERGING_H
 
 #include <CGAL/Mesh_contraction_skeletonization/internal/Index_skeleton.h>
+#include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -305,6 +309,184 @@ std::size_t merge_ends_inside_inner_balls(Index_skeleton& skeleton, const Oracle
   if(merged > 0)
     remove_dead_nodes(skeleton, alive, adjacency);
   return merged;
+}
+
+/// How far a round component's vertices may spread in distance from their best-fit sphere's centre,
+/// relative to its radius, after two rounds of one-ring averaging (see
+/// `collapse_round_components()`).
+constexpr double round_component_spread = 0.05;
+
+/// Our addition, last of the merges: a component of the skeleton that is a tree and whose surface is
+/// round (a sphere, a cell body, a pebble) becomes one node, at the centre of the sphere that fits its
+/// vertices best.
+///
+/// Why: the medial axis of a sphere is its centre, but the contraction of a sphere's mesh runs to a
+/// line or a small blob in a direction that its triangulation decides, and the surgery leaves a line
+/// of nodes there. The round-end rule (above) shortens that line where a node lies near the centre;
+/// on an icosphere of 162 vertices none does (a line of 4 nodes, 0.43 radii long), and under the
+/// evaluation's noise (0.5 mean edge lengths along the normals) no end passes its 10% test. The line's
+/// direction then follows the noise: the change under noise was 12-30% of the diagonal on the data
+/// set's spheres (CGAL's MCF: 0.04-6.5%), and 24.6% on `sphere966.off` under float rounding.
+///
+/// How: the sphere through the component's vertices in the least-squares sense (the algebraic fit
+/// |v|^2 = 2 c.v + k, solved in coordinates centred on the vertices' mean); the distances r_i = |v_i - c|,
+/// averaged twice over each vertex's one ring (noise along the normals is independent from vertex to
+/// vertex, the shape's own variation is not, so the averaging removes the first and keeps the
+/// second); the component is round if their standard deviation is below `spread` times their mean
+/// and c lies inside, and if the faces lie on the sphere too: the area-weighted mean distance of the
+/// faces' centroids from c at least 1 - 2 `spread` times the vertices' (the 8 corners of a box lie
+/// on a sphere, its faces do not: CGAL's `beam.off`, a 1 x 1 x 5 box, would have become one node; a
+/// face of the 162-vertex icosphere lies 1% inside the sphere). Measured with `spread` 0.05 (the spread of the averaged distances): clean
+/// spheres 0.000, spheres under the noise above at most 0.044 (162 vertices, 8 draws) and 0.020
+/// (926 vertices); a prolate spheroid 1.1 : 1 : 1 0.032, 1.15 : 1 : 1 0.046 (round, its medial
+/// segment 0.28 minor radii from its centre) and 1.2 : 1 : 1 0.060 (not round); the least round of the
+/// data set's other closed genus-0 meshes `dragknob.off` 0.066, `ellipsoid.off` 0.18, the 16 quality
+/// meshes 0.24 and more. A component with a cycle (a skeleton of a torus) is no ball and is left
+/// alone. The merged node keeps all the component's vertices, so every input vertex stays in exactly
+/// one node. Returns the number of components collapsed and adds the nodes removed to `nodes_removed`.
+template <class Oracle>
+std::size_t collapse_round_components(Index_skeleton& skeleton, const Positions& points, const std::vector<Triangle>& faces,
+                                      const Vertex_adjacency& adjacency, const Oracle& oracle, double spread,
+                                      std::size_t& nodes_removed)
+{
+  const std::size_t m = skeleton.number_of_nodes();
+  std::vector<std::vector<int> > neighbours = node_neighbors(skeleton);
+  std::vector<int> component(m, -1);
+  std::vector<char> alive(m, 1);
+  std::vector<double> radial, averaged; // by vertex, allocated for the first component that needs them
+  std::vector<char> in_component;
+  const auto spread_of = [](const std::vector<double>& r, const std::vector<int>& vertices, double& mean_radius) {
+    double total = 0., squares = 0.;
+    for(int v : vertices)
+    {
+      total += r[static_cast<std::size_t>(v)];
+      squares += r[static_cast<std::size_t>(v)] * r[static_cast<std::size_t>(v)];
+    }
+    const double n = static_cast<double>(vertices.size());
+    mean_radius = total / n;
+    return std::sqrt(std::max(0., squares / n - mean_radius * mean_radius));
+  };
+  std::size_t collapsed = 0;
+  for(std::size_t s = 0; s < m; ++s)
+  {
+    if(component[s] >= 0)
+      continue;
+    std::vector<int> nodes(1, static_cast<int>(s));
+    component[s] = static_cast<int>(s);
+    std::size_t edge_ends = 0;
+    for(std::size_t q = 0; q < nodes.size(); ++q)
+      for(int w : neighbours[static_cast<std::size_t>(nodes[q])])
+      {
+        ++edge_ends;
+        if(component[static_cast<std::size_t>(w)] < 0)
+        {
+          component[static_cast<std::size_t>(w)] = static_cast<int>(s);
+          nodes.push_back(w);
+        }
+      }
+    if(nodes.size() < 2 || edge_ends / 2 != nodes.size() - 1) // one node already, or a cycle
+      continue;
+    std::vector<int> vertices;
+    for(int k : nodes)
+      vertices.insert(vertices.end(), skeleton.regions[static_cast<std::size_t>(k)].begin(),
+                      skeleton.regions[static_cast<std::size_t>(k)].end());
+    if(vertices.size() < 4)
+      continue;
+    // the algebraic sphere fit, centred and scaled for its conditioning
+    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+    for(int v : vertices)
+      mean += points.row(v);
+    mean /= static_cast<double>(vertices.size());
+    double scale = 0.;
+    for(int v : vertices)
+      scale = std::max(scale, (points.row(v) - mean).norm());
+    if(!(scale > 0.))
+      continue;
+    Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+    for(int v : vertices)
+    {
+      const Eigen::RowVector3d x = (points.row(v) - mean) / scale;
+      const Eigen::Vector4d row(2. * x(0), 2. * x(1), 2. * x(2), 1.);
+      normal += row * row.transpose();
+      rhs += row * x.squaredNorm();
+    }
+    const Eigen::LDLT<Eigen::Matrix4d> fit(normal);
+    if(fit.info() != Eigen::Success || !fit.isPositive())
+      continue;
+    const Eigen::Vector4d solution = fit.solve(rhs);
+    const Eigen::RowVector3d centre = mean + scale * Eigen::RowVector3d(solution(0), solution(1), solution(2));
+    if(!centre.allFinite())
+      continue;
+    if(radial.empty())
+    {
+      radial.assign(static_cast<std::size_t>(points.rows()), 0.);
+      averaged.assign(radial.size(), 0.);
+      in_component.assign(radial.size(), 0);
+    }
+    for(int v : vertices)
+      radial[static_cast<std::size_t>(v)] = (points.row(v) - centre).norm();
+    // the averaging lowers the spread of noise, not of shape: a component whose raw spread is four
+    // times the bound (every mesh of the quality table: 0.24 or more) is no ball, and is not averaged
+    double mean_radius = 0.;
+    if(!(spread_of(radial, vertices, mean_radius) < 4. * spread * mean_radius))
+      continue;
+    for(int round = 0; round < 2; ++round)
+    {
+      for(int v : vertices)
+      {
+        double sum = radial[static_cast<std::size_t>(v)];
+        int count = 1;
+        for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
+        {
+          sum += radial[static_cast<std::size_t>(*it)];
+          ++count;
+        }
+        averaged[static_cast<std::size_t>(v)] = sum / count;
+      }
+      for(int v : vertices)
+        radial[static_cast<std::size_t>(v)] = averaged[static_cast<std::size_t>(v)];
+    }
+    const double deviation = spread_of(radial, vertices, mean_radius);
+    if(!(mean_radius > 0.) || !(deviation < spread * mean_radius))
+      continue;
+    // the faces must lie on the sphere too, not only the vertices: a box's 8 corners lie on one
+    for(int v : vertices)
+      in_component[static_cast<std::size_t>(v)] = 1;
+    double area = 0., area_radius = 0.;
+    for(const Triangle& t : faces)
+    {
+      if(!in_component[static_cast<std::size_t>(t[0])])
+        continue;
+      const Eigen::RowVector3d a = points.row(t[0]), b = points.row(t[1]), c = points.row(t[2]);
+      const double face_area = 0.5 * (b - a).cross(c - a).norm();
+      area += face_area;
+      area_radius += face_area * ((a + b + c) / 3. - centre).norm();
+    }
+    for(int v : vertices)
+      in_component[static_cast<std::size_t>(v)] = 0;
+    if(!(area > 0.) || !(area_radius / area >= (1. - 2. * spread) * mean_radius) || !oracle.is_inside(centre))
+      continue;
+    // one node: the component's first, at the centre, with every vertex
+    const std::size_t keep = static_cast<std::size_t>(*std::min_element(nodes.begin(), nodes.end()));
+    std::sort(vertices.begin(), vertices.end());
+    skeleton.regions[keep] = vertices;
+    skeleton.positions.row(static_cast<Eigen::Index>(keep)) = centre;
+    for(int k : nodes)
+    {
+      neighbours[static_cast<std::size_t>(k)].clear();
+      if(static_cast<std::size_t>(k) != keep)
+      {
+        skeleton.regions[static_cast<std::size_t>(k)].clear();
+        alive[static_cast<std::size_t>(k)] = 0;
+        ++nodes_removed;
+      }
+    }
+    ++collapsed;
+  }
+  if(collapsed > 0)
+    remove_dead_nodes(skeleton, alive, neighbours);
+  return collapsed;
 }
 
 } // namespace Mesh_contraction_internal

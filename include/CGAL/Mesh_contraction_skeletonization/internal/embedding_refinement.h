@@ -35,6 +35,7 @@
 //   7. `centre_terminal_nodes()`          terminals at their limb's end ball    node_placement.h
 //   8. `merge_branches_inside_junction_balls()`  nubs inside a junction         branch_merging.h
 //      `merge_ends_inside_inner_balls()` round ends inside an inner node's ball  branch_merging.h
+//      `collapse_round_components()`     a round component becomes one node   branch_merging.h
 //   9. `split_edges_leaving_the_mesh()`   no edge outside the mesh              node_placement.h
 //  10. `compute_radii()`                  Section 8.1                           this header
 // Steps 1 and 4 to 9 are our additions: the paper leaves nodes outside the mesh where a cross-section
