@@ -251,6 +251,29 @@ node_spacing)
   [ "$(nodes sparse.json)" -lt "$(nodes d.json)" ] || fail "--node-spacing 2: $(nodes sparse.json) nodes, default $(nodes d.json)"
   [ "$(nodes dense.json)" -gt "$(nodes d.json)" ] || fail "--node-spacing 0.4: $(nodes dense.json) nodes, default $(nodes d.json)"
   ;;
+round_sphere)
+  # CGAL's UV sphere: its medial axis is its centre, so the skeleton is one node there, with no edge
+  # (every output written, the correspondence complete), the sphere's radius as its radius.
+  [ -f "$MESHES/sphere966.off" ] || fail "CGAL's data set is missing ($MESHES/sphere966.off)"
+  run 0 "$MESHES/sphere966.off" --json s.json --correspondence s.csv --obj s.obj --polylines s.txt \
+    --contracted s.off --svg s.svg
+  check s.json "$(vertices_of "$MESHES/sphere966.off")" --components 1 --cycles 0 --csv s.csv --obj s.obj \
+    --polylines s.txt --contracted s.off "$(faces_of "$MESHES/sphere966.off")" --svg s.svg
+  "$PY" - "$MESHES/sphere966.off" s.json <<'PYEOF' || fail "the sphere's skeleton is not one node at its centre"
+import json, math, sys
+t = [l.split('#')[0].split() for l in open(sys.argv[1])]
+t = [x for x in t if x]
+n = int(t[1][0])
+points = [[float(c) for c in t[2 + i][:3]] for i in range(n)]
+centre = [sum(p[k] for p in points) / n for k in range(3)]
+radius = sum(math.dist(p, centre) for p in points) / n
+nodes = json.load(open(sys.argv[2]))["skeleton"]["nodes"]
+ok = len(nodes) == 1 and math.dist(nodes[0]["position"], centre) < 0.05 * radius \
+     and abs(nodes[0]["radius"] - radius) < 0.05 * radius
+print("%d nodes, %s from the centre, radius %s against %s" % (len(nodes), nodes and math.dist(nodes[0]["position"], centre), nodes and nodes[0]["radius"], radius))
+sys.exit(0 if ok else 1)
+PYEOF
+  ;;
 default_mesh)
   # No INPUT: CGAL's elephant (genus 3: three cycles).
   [ -f "$MESHES/elephant.off" ] || fail "CGAL's data set is missing ($MESHES/elephant.off)"

@@ -205,9 +205,9 @@ constexpr double round_end_tolerance = 0.1;
 /// junction, or the other end of a branch without junctions); the deepest p_i (i >= 1, largest i)
 /// inside the mesh such that every vertex of the regions of p_0 .. p_{i-1} lies within
 /// (1 + `tolerance`) d(p_i) of p_i, d the distance to the surface, and every node p_q (q > i, not a
-/// junction) farther than d(p_i) from p_i has (1 + `tolerance`) d(p_q) <= d(p_i). Those nodes are merged into p_i:
-/// their vertices join its region and p_i keeps its position, so every input vertex stays in exactly
-/// one node; only a terminal branch goes, so neither the cycles nor the components change, and a
+/// junction) farther than d(p_i) from p_i has (1 + `tolerance`) d(p_q) <= d(p_i). Those nodes are
+/// merged into p_i: their vertices join its region and p_i keeps its position, so every input vertex
+/// stays in exactly one node; only a terminal branch goes, so neither the cycles nor the components change, and a
 /// junction keeps two edges or more. A component of two nodes keeps both. Each round takes paths
 /// that share no node, terminals in index order (indices are canonical); rounds repeat until nothing
 /// merges. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h). Returns
@@ -336,14 +336,15 @@ constexpr double round_component_spread = 0.05;
 /// and c lies inside, and if the faces lie on the sphere too: the area-weighted mean distance of the
 /// faces' centroids from c at least 1 - 2 `spread` times the vertices' (the 8 corners of a box lie
 /// on a sphere, its faces do not: CGAL's `beam.off`, a 1 x 1 x 5 box, would have become one node; a
-/// face of the 162-vertex icosphere lies 1% inside the sphere). Measured with `spread` 0.05 (the spread of the averaged distances): clean
-/// spheres 0.000, spheres under the noise above at most 0.044 (162 vertices, 8 draws) and 0.020
-/// (926 vertices); a prolate spheroid 1.1 : 1 : 1 0.032, 1.15 : 1 : 1 0.046 (round, its medial
-/// segment 0.28 minor radii from its centre) and 1.2 : 1 : 1 0.060 (not round); the least round of the
-/// data set's other closed genus-0 meshes `dragknob.off` 0.066, `ellipsoid.off` 0.18, the 16 quality
-/// meshes 0.24 and more. A component with a cycle (a skeleton of a torus) is no ball and is left
-/// alone. The merged node keeps all the component's vertices, so every input vertex stays in exactly
-/// one node. Returns the number of components collapsed and adds the nodes removed to `nodes_removed`.
+/// face of the 162-vertex icosphere lies 1% inside the sphere).
+///
+/// The bound `spread` = 0.05, against the spreads of the averaged distances: clean spheres 0.000,
+/// spheres under the noise above at most 0.044 (162 vertices, 8 draws) and 0.020 (926 vertices); a
+/// prolate spheroid 1.1 : 1 : 1 0.032, 1.15 : 1 : 1 0.046 (round, its medial segment 0.28 minor radii
+/// from its centre) and 1.2 : 1 : 1 0.060 (not round); the least round of the data set's other closed
+/// genus-0 meshes `dragknob.off` 0.066, `ellipsoid.off` 0.18, the 16 quality meshes 0.24 and more.
+/// A component with a cycle (a skeleton of a torus) is no ball and is left alone. The merged node
+/// keeps all the component's vertices, so every input vertex stays in exactly one node. Returns the number of components collapsed and adds the nodes removed to `nodes_removed`.
 template <class Oracle>
 std::size_t collapse_round_components(Index_skeleton& skeleton, const Positions& points, const std::vector<Triangle>& faces,
                                       const Vertex_adjacency& adjacency, const Oracle& oracle, double spread,
