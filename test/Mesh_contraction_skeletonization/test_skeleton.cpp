@@ -728,7 +728,7 @@ BOOST_AUTO_TEST_CASE(capsule_radius_is_the_tube_radius)
 // without the two round-part rules the skeleton was a line from pole to pole (the UV sphere of CGAL's
 // data set: 14 nodes, the farthest 0.9 radii from the centre). With them it is one node at the
 // centre, and so it stays under noise of 0.5 mean edge lengths along the normals (before: a line in
-// a direction the noise decided, 12-30% of the diagonal from the clean skeleton on the data set's
+// a direction the noise decided, 12-26% of the diagonal from the clean skeleton on the data set's
 // spheres). The round-end rule alone already keeps every node near this sphere's centre. A prolate
 // spheroid 1.5 : 1 : 1 is no ball: it keeps a line along its long axis (its medial segment reaches
 // 0.83 minor radii from the centre). A capsule keeps both ends (the ball at a cap's centre holds the

@@ -325,7 +325,7 @@ constexpr double round_component_spread = 0.05;
 /// of nodes there. The round-end rule (above) shortens that line where a node lies near the centre;
 /// on an icosphere of 162 vertices none does (a line of 4 nodes, 0.43 radii long), and under the
 /// evaluation's noise (0.5 mean edge lengths along the normals) no end passes its 10% test. The line's
-/// direction then follows the noise: the change under noise was 12-30% of the diagonal on the data
+/// direction then follows the noise: the change under noise was 12-26% of the diagonal on the data
 /// set's spheres (CGAL's MCF: 0.04-6.5%), and 24.6% on `sphere966.off` under float rounding.
 ///
 /// How: the sphere through the component's vertices in the least-squares sense (the algebraic fit
