@@ -74,6 +74,58 @@ inline std::size_t merge_small_terminals(Index_skeleton& skeleton)
   return merges;
 }
 
+/// The distance to the surface of each node that is asked for (0 for a node outside), computed once:
+/// the radius of the largest inside ball centred at the node. `Oracle` provides `is_inside(p)` and
+/// `distance_to_surface(p)` (Inside_oracle.h).
+template <class Oracle>
+class Node_ball_radii
+{
+public:
+  Node_ball_radii(const Index_skeleton& skeleton, const Oracle& oracle)
+    : skeleton_(skeleton), oracle_(oracle), radius_(skeleton.number_of_nodes(), -1.)
+  {}
+
+  double operator()(std::size_t k) const
+  {
+    if(radius_[k] < 0.)
+    {
+      const Eigen::RowVector3d p = skeleton_.positions.row(static_cast<Eigen::Index>(k));
+      radius_[k] = oracle_.is_inside(p) ? oracle_.distance_to_surface(p) : 0.;
+    }
+    return radius_[k];
+  }
+
+private:
+  const Index_skeleton& skeleton_;
+  const Oracle& oracle_;
+  mutable std::vector<double> radius_;
+};
+
+/// Merges the nodes `path[0 .. count)` into node `target`: their vertices join its region (kept
+/// sorted), they leave the adjacency lists of their neighbours and are marked dead; the caller
+/// removes the dead nodes (`remove_dead_nodes()`). Adds `count` to `nodes_removed`.
+inline void merge_path_into(Index_skeleton& skeleton, std::vector<std::vector<int> >& adjacency, std::vector<char>& alive,
+                            const std::vector<int>& path, std::size_t count, std::size_t target,
+                            std::size_t& nodes_removed)
+{
+  std::vector<int>& region = skeleton.regions[target];
+  for(std::size_t q = 0; q < count; ++q)
+  {
+    const std::size_t k = static_cast<std::size_t>(path[q]);
+    region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
+    skeleton.regions[k].clear();
+    for(int w : adjacency[k])
+    {
+      std::vector<int>& a = adjacency[static_cast<std::size_t>(w)];
+      a.erase(std::find(a.begin(), a.end(), static_cast<int>(k)));
+    }
+    adjacency[k].clear();
+    alive[k] = 0;
+    ++nodes_removed;
+  }
+  std::sort(region.begin(), region.end());
+}
+
 /// Our addition, after `centre_terminal_nodes()`: a terminal branch (the path from a node of degree 1
 /// to the first node of degree 3 or more) whose nodes all lie inside the largest ball centred at that
 /// junction that fits in the shape, i.e. closer to the junction than the junction is to the surface,
@@ -102,15 +154,7 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
   const std::size_t m = skeleton.number_of_nodes();
   std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
   std::vector<char> alive(m, 1);
-  std::vector<double> ball(m, -1.); // the junction's distance to the surface, 0 if outside; computed once
-  const auto ball_radius = [&](std::size_t j) {
-    if(ball[j] < 0.)
-    {
-      const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(j));
-      ball[j] = oracle.is_inside(p) ? oracle.distance_to_surface(p) : 0.;
-    }
-    return ball[j];
-  };
+  const Node_ball_radii<Oracle> ball_radius(skeleton, oracle);
   struct Branch
   {
     double ratio;          // reach / ball radius
@@ -154,19 +198,7 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
       const std::size_t j = static_cast<std::size_t>(branch.path.back());
       if(adjacency[j].size() < 3) // an earlier merge left it two edges: its branches reach farther now
         continue;
-      std::vector<int>& region = skeleton.regions[j];
-      for(std::size_t i = 0; i + 1 < branch.path.size(); ++i)
-      {
-        const std::size_t k = static_cast<std::size_t>(branch.path[i]);
-        region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
-        skeleton.regions[k].clear();
-        adjacency[k].clear();
-        alive[k] = 0;
-        ++nodes_removed;
-      }
-      std::sort(region.begin(), region.end());
-      const int last = branch.path[branch.path.size() - 2];
-      adjacency[j].erase(std::find(adjacency[j].begin(), adjacency[j].end(), last));
+      merge_path_into(skeleton, adjacency, alive, branch.path, branch.path.size() - 1, j, nodes_removed);
       ++merged;
       changed = true;
     }
@@ -175,7 +207,6 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
     remove_dead_nodes(skeleton, alive, adjacency);
   return merged;
 }
-
 
 /// How far past an inner node's ball the surface of a round end may lie, relative to the ball's
 /// radius (a polyhedral sphere's vertices lie farther from its centre than its faces, 4% on CGAL's
@@ -219,15 +250,7 @@ std::size_t merge_ends_inside_inner_balls(Index_skeleton& skeleton, const Oracle
   const std::size_t m = skeleton.number_of_nodes();
   std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
   std::vector<char> alive(m, 1);
-  std::vector<double> ball(m, -1.);
-  const auto ball_radius = [&](std::size_t j) {
-    if(ball[j] < 0.)
-    {
-      const Eigen::RowVector3d p = skeleton.positions.row(static_cast<Eigen::Index>(j));
-      ball[j] = oracle.is_inside(p) ? oracle.distance_to_surface(p) : 0.;
-    }
-    return ball[j];
-  };
+  const Node_ball_radii<Oracle> ball_radius(skeleton, oracle);
   std::size_t merged = 0;
   std::vector<char> touched(m, 0);
   for(bool changed = true; changed;)
@@ -283,23 +306,7 @@ std::size_t merge_ends_inside_inner_balls(Index_skeleton& skeleton, const Oracle
         continue;
       if(chosen == K && !end_is_junction && K + 1 == 2)
         continue; // two nodes alone: keep the component's two ends
-      const std::size_t c = static_cast<std::size_t>(path[chosen]);
-      std::vector<int>& region = skeleton.regions[c];
-      for(std::size_t q = 0; q < chosen; ++q)
-      {
-        const std::size_t k = static_cast<std::size_t>(path[q]);
-        region.insert(region.end(), skeleton.regions[k].begin(), skeleton.regions[k].end());
-        skeleton.regions[k].clear();
-        for(int w : adjacency[k])
-        {
-          std::vector<int>& a = adjacency[static_cast<std::size_t>(w)];
-          a.erase(std::find(a.begin(), a.end(), static_cast<int>(k)));
-        }
-        adjacency[k].clear();
-        alive[k] = 0;
-        ++nodes_removed;
-      }
-      std::sort(region.begin(), region.end());
+      merge_path_into(skeleton, adjacency, alive, path, chosen, static_cast<std::size_t>(path[chosen]), nodes_removed);
       for(int k : path)
         touched[static_cast<std::size_t>(k)] = 1;
       ++merged;
