@@ -57,7 +57,7 @@ int main(int argc, char* argv[])
     // === Step 3: move the nodes to the centres of their mesh regions
     skeletonization.refine_embedding(skeleton);
     std::cout << "refinement: " << skeletonization.number_of_merged_terminal_nodes() << " spurs merged, "
-              << skeletonization.number_of_merged_branches() << " terminal branches merged (nubs inside a junction's ball, round ends), "
+              << skeletonization.number_of_merged_branches() << " terminal branches merged (nubs inside a junction's ball or flush with the surface, round ends), "
               << skeletonization.number_of_junction_merges() << " junction merges, "
               << skeletonization.number_of_joined_chain_nodes() << " regular nodes joined into their chain, "
               << skeletonization.number_of_nodes_moved_inside() << " nodes moved back inside, "

@@ -327,6 +327,15 @@ public:
   /// Sets whether terminal branches inside their junction's ball are merged into the junction.
   void set_merge_branches_inside_junction_balls(bool merge) { merge_inside_branches_ = merge; }
 
+  /// Whether `refine_embedding()` merges each terminal branch that leaves its junction's ball but
+  /// whose surface is flush with the surface around it (it stands out by less than 0.035 of that
+  /// ball's radius) into the junction: a protrusion's surface stands out, the few faces' worth of
+  /// surface that a nub of the surgery maps to does not; such nubs multiply with the resolution (our
+  /// addition to Section 6, see the user manual, "Spurs"). Default: true.
+  bool merges_flush_branches() const { return merge_flush_branches_; }
+  /// Sets whether terminal branches flush with the surface around them are merged into their junction.
+  void set_merge_flush_branches(bool merge) { merge_flush_branches_ = merge; }
+
   /// Whether `refine_embedding()` merges the end of a terminal branch into a node further in when the
   /// surface the end maps to lies within that node's largest inside ball (10% tolerance): the end of
   /// a round part, such as the poles of a sphere, whose skeleton would otherwise run from pole to
@@ -555,7 +564,8 @@ public:
   /// joins chains of regular nodes and cuts long regions into slices, moves nodes that lie outside
   /// the input mesh back inside, moves regular nodes and junctions towards the medial axis, moves
   /// terminal nodes to the centre of the ball at their limb's end, merges terminal branches that stay
-  /// inside their junction's ball into the junction and round ends into the node whose ball holds
+  /// inside their junction's ball or are flush with the surface around them into the junction and
+  /// round ends into the node whose ball holds
   /// their surface, reduces round components to one node, splits edges that leave the mesh, computes the
   /// radii, and writes the result to `skeleton` (cleared first).
   /// \throws Mesh_contraction_skeletonization_error if no surgery was done before.
@@ -584,6 +594,10 @@ public:
     number_of_merged_branches_ = merge_inside_branches_ ? Mesh_contraction_internal::merge_branches_inside_junction_balls(
                                                             refined, *oracle_, number_of_merged_branch_nodes_)
                                                         : 0;
+    if(merge_flush_branches_)
+      number_of_merged_branches_ += Mesh_contraction_internal::merge_flush_branches(
+        refined, *oracle_, mesh_.points, adjacency, Mesh_contraction_internal::flush_branch_height,
+        number_of_merged_branch_nodes_);
     if(merge_round_ends_)
       number_of_merged_branches_ += Mesh_contraction_internal::merge_ends_inside_inner_balls(
         refined, *oracle_, mesh_.points, Mesh_contraction_internal::round_end_tolerance, number_of_merged_branch_nodes_);
@@ -600,7 +614,8 @@ public:
   /// had fewer than 4 input vertices (see `set_merge_small_terminal_nodes()`).
   std::size_t number_of_merged_terminal_nodes() const { return number_of_merged_terminals_; }
   /// Terminal branches that the last `refine_embedding()` merged into their junction because they
-  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`), round ends merged
+  /// stayed inside its ball (see `set_merge_branches_inside_junction_balls()`) or were flush with the
+  /// surface around them (see `set_merge_flush_branches()`), round ends merged
   /// into a node further in (see `set_merge_round_ends()`) and round components reduced to one node
   /// (see `set_collapse_round_components()`).
   std::size_t number_of_merged_branches() const { return number_of_merged_branches_; }
@@ -816,6 +831,7 @@ private:
   bool centre_terminals_ = true;
   bool merge_small_terminals_ = true;
   bool merge_inside_branches_ = true;
+  bool merge_flush_branches_ = true;
   bool merge_round_ends_ = true;
   bool collapse_round_components_ = true;
   bool centre_at_loops_ = true;

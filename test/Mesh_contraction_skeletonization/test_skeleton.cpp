@@ -625,6 +625,77 @@ BOOST_AUTO_TEST_CASE(branches_inside_their_junction_ball_are_merged)
   BOOST_TEST(regions_hold_each_vertex_once(skeleton, next_vertex));
 }
 
+// Flush branches, on a hand-made skeleton with a made-up shape: a ball of radius 10 at the origin
+// (junction 0) and three terminal branches that leave it. Branch 1 maps to the middle of a flat 5 x 5
+// grid of surface points at z = 10.5: flush with the grid around it (its points are no farther from
+// the junction than their surroundings), merged. Branch 2 maps to a bump (its 3 x 3 points raised by
+// 3, the middle one by 5) in a grid at z = -10.5: kept, also under noise along z of 0.1. Branch 3 is
+// an arm whose points have no mesh neighbours outside it: kept. One point of the flat grid raised
+// by 2 (0.2 ball radii, a spike of noise) does not make branch 1 a protrusion: the distances are
+// averaged over one rings first.
+BOOST_AUTO_TEST_CASE(branches_flush_with_the_surface_around_them_are_merged)
+{
+  struct Made_up_shape
+  {
+    bool is_inside(const Eigen::RowVector3d&) const { return true; }
+    double distance_to_surface(const Eigen::RowVector3d& p) const { return std::max(0.5, 10. - p.norm()); }
+  };
+  const auto run = [](double bump_noise, double spike) {
+    internal::Positions points(2 * 25 + 3, 3);
+    std::vector<internal::Triangle> faces;
+    // grid g (0: flat at z = 10.5, 1: bump at z = -10.5), point (i, j) at index 25 g + 5 i + j
+    std::mt19937 random(7);
+    std::normal_distribution<double> noise(0., 1.);
+    for(int g = 0; g < 2; ++g)
+      for(int i = 0; i < 5; ++i)
+        for(int j = 0; j < 5; ++j)
+        {
+          const bool middle = i >= 1 && i <= 3 && j >= 1 && j <= 3;
+          const double height = g == 1 && middle ? (i == 2 && j == 2 ? 5. : 3.) : 0.;
+          double z = g == 0 ? 10.5 : -10.5 - height - bump_noise * noise(random);
+          if(g == 0 && i == 2 && j == 2)
+            z += spike;
+          points.row(25 * g + 5 * i + j) = Eigen::RowVector3d(2. * (i - 2), 2. * (j - 2), z);
+          if(i < 4 && j < 4)
+          {
+            const int a = 25 * g + 5 * i + j;
+            faces.push_back({a, a + 5, a + 6});
+            faces.push_back({a, a + 6, a + 1});
+          }
+        }
+    for(int k = 0; k < 3; ++k)
+      points.row(50 + k) = Eigen::RowVector3d(0., 40. + k, 0.);
+    const internal::Vertex_adjacency mesh_adjacency(faces, static_cast<std::size_t>(points.rows()));
+    std::vector<int> flat_middle, bump_middle, rest;
+    for(int g = 0; g < 2; ++g)
+      for(int i = 0; i < 5; ++i)
+        for(int j = 0; j < 5; ++j)
+          (i >= 1 && i <= 3 && j >= 1 && j <= 3 ? (g == 0 ? flat_middle : bump_middle) : rest).push_back(25 * g + 5 * i + j);
+    internal::Index_skeleton skeleton;
+    skeleton.add_node(Eigen::RowVector3d(0, 0, 0), rest);                   // 0: the junction
+    skeleton.add_node(Eigen::RowVector3d(0, 0, 10.2), flat_middle);         // 1: flush
+    skeleton.add_node(Eigen::RowVector3d(0, 0, -11), bump_middle);          // 2: the bump
+    skeleton.add_node(Eigen::RowVector3d(0, 38, 0), std::vector<int>{50, 51, 52}); // 3: an arm
+    skeleton.edges = {{0, 1}, {0, 2}, {0, 3}};
+    std::size_t nodes_removed = 0;
+    const std::size_t merged = internal::merge_flush_branches(skeleton, Made_up_shape(), points, mesh_adjacency,
+                                                              internal::flush_branch_height, nodes_removed);
+    BOOST_TEST(regions_hold_each_vertex_once(skeleton, 53));
+    return std::make_pair(merged, skeleton);
+  };
+  for(double bump_noise : {0., 0.1})
+  {
+    const auto result = run(bump_noise, 0.);
+    BOOST_TEST(result.first == 1u, "bump noise " << bump_noise);
+    BOOST_TEST_REQUIRE(result.second.number_of_nodes() == 3u);
+    BOOST_TEST((result.second.positions.row(1) == Eigen::RowVector3d(0, 0, -11))); // the bump's node is kept
+    BOOST_TEST(result.second.regions[0].size() == 32u + 9u);                      // the flush branch joined 0
+    const std::vector<std::pair<int, int> > edges = {{0, 1}, {0, 2}};
+    BOOST_TEST((result.second.edges == edges));
+  }
+  BOOST_TEST(run(0., 2.).first == 1u); // one point raised by 0.2 ball radii (a spike of noise): still flush
+}
+
 // Round ends, on a hand-made skeleton with a made-up shape: a ball of radius 10 at the origin with an
 // arm of radius 2 along +x from x = 10 to 40. A path 0-1-2-3 from the arm's end (x = 38) through the
 // ball's centre (node 2) to the ball's far side (node 3, x = -9), each region 5 points at its node's

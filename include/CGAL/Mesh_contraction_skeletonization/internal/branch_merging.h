@@ -126,20 +126,12 @@ inline void merge_path_into(Index_skeleton& skeleton, std::vector<std::vector<in
   std::sort(region.begin(), region.end());
 }
 
-/// Our addition, after `centre_terminal_nodes()`: a terminal branch (the path from a node of degree 1
-/// to the first node of degree 3 or more) whose nodes all lie inside the largest ball centred at that
-/// junction that fits in the shape, i.e. closer to the junction than the junction is to the surface,
-/// is merged into the junction: its vertices join the junction's region, the junction keeps its
-/// position.
-///
-/// Why: a protrusion of the shape leaves that ball, by definition: a limb, a finger or a horn reaches
-/// past the surface around its junction. A branch that stays inside is a nub of the surgery (a node
-/// that ended next to a junction with a few faces' worth of vertices) moved by the refinement; the
-/// vertex count of `merge_small_terminals()` misses nubs of 4 or more vertices, whose number grows
-/// with the mesh's resolution. On a ball with 24 thin arms the two nubs that rule left (6 and 8
-/// vertices, 0.2 and 0.3 arm radii long) go, leaving one terminal per arm; on `homer.off` a 29-vertex
-/// nub at the mouth, inside the head's ball. The test uses the shape's own length (the ball's radius),
-/// so it means the same at every resolution and scale.
+/// The driver of the two rules that merge a terminal branch into its junction
+/// (`merge_branches_inside_junction_balls()`, `merge_flush_branches()`): each terminal branch (the
+/// path from a node of degree 1 to the first node of degree 3 or more) for which
+/// `merges(path, junction, ball_radius, reach)` holds is merged into the junction: its vertices join
+/// the junction's region, the junction keeps its position. `path` lists the branch's nodes, tip
+/// first; `reach` is the farthest distance from the junction to one of them.
 ///
 /// Branches are taken shortest first (by reach over the ball's radius); a junction always keeps two
 /// edges or more (after a merge the next branch through it reaches on to a farther junction), so no
@@ -147,9 +139,9 @@ inline void merge_path_into(Index_skeleton& skeleton, std::vector<std::vector<in
 /// outside the mesh (none after `move_nodes_inside()`, unless no inside point was found) merges
 /// nothing. `Oracle` provides `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h). Returns
 /// the number of branches merged and adds the number of nodes they had to `nodes_removed`.
-template <class Oracle>
-std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const Oracle& oracle,
-                                                 std::size_t& nodes_removed)
+template <class Oracle, class Merges>
+std::size_t merge_terminal_branches_into_junctions(Index_skeleton& skeleton, const Oracle& oracle, const Merges& merges,
+                                                   std::size_t& nodes_removed)
 {
   const std::size_t m = skeleton.number_of_nodes();
   std::vector<std::vector<int> > adjacency = node_neighbors(skeleton);
@@ -186,7 +178,7 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
       double reach = 0.;
       for(int k : path)
         reach = std::max(reach, (skeleton.positions.row(k) - pj).norm());
-      if(reach < radius)
+      if(merges(static_cast<const std::vector<int>&>(path), pj, radius, reach))
       {
         path.push_back(current);
         candidates.push_back(Branch{reach / radius, std::move(path)});
@@ -206,6 +198,99 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
   if(merged > 0)
     remove_dead_nodes(skeleton, alive, adjacency);
   return merged;
+}
+
+/// Our addition, after `centre_terminal_nodes()`: a terminal branch whose nodes all lie inside the
+/// largest ball centred at its junction that fits in the shape, i.e. closer to the junction than the
+/// junction is to the surface, is merged into the junction (`merge_terminal_branches_into_junctions()`).
+///
+/// Why: a protrusion of the shape leaves that ball, by definition: a limb, a finger or a horn reaches
+/// past the surface around its junction. A branch that stays inside is a nub of the surgery (a node
+/// that ended next to a junction with a few faces' worth of vertices) moved by the refinement; the
+/// vertex count of `merge_small_terminals()` misses nubs of 4 or more vertices, whose number grows
+/// with the mesh's resolution. On a ball with 24 thin arms the two nubs that rule left (6 and 8
+/// vertices, 0.2 and 0.3 arm radii long) go, leaving one terminal per arm; on `homer.off` a 29-vertex
+/// nub at the mouth, inside the head's ball. The test uses the shape's own length (the ball's radius),
+/// so it means the same at every resolution and scale.
+template <class Oracle>
+std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const Oracle& oracle,
+                                                 std::size_t& nodes_removed)
+{
+  const auto inside_the_ball = [](const std::vector<int>&, const Eigen::RowVector3d&, double radius, double reach) {
+    return reach < radius;
+  };
+  return merge_terminal_branches_into_junctions(skeleton, oracle, inside_the_ball, nodes_removed);
+}
+
+/// How far, in ball radii of its junction, the surface of a terminal branch must stand out from the
+/// surface around it to count as a protrusion (see `merge_flush_branches()`).
+constexpr double flush_branch_height = 0.035;
+
+/// How far the surface of a terminal branch stands out from the surface around it, seen from its
+/// junction j: the largest distance from j to a vertex of the branch's regions minus the mean
+/// distance from j to the vertices around them (their mesh neighbours in other regions). Each
+/// distance is averaged over the vertex and its one ring first, as noise along the normals is
+/// independent from vertex to vertex and a protrusion's height is not. `in_branch` is all 0 on entry
+/// and on return.
+inline double branch_surface_height(const Index_skeleton& skeleton, const std::vector<int>& branch,
+                                    const Eigen::RowVector3d& junction, const Positions& points,
+                                    const Vertex_adjacency& mesh_adjacency, std::vector<char>& in_branch)
+{
+  const auto smoothed_distance = [&](int v) {
+    double sum = (points.row(v) - junction).norm();
+    int count = 1;
+    for(const int* w = mesh_adjacency.neighbours_begin(v); w != mesh_adjacency.neighbours_end(v); ++w, ++count)
+      sum += (points.row(*w) - junction).norm();
+    return sum / count;
+  };
+  for(int k : branch)
+    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
+      in_branch[static_cast<std::size_t>(v)] = 1;
+  double farthest = 0., around = 0.;
+  std::size_t count = 0;
+  for(int k : branch)
+    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
+    {
+      farthest = std::max(farthest, smoothed_distance(v));
+      for(const int* w = mesh_adjacency.neighbours_begin(v); w != mesh_adjacency.neighbours_end(v); ++w)
+        if(!in_branch[static_cast<std::size_t>(*w)])
+        {
+          around += smoothed_distance(*w);
+          ++count;
+        }
+    }
+  for(int k : branch)
+    for(int v : skeleton.regions[static_cast<std::size_t>(k)])
+      in_branch[static_cast<std::size_t>(v)] = 0;
+  return count > 0 ? farthest - around / static_cast<double>(count) : farthest;
+}
+
+/// Our addition, after `merge_branches_inside_junction_balls()`: a terminal branch that reaches past
+/// its junction's ball, but whose surface stands out less than `height` ball radii from the surface
+/// around it (`branch_surface_height()`), is merged into the junction
+/// (`merge_terminal_branches_into_junctions()`).
+///
+/// Why: such a branch maps to a patch of the surface that is flush with its surroundings, so it
+/// stands for no protrusion: the surgery left a node holding a few faces' worth of vertices on the
+/// surface, and the refinement moved it out towards them. Their number grows with the resolution,
+/// past the reach of `merge_small_terminals()`'s vertex count: the direct solve of the armadillo
+/// subdivided to 416k vertices had 51 terminals where the shape has 18 limb ends, `femur.off` (3897
+/// vertices) 13 terminals, 5 of them spurs into its round condyle. A protrusion's surface stands out:
+/// a cow's teat (9 vertices of `cow.off`) by 0.085-0.10 of its junction's ball radius, the smallest
+/// real branch on the 16 meshes of the quality table 0.059; the femur's spurs 0.018 at most (measured
+/// with the one-ring averaging, which halves what noise of 0.5 edge lengths adds to the largest
+/// distance). The bound 0.035 lies between. Only branches that leave the ball are tested (the rule
+/// above takes the others); the test is scale-free and uses no vertex count. `Oracle` provides
+/// `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h).
+template <class Oracle>
+std::size_t merge_flush_branches(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points,
+                                 const Vertex_adjacency& mesh_adjacency, double height, std::size_t& nodes_removed)
+{
+  std::vector<char> in_branch(static_cast<std::size_t>(points.rows()), 0);
+  const auto flush = [&](const std::vector<int>& path, const Eigen::RowVector3d& junction, double radius, double) {
+    return branch_surface_height(skeleton, path, junction, points, mesh_adjacency, in_branch) < height * radius;
+  };
+  return merge_terminal_branches_into_junctions(skeleton, oracle, flush, nodes_removed);
 }
 
 /// How far past an inner node's ball the surface of a round end may lie, relative to the ball's

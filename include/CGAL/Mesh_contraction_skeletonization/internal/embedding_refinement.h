@@ -34,6 +34,7 @@
 //   6. `centre_nodes_on_medial_axis()`    regular nodes and junctions centred   node_placement.h
 //   7. `centre_terminal_nodes()`          terminals at their limb's end ball    node_placement.h
 //   8. `merge_branches_inside_junction_balls()`  nubs inside a junction         branch_merging.h
+//      `merge_flush_branches()`          nubs flush with the surface around them   branch_merging.h
 //      `merge_ends_inside_inner_balls()` round ends inside an inner node's ball  branch_merging.h
 //      `collapse_round_components()`     a round component becomes one node   branch_merging.h
 //   9. `split_edges_leaving_the_mesh()`   no edge outside the mesh              node_placement.h
