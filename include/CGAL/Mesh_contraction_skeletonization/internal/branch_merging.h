@@ -280,15 +280,17 @@ inline double branch_surface_height(const Index_skeleton& skeleton, const std::v
 /// real branch on the 16 meshes of the quality table 0.059; the femur's spurs 0.018 at most (measured
 /// with the one-ring averaging, which halves what noise of 0.5 edge lengths adds to the largest
 /// distance). The bound 0.035 lies between. Only branches that leave the ball are tested (the rule
-/// above takes the others); the test is scale-free and uses no vertex count. `Oracle` provides
+/// above takes the others, so each rule can be switched off alone); the test is scale-free and uses
+/// no vertex count. `Oracle` provides
 /// `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h).
 template <class Oracle>
 std::size_t merge_flush_branches(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points,
                                  const Vertex_adjacency& mesh_adjacency, double height, std::size_t& nodes_removed)
 {
   std::vector<char> in_branch(static_cast<std::size_t>(points.rows()), 0);
-  const auto flush = [&](const std::vector<int>& path, const Eigen::RowVector3d& junction, double radius, double) {
-    return branch_surface_height(skeleton, path, junction, points, mesh_adjacency, in_branch) < height * radius;
+  const auto flush = [&](const std::vector<int>& path, const Eigen::RowVector3d& junction, double radius, double reach) {
+    return reach >= radius &&
+           branch_surface_height(skeleton, path, junction, points, mesh_adjacency, in_branch) < height * radius;
   };
   return merge_terminal_branches_into_junctions(skeleton, oracle, flush, nodes_removed);
 }
