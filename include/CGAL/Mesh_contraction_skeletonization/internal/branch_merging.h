@@ -226,23 +226,31 @@ std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const
 /// surface around it to count as a protrusion (see `merge_flush_branches()`).
 constexpr double flush_branch_height = 0.035;
 
+/// The mean of `value(w)` over vertex v and its one ring (v first, then its neighbours in order):
+/// noise along the normals is independent from vertex to vertex and averages out, a shape's own
+/// variation does not.
+template <class Value>
+double one_ring_mean(const Vertex_adjacency& adjacency, int v, const Value& value)
+{
+  double sum = value(v);
+  int count = 1;
+  for(const int* w = adjacency.neighbours_begin(v); w != adjacency.neighbours_end(v); ++w, ++count)
+    sum += value(*w);
+  return sum / count;
+}
+
 /// How far the surface of a terminal branch stands out from the surface around it, seen from its
-/// junction j: the largest distance from j to a vertex of the branch's regions minus the mean
-/// distance from j to the vertices around them (their mesh neighbours in other regions). Each
-/// distance is averaged over the vertex and its one ring first, as noise along the normals is
-/// independent from vertex to vertex and a protrusion's height is not. `in_branch` is all 0 on entry
-/// and on return.
+/// junction j: the largest distance from j to a vertex of the branch's regions minus the mean, over
+/// the mesh edges that leave those regions, of the distance from j to the edge's outer end. Each
+/// distance is averaged over the vertex and its one ring first (`one_ring_mean()`): a protrusion's
+/// height survives that, the noise of single vertices does not. `in_branch` is all 0 on entry and on
+/// return.
 inline double branch_surface_height(const Index_skeleton& skeleton, const std::vector<int>& branch,
                                     const Eigen::RowVector3d& junction, const Positions& points,
                                     const Vertex_adjacency& mesh_adjacency, std::vector<char>& in_branch)
 {
-  const auto smoothed_distance = [&](int v) {
-    double sum = (points.row(v) - junction).norm();
-    int count = 1;
-    for(const int* w = mesh_adjacency.neighbours_begin(v); w != mesh_adjacency.neighbours_end(v); ++w, ++count)
-      sum += (points.row(*w) - junction).norm();
-    return sum / count;
-  };
+  const auto distance = [&](int v) { return (points.row(v) - junction).norm(); };
+  const auto smoothed_distance = [&](int v) { return one_ring_mean(mesh_adjacency, v, distance); };
   for(int k : branch)
     for(int v : skeleton.regions[static_cast<std::size_t>(k)])
       in_branch[static_cast<std::size_t>(v)] = 1;
@@ -529,16 +537,8 @@ std::size_t collapse_round_components(Index_skeleton& skeleton, const Positions&
     for(int round = 0; round < 2; ++round)
     {
       for(int v : vertices)
-      {
-        double sum = radial[static_cast<std::size_t>(v)];
-        int count = 1;
-        for(const int* it = adjacency.neighbours_begin(v); it != adjacency.neighbours_end(v); ++it)
-        {
-          sum += radial[static_cast<std::size_t>(*it)];
-          ++count;
-        }
-        averaged[static_cast<std::size_t>(v)] = sum / count;
-      }
+        averaged[static_cast<std::size_t>(v)] =
+          one_ring_mean(adjacency, v, [&](int w) { return radial[static_cast<std::size_t>(w)]; });
       for(int v : vertices)
         radial[static_cast<std::size_t>(v)] = averaged[static_cast<std::size_t>(v)];
     }
