@@ -83,6 +83,10 @@ void usage(std::ostream& out)
       << "                            proxy of about N vertices (default 20000); 0: full resolution\n"
       << "  --uniform-proxy           a proxy that only keeps the input's sampling density (default:\n"
       << "                            parts thinner than 4 proxy edges, such as fingers, also finer)\n"
+      << "  --full-resolution-contraction\n"
+      << "                            where the surgery runs on a proxy, contract the full mesh anyway\n"
+      << "                            (the direct solve: the same skeleton within noise, several times\n"
+      << "                            slower; the JSON's \"contraction\" says \"on_proxy\": false)\n"
       << "  --node-spacing S          length of a node's slice along its branch, in local radii\n"
       << "                            (> 0, default 0.75; larger: sparser skeletons)\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
@@ -130,6 +134,7 @@ struct Options
   std::size_t proxy_vertices = 20000;
   std::size_t max_iterations = 30;
   bool uniform_proxy = false;
+  bool full_resolution_contraction = false;
   bool skip_refinement = false, quiet = false, fill_holes = false, repair = true, help = false;
 };
 
@@ -172,6 +177,7 @@ Options parse(int argc, char** argv)
     else if(arg == "--quiet" || arg == "-q") o.quiet = flag();
     else if(arg == "--skip-refinement") o.skip_refinement = flag();
     else if(arg == "--uniform-proxy") o.uniform_proxy = flag();
+    else if(arg == "--full-resolution-contraction") o.full_resolution_contraction = flag();
     else if(arg == "--fill-holes") o.fill_holes = flag();
     else if(arg == "--no-repair") o.repair = !flag();
     else if(arg == "--json") o.json = next();
@@ -366,6 +372,7 @@ struct Result
   std::size_t iterations = 0;
   double volume_ratio = 1.;
   bool converged = false;
+  bool contraction_on_proxy = false, surgery_on_proxy = false;
   double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
   // what the refinement changed, in its order (all 0 with --skip-refinement)
   std::size_t merged_spurs = 0, junction_merges = 0, joined_chain_nodes = 0, region_slices = 0, nodes_moved_inside = 0,
@@ -418,6 +425,7 @@ int run(const Options& o)
   skeletonization.set_max_iterations(o.max_iterations);
   skeletonization.set_proxy_vertex_count(o.proxy_vertices);
   skeletonization.set_proxy_adapts_to_thickness(!o.uniform_proxy);
+  skeletonization.set_contract_at_full_resolution(o.full_resolution_contraction);
 
   Result r;
   auto step_start = std::chrono::steady_clock::now();
@@ -431,6 +439,8 @@ int run(const Options& o)
   r.iterations = skeletonization.iterations();
   r.volume_ratio = skeletonization.volume_ratio();
   r.converged = skeletonization.is_converged();
+  r.surgery_on_proxy = skeletonization.uses_proxy();
+  r.contraction_on_proxy = r.surgery_on_proxy && !skeletonization.contracts_at_full_resolution();
   if(!r.converged)
     std::cerr << program << ": warning: " << o.input << ": the contraction did not converge in "
               << r.iterations << " iterations (volume ratio " << r.volume_ratio
@@ -583,7 +593,8 @@ int run(const Options& o)
       out << "{\n  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
           << ", \"faces\": " << report.number_of_input_faces << "},\n"
           << "  \"contraction\": {\"iterations\": " << r.iterations << ", \"volume_ratio\": " << json_number(r.volume_ratio)
-          << ", \"converged\": " << (r.converged ? "true" : "false") << ", \"seconds\": " << json_number(r.contraction_seconds)
+          << ", \"converged\": " << (r.converged ? "true" : "false") << ", \"on_proxy\": " << (r.contraction_on_proxy ? "true" : "false")
+          << ", \"seconds\": " << json_number(r.contraction_seconds)
           << "},\n  \"skeleton\": {\n    \"nodes\": [";
       for(std::size_t k = 0; k < number_of_nodes; ++k)
       {
@@ -598,7 +609,8 @@ int run(const Options& o)
       out << "\n    ],\n    \"edges\": [";
       for(std::size_t j = 0; j < edges.size(); ++j)
         out << (j ? ", " : "") << '[' << edges[j].first << ", " << edges[j].second << ']';
-      out << "]\n  },\n  \"surgery\": {\"seconds\": " << json_number(r.surgery_seconds) << "},\n"
+      out << "]\n  },\n  \"surgery\": {\"on_proxy\": " << (r.surgery_on_proxy ? "true" : "false")
+          << ", \"seconds\": " << json_number(r.surgery_seconds) << "},\n"
           << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
           << ", \"merged_spurs\": " << r.merged_spurs << ", \"junction_merges\": " << r.junction_merges
           << ", \"joined_chain_nodes\": " << r.joined_chain_nodes << ", \"region_slices\": " << r.region_slices << ", \"nodes_moved_inside\": " << r.nodes_moved_inside

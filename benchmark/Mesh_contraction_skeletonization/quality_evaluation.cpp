@@ -47,6 +47,10 @@
 //   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
 //                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
 //   --uniform-proxy        a proxy without the thin-part stage (default: thin parts kept finer)
+//   --full-resolution-contraction
+//                          where the surgery runs on a proxy, the contraction still runs on the
+//                          input mesh (the direct solve with the proxy's surgery: issue 5's
+//                          comparison of the fast contraction with the direct one)
 //   --perturb S            evaluate each mesh with Gaussian noise of S mean edge lengths along its
 //                          vertex normals (seed N + 100) instead of the mesh itself: copies of a
 //                          mesh under invisible noise (S = 0.02) tell how much a figure varies by
@@ -317,7 +321,7 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count, bool uniform_proxy)
+Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count, bool uniform_proxy, bool full_resolution_contraction)
 {
   Run r;
   try
@@ -327,6 +331,7 @@ Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count, b
     if(proxy_vertex_count != std::size_t(-1))
       skeletonization.set_proxy_vertex_count(proxy_vertex_count);
     skeletonization.set_proxy_adapts_to_thickness(!uniform_proxy);
+    skeletonization.set_contract_at_full_resolution(full_resolution_contraction);
     Mcs::Skeleton skeleton;
     skeletonization(skeleton);
     r.seconds = seconds_since(start);
@@ -543,7 +548,8 @@ std::string copies_cell(const std::vector<Change>& copies)
 
 struct Options
 {
-  bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false, uniform_proxy = false;
+  bool mcf = true, robustness = true, mcf_robustness = true, unrefined = false, uniform_proxy = false,
+       full_resolution_contraction = false;
   std::size_t per_edge = 20;
   std::size_t noise_copies = 3;
   double perturb = 0.; // > 0: noise of that many mean edge lengths on the input before everything
@@ -681,7 +687,8 @@ Mesh_result evaluate(const std::string& path, const Options& options)
   tree.accelerate_distance_queries();
 
   std::cerr << result.name << " (" << result.vertices << " vertices): ours" << std::flush;
-  const auto ours = [&options](const Mesh& m) { return run_ours(m, options.unrefined, options.proxy_vertex_count, options.uniform_proxy); };
+  const auto ours = [&options](const Mesh& m) { return run_ours(m, options.unrefined, options.proxy_vertex_count, options.uniform_proxy,
+                                                                   options.full_resolution_contraction); };
   result.ours.run = ours(mesh);
   if(!result.ours.run.ok)
   {
@@ -978,7 +985,7 @@ int usage(const char* program)
 {
   std::cerr << "usage: " << program
             << " [--no-mcf] [--no-robustness] [--no-mcf-robustness] [--samples-per-edge S] [--seed N] [--noise-copies K] [--csv FILE]"
-               " [--unrefined] [--proxy-vertex-count N] [--uniform-proxy] [--perturb S] [--skeleton-dir DIR]"
+               " [--unrefined] [--proxy-vertex-count N] [--uniform-proxy] [--full-resolution-contraction] [--perturb S] [--skeleton-dir DIR]"
                " mesh.off [mesh.off ...]\n";
   return 2;
 }
@@ -1007,6 +1014,7 @@ int main(int argc, char** argv)
     else if(a == "--unrefined") options.unrefined = true;
     else if(a == "--proxy-vertex-count" && has_value) options.proxy_vertex_count = std::stoul(argv[++i]);
     else if(a == "--uniform-proxy") options.uniform_proxy = true;
+    else if(a == "--full-resolution-contraction") options.full_resolution_contraction = true;
     else if(a == "--perturb" && has_value)
     {
       char* end = nullptr;

@@ -3,15 +3,19 @@
 # scaling series (issue 5), and writes benchmark/Mesh_contraction_skeletonization/RESULTS.md with the
 # tables, the machine, the compiler and flags, and the date.
 #
-# usage: run_benchmarks.sh [--build DIR] [--full] [--max-vertices N] [--quality-only | --scaling-only]
+# usage: run_benchmarks.sh [--build DIR] [--full] [--max-vertices N]
+#                          [--quality-only | --scaling-only | --fast-path-only | --report-only]
 #                          [--meshes "elephant armadillo ..."] [--time-limit S] [--output FILE]
 #   --build DIR        build folder (default: build/ at the repository root; configured if needed)
 #   --full             scaling series up to 1.12M vertices (default: up to 104k). Slow: CGAL's MCF
 #                      alone takes ~66 s and 1.7 GB at 416k, ~121 s and 3.2 GB at 711k
 #   --max-vertices N   scaling series up to N vertices
 #   --quality-only / --scaling-only
-#                      run one part; the other part of RESULTS.md is taken from the last run's
-#                      raw output in DIR/benchmark_results/ (if any)
+#                      run one part (the scaling part includes the fast-path comparison); the
+#                      other part of RESULTS.md is taken from the last run's raw output in
+#                      DIR/benchmark_results/ (if any); each section says which code it measured
+#   --fast-path-only   only the fast path against the direct solve (needs the scaling series'
+#                      meshes in DIR/benchmark_cache/ from an earlier run)
 #   --report-only      run nothing: rewrite the report from the last raw outputs
 #   --meshes "..."     quality meshes (names in the CGAL data set, or paths to .off files)
 #   --time-limit S     kill a scaling run after S seconds (default: none)
@@ -27,6 +31,7 @@ build="$root/build"
 scaling_args=()
 run_quality=1
 run_scaling=1
+run_fast_path=1
 meshes="elephant armadillo camel man dino elk hand bull cow homer knot eight bones fandisk triceratops femur"
 time_limit=0
 output="$here/RESULTS.md"
@@ -36,13 +41,14 @@ while [ $# -gt 0 ]; do
     --build) build="$(realpath -m "$2")"; shift 2 ;;
     --full) scaling_args+=(--full); shift ;;
     --max-vertices) scaling_args+=(--max-vertices "$2"); shift 2 ;;
-    --quality-only) run_scaling=0; shift ;;
+    --quality-only) run_scaling=0; run_fast_path=0; shift ;;
     --scaling-only) run_quality=0; shift ;;
-    --report-only) run_quality=0; run_scaling=0; shift ;;
+    --fast-path-only) run_quality=0; run_scaling=0; shift ;;
+    --report-only) run_quality=0; run_scaling=0; run_fast_path=0; shift ;;
     --meshes) meshes="$2"; shift 2 ;;
     --time-limit) time_limit="$2"; shift 2 ;;
     --output) output="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     *) echo "run_benchmarks.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -69,6 +75,15 @@ bin="$build/bin"
 results="$build/benchmark_results"
 mkdir -p "$results"
 
+commit="commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+if [ -n "$(git -C "$root" status --porcelain -- include 2>/dev/null)" ]; then
+  commit="$commit + uncommitted changes in include/"
+fi
+# For a run on an exported tree (git archive), which is no git checkout.
+commit="${MCS_BENCHMARK_CODE_LABEL:-$commit}"
+# the line under each section's heading: when, on which code, and how loaded the machine was
+stamp() { echo "$(date -u '+%Y-%m-%d %H:%M UTC') on $commit, load average before the run: $1"; }
+
 # === Quality (issue 4). The program exits 1 when our pipeline fails on a mesh: that is a result to
 # report, so the run goes on.
 if [ "$run_quality" = 1 ]; then
@@ -88,26 +103,26 @@ if [ "$run_quality" = 1 ]; then
     exit "$status"
   fi
   mv "$results/quality.md.partial" "$results/quality.md"
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/quality.date"
+  stamp "$load" > "$results/quality.date"
 
   # Topology survey (issue 3): every closed manifold triangle mesh of the data set, through the tool.
   echo "== topology survey" >&2
   load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
   python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" > "$results/topology.md.partial"
   mv "$results/topology.md.partial" "$results/topology.md"
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology.date"
+  stamp "$load" > "$results/topology.date"
   # the same meshes with noise of 0.5 mean edge lengths along the normals (the quality table's noise)
   echo "== topology survey under noise" >&2
   load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
   python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" --noise 0.5 --seed 1 > "$results/topology_noisy.md.partial"
   mv "$results/topology_noisy.md.partial" "$results/topology_noisy.md"
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology_noisy.date"
+  stamp "$load" > "$results/topology_noisy.date"
   # the same meshes through the fast path (issue 5): a proxy of a third of each mesh's vertices
   echo "== topology survey on proxies" >&2
   load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
   python3 "$here/topology_survey.py" "$bin/skeletonize" "$mesh_dir" --proxy-third > "$results/topology_proxy.md.partial"
   mv "$results/topology_proxy.md.partial" "$results/topology_proxy.md"
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/topology_proxy.date"
+  stamp "$load" > "$results/topology_proxy.date"
 fi
 
 # === Scaling (issue 5).
@@ -122,11 +137,15 @@ if [ "$run_scaling" = 1 ]; then
     exit "$status"
   fi
   mv "$results/scaling.md.partial" "$results/scaling.md"
-  echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/scaling.date"
+  stamp "$load" > "$results/scaling.date"
+fi
 
-  # Fast path vs direct solve (issue 5): the quality evaluation of our pipeline on the series' meshes
-  # that are large enough for the proxy (above 40k vertices) and small enough for a direct solve,
-  # with the default proxy, without its thin-part stage (--uniform-proxy) and without a proxy (--proxy-vertex-count 0).
+# === Fast path vs direct solve (issue 5): the quality evaluation of our pipeline on the series'
+# meshes that are large enough for the proxy (above 40k vertices) and small enough for a direct
+# solve: with the default proxy, without its thin-part stage (--uniform-proxy), with the direct solve
+# under the proxy's surgery (--full-resolution-contraction: the contraction alone changes) and with
+# no proxy at all (--proxy-vertex-count 0: the surgery at full resolution too).
+if [ "$run_fast_path" = 1 ]; then
   proxy_meshes=()
   for m in elephant_loop2 man_loop1 armadillo_loop1; do
     [ -f "$build/benchmark_cache/$m.off" ] && proxy_meshes+=("$build/benchmark_cache/$m.off")
@@ -139,10 +158,13 @@ if [ "$run_scaling" = 1 ]; then
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
       echo "#### Without the thin-part stage (--uniform-proxy: the proxy only keeps the input's sampling density)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --uniform-proxy "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
-      echo "#### Direct solve (--proxy-vertex-count 0)"
+      echo "#### Direct solve, surgery on the proxy (--full-resolution-contraction: the contraction on every vertex, the surgery on the 20000-vertex proxy's connectivity)"
+      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --full-resolution-contraction "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      echo "#### Direct solve at full resolution (--proxy-vertex-count 0: contraction and surgery on every vertex)"
       "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --proxy-vertex-count 0 "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
       # "The same figures within noise": how much each figure varies by chance, from copies of each
-      # mesh under noise too small to see, with the proxy and with the direct solve.
+      # mesh under noise too small to see, with the proxy, with the direct solve under the proxy's
+      # surgery and with the direct solve at full resolution.
       echo "#### Within noise: 5 copies under invisible noise (0.02 mean edge lengths along the normals, seeds 1-5)"
       echo
       echo "Each cell: the mean over the 5 copies, in parentheses the smallest and largest value."
@@ -151,8 +173,10 @@ if [ "$run_scaling" = 1 ]; then
       for seed in 1 2 3 4 5; do
         "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" \
           --csv "$results/spread_proxy_$seed.csv" "${proxy_meshes[@]}" > /dev/null
-        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --proxy-vertex-count 0 \
+        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --full-resolution-contraction \
           --csv "$results/spread_direct_$seed.csv" "${proxy_meshes[@]}" > /dev/null
+        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --proxy-vertex-count 0 \
+          --csv "$results/spread_full_$seed.csv" "${proxy_meshes[@]}" > /dev/null
       done
       echo "| mesh | method | nodes | terminals | junctions | samples inside (%) | centredness | centredness per vertex |"
       echo "|---|---|---:|---:|---:|---:|---:|---:|"
@@ -161,7 +185,7 @@ if [ "$run_scaling" = 1 ]; then
         FNR == 1 { next }
         $4 != "ours" { next }
         {
-          mode = FILENAME ~ /spread_direct_/ ? "direct solve" : "proxy"
+          mode = FILENAME ~ /spread_direct_/ ? "direct solve, surgery on the proxy" : (FILENAME ~ /spread_full_/ ? "direct solve, surgery at full resolution" : "proxy")
           key = $1 SUBSEP mode
           count[key]++
           split("9 10 11 14 15 16", columns, " ")
@@ -183,10 +207,12 @@ if [ "$run_scaling" = 1 ]; then
             }
             print line " |"
           }
-        }' "$results"/spread_proxy_*.csv "$results"/spread_direct_*.csv | LC_ALL=C sort
+        }' "$results"/spread_proxy_*.csv "$results"/spread_direct_*.csv "$results"/spread_full_*.csv | LC_ALL=C sort
     } > "$results/proxy.md.partial" || true
     mv "$results/proxy.md.partial" "$results/proxy.md"
-    echo "$(date -u '+%Y-%m-%d %H:%M UTC'), load average before the run: $load" > "$results/proxy.date"
+    stamp "$load" > "$results/proxy.date"
+  else
+    echo "run_benchmarks.sh: no scaling meshes in $build/benchmark_cache: run the scaling series first" >&2
   fi
 fi
 
@@ -197,13 +223,6 @@ memory="$(free -g | awk '/^Mem:/ { print $2 " GiB" }')"
 compiler_version="$("$compiler" --version | head -n 1)"
 cgal_version="$(sed -n 's/^#define CGAL_VERSION \(.*\)/\1/p' /usr/include/CGAL/version.h 2>/dev/null | head -n 1)"
 eigen_version="$(awk '/#define EIGEN_(WORLD|MAJOR|MINOR)_VERSION/ { v = v (v ? "." : "") $3 } END { print v }' /usr/include/eigen3/Eigen/src/Core/util/Macros.h 2>/dev/null)"
-commit="commit $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
-if [ -n "$(git -C "$root" status --porcelain -- include 2>/dev/null)" ]; then
-  commit="$commit + uncommitted changes in include/"
-fi
-# For a run on an exported tree (git archive), which is no git checkout.
-commit="${MCS_BENCHMARK_CODE_LABEL:-$commit}"
-
 section() { # file date-file
   if [ -f "$1" ]; then
     [ -f "$2" ] && echo "Measured $(cat "$2")." && echo
@@ -239,7 +258,7 @@ edit by hand, rerun the script (\`--help\` for its options).
 - Machine: $cpu, $cores cores, $memory memory
 - Compiler: $compiler_version; build type $build_type, flags \`$(echo $flags)\`
 - Libraries: CGAL ${cgal_version:-?}, Eigen ${eigen_version:-?}; ours with its default solver traits
-- Code: $commit
+- Code: $commit in this run; the line under each section's heading names the code it measured
 - The machine may be shared: the load average before each run is given with its date (on 2 cores,
   a load above 1 means other processes competed for the CPU and wall times are inflated; the
   scaling table's CPU column is less affected).
@@ -329,10 +348,14 @@ $scaling_figure
 ## Fast path vs direct solve (issue 5)
 
 Our pipeline on the scaling series' meshes above the proxy threshold (40000 vertices), evaluated as
-in the quality section, with the default proxy (thin parts kept finer), without its thin-part stage
-(\`--uniform-proxy\`) and with the direct solve on the full mesh; then the spread of each figure over copies of each mesh under
-noise too small to see (\`mcs_quality_evaluation --perturb 0.02\`), the yardstick for "the same
-figures within noise".
+in the quality section: with the default proxy (contraction and surgery on a 20000-vertex proxy,
+thin parts kept finer), without its thin-part stage (\`--uniform-proxy\`), with the direct solve
+under the proxy's surgery (\`--full-resolution-contraction\`: the contraction runs on every vertex,
+the surgery on the proxy's connectivity, so that only the contraction differs from the default)
+and with the direct solve at full resolution (\`--proxy-vertex-count 0\`: the surgery on every
+vertex too, where its result depends on the resolution). Then the spread of each figure over copies
+of each mesh under noise too small to see (\`mcs_quality_evaluation --perturb 0.02\`), the yardstick
+for "the same figures within noise".
 
 $(section "$results/proxy.md" "$results/proxy.date")
 EOF

@@ -356,9 +356,9 @@ public:
 
   /// Size of the coarse level for large meshes (Section 7, "Implementation Details", our version of
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
-  /// its topology, to about this many vertices; contraction and surgery run on that proxy and every
-  /// input vertex follows the proxy vertex it was collapsed into, while the refinement uses every
-  /// input vertex. 0 disables the proxy. Default: 20000 (every mesh of CGAL's data set used in our
+  /// its topology, to about this many vertices; contraction and surgery run on that proxy (the
+  /// contraction on the full mesh with `set_contract_at_full_resolution()`) and every input vertex
+  /// follows the proxy vertex it was collapsed into, while the refinement uses every input vertex. 0 disables the proxy. Default: 20000 (every mesh of CGAL's data set used in our
   /// quality evaluation is below the 40000-vertex threshold and is contracted at full resolution).
   std::size_t proxy_vertex_count() const { return proxy_vertex_count_; }
   /// Sets the proxy size; resets the contraction.
@@ -388,6 +388,25 @@ public:
     reset_contraction();
   }
 
+  /// Whether the contraction runs on the full mesh when the surgery runs on a proxy (see
+  /// `proxy_vertex_count()`): the direct solve of every input vertex, and then the surgery on the
+  /// proxy's connectivity, each proxy vertex at the contracted position of the input vertex it is.
+  /// The proxy then sets only the resolution of the surgery, whose result depends on it: the direct
+  /// solve with the surgery at full resolution gives 127, 172 and 248 nodes for CGAL's armadillo at
+  /// 26k, 104k and 416k vertices (the same shape), and 56 terminals at 416k where the shape has 18
+  /// limb ends. With the surgery on the proxy, the direct solve and the default (the contraction on
+  /// the proxy) give the same figures within noise (benchmark/RESULTS.md, "Fast path vs direct
+  /// solve"), at the direct solve's cost: 10 s instead of 1.5 s at 104k vertices. For users who
+  /// want the contraction of every vertex (`contracted_point()`), or to check the fast path.
+  /// Default: false.
+  bool contracts_at_full_resolution() const { return full_resolution_contraction_; }
+  /// Sets whether the contraction runs on the full mesh under a proxy surgery; resets the contraction.
+  void set_contract_at_full_resolution(bool full)
+  {
+    full_resolution_contraction_ = full;
+    reset_contraction();
+  }
+
   /// Whether a second thread builds the refinement's inside test (a search tree over the input's
   /// faces) while the contraction runs. The result is the same either way, bit for bit; only the time
   /// differs (about 1 s saved at 832k faces). Default: true.
@@ -395,7 +414,8 @@ public:
   /// Sets whether a second thread may be used (see `is_parallel()`).
   void set_parallel(bool parallel) { parallel_ = parallel; }
 
-  /// Whether the contraction runs on a simplified proxy (see `proxy_vertex_count()`).
+  /// Whether the surgery runs on a simplified proxy (see `proxy_vertex_count()`), and with it the
+  /// contraction unless `contracts_at_full_resolution()`.
   bool uses_proxy() const { return proxy_vertex_count_ > 0 && mesh_.number_of_vertices() > 2 * proxy_vertex_count_; }
 
   /// @}
@@ -409,7 +429,7 @@ public:
   {
     ensure_contraction();
     const Mesh_contraction_internal::Contraction_status status = contraction_->step(solver_);
-    if(proxy_)
+    if(contracts_on_proxy())
       prolongate_contracted_positions();
     if(status != Mesh_contraction_internal::Contraction_status::ok)
       throw Mesh_contraction_skeletonization_error(
@@ -462,7 +482,7 @@ public:
   Point contracted_point(vertex_descriptor v) const
   {
     const Eigen::Index i = canonical_index(v);
-    if(iterations() == 0 && !proxy_)
+    if(iterations() == 0 && !contracts_on_proxy())
       return get(vpm_, v); // exactly the input, not its image through the canonical frame and back
     return make_point(contracted_positions().row(i));
   }
@@ -487,9 +507,19 @@ public:
   {
     if(iterations() == 0)
       contract_until_convergence();
-    Mesh_contraction_internal::Connectivity_surgery surgery(work_mesh().faces, contraction_->positions(), surgery_parameters_);
+    // the surgery's mesh: the proxy where there is one, with the contracted positions of its vertices
+    Mesh_contraction_internal::Positions proxy_positions;
+    if(proxy_ && !contracts_on_proxy())
+    {
+      proxy_positions.resize(static_cast<Eigen::Index>(proxy_->input_of_proxy.size()), 3);
+      for(std::size_t p = 0; p < proxy_->input_of_proxy.size(); ++p)
+        proxy_positions.row(static_cast<Eigen::Index>(p)) =
+          contraction_->positions().row(static_cast<Eigen::Index>(proxy_->input_of_proxy[p]));
+    }
+    const Mesh_contraction_internal::Positions& positions = contracts_on_proxy() || !proxy_ ? contraction_->positions() : proxy_positions;
+    Mesh_contraction_internal::Connectivity_surgery surgery(proxy_ ? proxy_->mesh.faces : mesh_.faces, positions, surgery_parameters_);
     surgery_ = surgery.run();
-    unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, contraction_->positions());
+    unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, positions);
     if(proxy_)
     {
       // regions hold proxy vertices: replace each by the input vertices collapsed into it
@@ -738,8 +768,9 @@ private:
       Mesh_contraction_internal::Proxy_simplification simplification(mesh_, proxy_vertex_count_, proxy_adapts_to_thickness_);
       proxy_ = std::make_unique<Mesh_contraction_internal::Proxy_mesh>(simplification.run());
     }
-    contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(work_mesh(), parameters_);
-    if(proxy_)
+    contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(
+      contracts_on_proxy() ? proxy_->mesh : mesh_, parameters_);
+    if(contracts_on_proxy())
       prolongate_contracted_positions();
   }
 
@@ -762,7 +793,7 @@ private:
     }
   }
 
-  const Mesh_contraction_internal::Indexed_mesh& work_mesh() const { return proxy_ ? proxy_->mesh : mesh_; }
+  bool contracts_on_proxy() const { return proxy_ && !full_resolution_contraction_; }
 
   // every input vertex takes the contracted position of the proxy vertex it was collapsed into
   void prolongate_contracted_positions()
@@ -777,7 +808,7 @@ private:
   {
     if(!contraction_)
       return mesh_.points;
-    return proxy_ ? fine_contracted_ : contraction_->positions();
+    return contracts_on_proxy() ? fine_contracted_ : contraction_->positions();
   }
 
   Eigen::Index canonical_index(vertex_descriptor v) const
@@ -844,6 +875,7 @@ private:
   std::future<std::unique_ptr<Mesh_contraction_internal::Inside_oracle> > pending_oracle_;
   std::size_t proxy_vertex_count_ = 20000;
   bool proxy_adapts_to_thickness_ = true;
+  bool full_resolution_contraction_ = false;
   bool parallel_ = true;
   std::unique_ptr<Mesh_contraction_internal::Proxy_mesh> proxy_;
   Mesh_contraction_internal::Positions fine_contracted_;
@@ -902,6 +934,7 @@ enum mcs_sampling_weight_t { mcs_sampling_weight };
 enum mcs_junction_merge_ratio_t { mcs_junction_merge_ratio };
 enum mcs_proxy_vertex_count_t { mcs_proxy_vertex_count };
 enum mcs_node_spacing_t { mcs_node_spacing };
+enum mcs_contract_at_full_resolution_t { mcs_contract_at_full_resolution };
 } // namespace internal_np
 
 namespace parameters {
@@ -928,6 +961,7 @@ CGAL_MCS_NAMED_PARAMETER(sampling_weight)
 CGAL_MCS_NAMED_PARAMETER(junction_merge_ratio)
 CGAL_MCS_NAMED_PARAMETER(proxy_vertex_count)
 CGAL_MCS_NAMED_PARAMETER(node_spacing)
+CGAL_MCS_NAMED_PARAMETER(contract_at_full_resolution)
 /// @}
 #undef CGAL_MCS_NAMED_PARAMETER
 
@@ -1007,6 +1041,12 @@ CGAL_MCS_NAMED_PARAMETER(node_spacing)
 ///       `Mesh_contraction_skeletonization::set_node_spacing()`}
 ///     \cgalParamDefault{0.75}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{contract_at_full_resolution}
+///     \cgalParamDescription{`true` (or any non-zero number): where the surgery runs on a proxy, the
+///       contraction still runs on the full mesh, see
+///       `Mesh_contraction_skeletonization::set_contract_at_full_resolution()`}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \throws Mesh_contraction_skeletonization_error for invalid input or parameters, or a solver failure.
@@ -1035,6 +1075,8 @@ void extract_mesh_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skel
   skeletonization.set_sampling_weight(choose_parameter(get_parameter(np, internal_np::mcs_sampling_weight), 0.1));
   skeletonization.set_junction_merge_ratio(choose_parameter(get_parameter(np, internal_np::mcs_junction_merge_ratio), 0.9));
   skeletonization.set_node_spacing(choose_parameter(get_parameter(np, internal_np::mcs_node_spacing), 0.75));
+  skeletonization.set_contract_at_full_resolution(
+    choose_parameter(get_parameter(np, internal_np::mcs_contract_at_full_resolution), 0.) != 0.);
   skeletonization.set_proxy_vertex_count(
     static_cast<std::size_t>(choose_parameter(get_parameter(np, internal_np::mcs_proxy_vertex_count), 20000.)));
 

@@ -33,6 +33,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -270,26 +271,27 @@ BOOST_DATA_TEST_CASE(no_self_loops_or_parallel_edges, bdata::make(all_meshes()),
 
 // The recorded collapses replay the surgery: every vertex that is not a node's survivor is the
 // source of exactly one collapse, no survivor ever is, each target is still alive when used, and
-// following the collapses from any vertex ends at the node that lists it.
-BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::make(all_meshes()), name)
+// following the collapses from any vertex ends at the node that lists it. Returns what is wrong ("":
+// nothing).
+std::string check_collapse_replay(const Mesh& mesh, const Skeletonization& skeletonization, const Skeleton& unrefined,
+                                  const std::vector<Edge_collapse>& collapses)
 {
-  const Pipeline& p = pipeline(name);
-  const Mesh& mesh = *p.mesh;
+  std::ostringstream problems;
   // the survivor of an unrefined node is the vertex whose contracted position is the node's
   std::map<Vertex, std::size_t> node_of;
   std::map<Vertex, std::size_t> survivor_node;
-  for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
-    for(Vertex v : p.unrefined[k].vertices)
+  for(std::size_t k = 0; k < num_vertices(unrefined); ++k)
+    for(Vertex v : unrefined[k].vertices)
     {
       node_of[v] = k;
-      if(p.skeletonization->contracted_point(v) == p.unrefined[k].point)
+      if(skeletonization.contracted_point(v) == unrefined[k].point)
         survivor_node[v] = k;
     }
   std::map<Vertex, std::size_t> as_source;
   std::set<Vertex> removed;
   std::map<Vertex, Vertex> merged_into;
   std::size_t dead_targets = 0;
-  for(const Edge_collapse& c : p.collapses)
+  for(const Edge_collapse& c : collapses)
   {
     ++as_source[c.source];
     if(removed.count(c.target))
@@ -297,10 +299,11 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
     removed.insert(c.source);
     merged_into[c.source] = c.target;
   }
-  BOOST_TEST(dead_targets == 0u, name << ": " << dead_targets << " collapses into an already removed vertex");
-  BOOST_TEST(p.collapses.size() == mesh.number_of_vertices() - num_vertices(p.unrefined),
-             name << ": " << p.collapses.size() << " collapses for " << mesh.number_of_vertices() << " vertices and "
-                  << num_vertices(p.unrefined) << " nodes");
+  if(dead_targets != 0)
+    problems << dead_targets << " collapses into an already removed vertex; ";
+  if(collapses.size() != mesh.number_of_vertices() - num_vertices(unrefined))
+    problems << collapses.size() << " collapses for " << mesh.number_of_vertices() << " vertices and "
+             << num_vertices(unrefined) << " nodes; ";
   std::size_t wrong = 0, twice = 0;
   for(Vertex v : mesh.vertices())
   {
@@ -312,12 +315,22 @@ BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::mak
     for(auto m = merged_into.find(end); m != merged_into.end(); m = merged_into.find(end))
       end = m->second;
     if(removed.count(end) || !node_of.count(v) || node_of.at(v) != node_of.at(end)
-       || p.unrefined[node_of.at(v)].point != p.skeletonization->contracted_point(end))
+       || unrefined[node_of.at(v)].point != skeletonization.contracted_point(end))
       ++wrong;
   }
-  BOOST_TEST(twice == 0u, name << ": " << twice << " vertices collapsed more than once");
-  BOOST_TEST(wrong == 0u, name << ": for " << wrong << " vertices the collapses do not lead to their node's survivor");
-  BOOST_TEST(survivor_node.size() >= num_vertices(p.unrefined));
+  if(twice != 0)
+    problems << twice << " vertices collapsed more than once; ";
+  if(wrong != 0)
+    problems << "for " << wrong << " vertices the collapses do not lead to their node's survivor; ";
+  if(survivor_node.size() < num_vertices(unrefined))
+    problems << survivor_node.size() << " survivors for " << num_vertices(unrefined) << " nodes; ";
+  return problems.str();
+}
+
+BOOST_DATA_TEST_CASE(edge_collapses_cover_every_non_surviving_vertex, bdata::make(all_meshes()), name)
+{
+  const Pipeline& p = pipeline(name);
+  BOOST_TEST(check_collapse_replay(*p.mesh, *p.skeletonization, p.unrefined, p.collapses) == "", name);
 }
 
 // Junction merging (Section 6), the merging of small terminals and of branches inside their
@@ -2007,6 +2020,44 @@ BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping,
   const Hausdorff_result h = skeleton_hausdorff(skeleton, direct.refined, 0.005 * diagonal);
   BOOST_TEST_MESSAGE(name << ": proxy " << s.str() << ", direct " << d.str() << ", Hausdorff "
                           << h.distance / diagonal * 100. << "% of the diagonal");
+}
+
+// Issue 5: with contract_at_full_resolution(), the contraction is the direct solve's, bit for bit
+// (every vertex at the position the direct solve gives it), and only the surgery runs on the proxy,
+// each proxy vertex at the contracted position of the input vertex it is. Forced on CGAL's
+// elephant (genus 3) and eight (genus 2) with a proxy of a third of their vertices: the topology is
+// kept, every vertex lands in one node, and the recorded collapses (the proxy's, then the
+// surgery's) replay the surgery onto those contracted positions.
+BOOST_DATA_TEST_CASE(full_resolution_contraction_under_a_proxy_surgery,
+                     bdata::make(std::vector<std::string>{"elephant.off", "eight.off"}), name)
+{
+  const Pipeline& direct = pipeline(name);
+  Skeletonization skeletonization(*direct.mesh);
+  skeletonization.set_proxy_vertex_count(std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3));
+  skeletonization.set_contract_at_full_resolution(true);
+  BOOST_TEST(skeletonization.uses_proxy());
+  BOOST_TEST(skeletonization.contracts_at_full_resolution());
+  skeletonization.contract_until_convergence();
+  BOOST_TEST(skeletonization.iterations() == direct.skeletonization->iterations());
+  std::size_t moved = 0;
+  for(Vertex v : direct.mesh->vertices())
+    moved += skeletonization.contracted_point(v) == direct.skeletonization->contracted_point(v) ? 0 : 1;
+  BOOST_TEST(moved == 0u, name << ": " << moved << " vertices contracted elsewhere than by the direct solve");
+  Skeleton unrefined, refined;
+  skeletonization.connectivity_surgery(unrefined);
+  BOOST_TEST(real_meshes::check_collapse_replay(*direct.mesh, skeletonization, unrefined, skeletonization.edge_collapses()) == "", name);
+  skeletonization.refine_embedding(refined);
+  const Skeleton_invariants s = invariants(refined);
+  BOOST_TEST(s.components == 1u, name << ": " << s.str());
+  BOOST_TEST(s.cycles == long(total_genus(*direct.mesh)), name << ": " << s.str());
+  BOOST_TEST(check_partition(refined, *direct.mesh) == "", name);
+  // the named parameter reaches it
+  Skeleton from_function;
+  CGAL::extract_mesh_contraction_skeleton(
+    *direct.mesh, from_function,
+    CGAL::parameters::proxy_vertex_count(double(skeletonization.proxy_vertex_count()),
+                                         CGAL::parameters::contract_at_full_resolution(true)));
+  BOOST_TEST(identical(from_function, refined) == "", name);
 }
 
 // Issue 5: the proxy must keep the branches the direct solve finds. A uniform proxy whose edges

@@ -11,9 +11,9 @@ import xml.etree.ElementTree as ET
 TOP_KEYS = {"input", "contraction", "skeleton", "surgery", "refinement", "topology", "total_seconds"}
 KEYS = {
     "input": {"path", "vertices", "faces"},
-    "contraction": {"iterations", "volume_ratio", "converged", "seconds"},
+    "contraction": {"iterations", "volume_ratio", "converged", "on_proxy", "seconds"},
     "skeleton": {"nodes", "edges"},
-    "surgery": {"seconds"},
+    "surgery": {"on_proxy", "seconds"},
     "refinement": {"seconds", "merged_spurs", "junction_merges", "joined_chain_nodes", "region_slices", "nodes_moved_inside",
                    "medially_centred", "centred_terminals", "merged_branches", "merged_branch_nodes", "edge_splits"},
     "topology": {"tunnels", "cycles", "homotopic"},
@@ -59,6 +59,10 @@ def main(argv):
     c = doc["contraction"]
     if not isinstance(c["converged"], bool) or not isinstance(c["iterations"], int) or c["iterations"] < 1:
         fail("bad contraction block %s" % c)
+    if not isinstance(c["on_proxy"], bool) or not isinstance(doc["surgery"]["on_proxy"], bool):
+        fail("on_proxy is no boolean: %s, %s" % (c, doc["surgery"]))
+    if c["on_proxy"] and not doc["surgery"]["on_proxy"]:
+        fail("the contraction ran on a proxy and the surgery did not")
     for x in (c["volume_ratio"], c["seconds"], doc["surgery"]["seconds"], doc["refinement"]["seconds"], doc["total_seconds"]):
         if not finite(x) or x < 0:
             fail("non-finite or negative number %r" % x)

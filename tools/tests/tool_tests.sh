@@ -29,7 +29,7 @@ faces_of() { "$PY" -c "import sys; t=[l.split('#')[0].split() for l in open(sys.
 case "$CASE" in
 help)
   run 0 --help
-  for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --quiet \
+  for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --full-resolution-contraction --quiet \
                 --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
@@ -234,6 +234,27 @@ uniform_proxy)
   check u.json "$(vertices_of "$MESHES/elephant.off")" --components 1 --cycles 3 --obj u.obj
   cmp -s a.obj u.obj && fail "--uniform-proxy gave the same skeleton"
   run 2 "$MESHES/elephant.off" --uniform-proxy=1
+  stderr_has "takes no value"
+  ;;
+full_resolution_contraction)
+  # --full-resolution-contraction: on a proxy forced on CGAL's elephant, the contraction runs on all
+  # 2775 vertices and the surgery on the proxy; the JSON says which step ran where. The contracted
+  # mesh then has as many distinct positions as the input has vertices (on the proxy, the vertices
+  # collapsed into one proxy vertex share its position), and the skeleton keeps the topology.
+  [ -f "$MESHES/elephant.off" ] || fail "CGAL's data set is missing ($MESHES/elephant.off)"
+  n=$(vertices_of "$MESHES/elephant.off")
+  on_proxy() { "$PY" -c "import json, sys; d = json.load(open(sys.argv[1])); print(d['contraction']['on_proxy'], d['surgery']['on_proxy'])" "$1"; }
+  distinct() { "$PY" -c "import sys; t=[l.split() for l in open(sys.argv[1])]; t=[x for x in t if x]; n=int(t[1][0]); print(len(set(tuple(r) for r in t[2:2 + n])))" "$1"; }
+  run 0 "$MESHES/elephant.off" --proxy-vertices 1000 --json p.json --contracted p.off
+  [ "$(on_proxy p.json)" = "True True" ] || fail "proxy: on_proxy is $(on_proxy p.json)"
+  run 0 "$MESHES/elephant.off" --proxy-vertices 1000 --full-resolution-contraction --json f.json --obj f.obj --contracted f.off
+  [ "$(on_proxy f.json)" = "False True" ] || fail "--full-resolution-contraction: on_proxy is $(on_proxy f.json)"
+  check f.json "$n" --components 1 --cycles 3 --obj f.obj
+  [ "$(distinct p.off)" -le 1000 ] || fail "proxy: $(distinct p.off) distinct contracted positions"
+  [ "$(distinct f.off)" -gt 2700 ] || fail "--full-resolution-contraction: only $(distinct f.off) distinct contracted positions"
+  run 0 "$MESHES/elephant.off" --proxy-vertices 0 --json d.json
+  [ "$(on_proxy d.json)" = "False False" ] || fail "--proxy-vertices 0: on_proxy is $(on_proxy d.json)"
+  run 2 "$MESHES/elephant.off" --full-resolution-contraction=yes
   stderr_has "takes no value"
   ;;
 node_spacing)
