@@ -392,11 +392,12 @@ public:
   /// `proxy_vertex_count()`): the direct solve of every input vertex, and then the surgery on the
   /// proxy's connectivity, each proxy vertex at the contracted position of the input vertex it is.
   /// The proxy then sets only the resolution of the surgery, whose result depends on it: the direct
-  /// solve with the surgery at full resolution gives 127, 172 and 248 nodes for CGAL's armadillo at
-  /// 26k, 104k and 416k vertices (the same shape), and 56 terminals at 416k where the shape has 18
-  /// limb ends. With the surgery on the proxy, the direct solve and the default (the contraction on
-  /// the proxy) give the same figures within noise (benchmark/RESULTS.md, "Fast path vs direct
-  /// solve"), at the direct solve's cost: 10 s instead of 1.5 s at 104k vertices. For users who
+  /// solve with the surgery at full resolution gives 127, 172 and 221 nodes for CGAL's armadillo at
+  /// 26k, 104k and 416k vertices (the same shape), and 29 terminals at 416k where the shape has 18
+  /// limb ends; under the proxy's surgery 143 and 154 nodes at 104k and 416k, 18 and 19 terminals.
+  /// With the surgery on the proxy, the direct solve and the default (the contraction on the proxy)
+  /// give the same figures within noise (benchmark/RESULTS.md, "Fast path vs direct
+  /// solve"), at the direct solve's cost: 8.9-9.4 s instead of 1.5 s at 104k vertices. For users who
   /// want the contraction of every vertex (`contracted_point()`), or to check the fast path.
   /// Default: false.
   bool contracts_at_full_resolution() const { return full_resolution_contraction_; }
