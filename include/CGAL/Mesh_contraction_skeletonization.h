@@ -358,8 +358,9 @@ public:
   /// its mesh hierarchy): a mesh with more than twice this many vertices is simplified, preserving
   /// its topology, to about this many vertices; contraction and surgery run on that proxy (the
   /// contraction on the full mesh with `set_contract_at_full_resolution()`) and every input vertex
-  /// follows the proxy vertex it was collapsed into, while the refinement uses every input vertex. 0 disables the proxy. Default: 20000 (every mesh of CGAL's data set used in our
-  /// quality evaluation is below the 40000-vertex threshold and is contracted at full resolution).
+  /// follows the proxy vertex it was collapsed into, while the refinement uses every input vertex.
+  /// 0 disables the proxy. Default: 20000 (every mesh of CGAL's data set used in our quality
+  /// evaluation is below the 40000-vertex threshold and is contracted at full resolution).
   std::size_t proxy_vertex_count() const { return proxy_vertex_count_; }
   /// Sets the proxy size; resets the contraction.
   void set_proxy_vertex_count(std::size_t n)
@@ -396,9 +397,9 @@ public:
   /// 26k, 104k and 416k vertices (the same shape), and 29 terminals at 416k where the shape has 18
   /// limb ends; under the proxy's surgery 143 and 154 nodes at 104k and 416k, 18 and 19 terminals.
   /// With the surgery on the proxy, the direct solve and the default (the contraction on the proxy)
-  /// give the same figures within noise (benchmark/RESULTS.md, "Fast path vs direct
-  /// solve"), at the direct solve's cost: 8.9-9.4 s instead of 1.5 s at 104k vertices. For users who
-  /// want the contraction of every vertex (`contracted_point()`), or to check the fast path.
+  /// give the same figures within noise (benchmark/RESULTS.md, "Fast path vs direct solve"), at the
+  /// direct solve's cost: 8.9-9.4 s instead of 1.5 s at 104k vertices. For users who want the
+  /// contraction of every vertex (`contracted_point()`), or to check the fast path.
   /// Default: false.
   bool contracts_at_full_resolution() const { return full_resolution_contraction_; }
   /// Sets whether the contraction runs on the full mesh under a proxy surgery; resets the contraction.
@@ -517,8 +518,10 @@ public:
         proxy_positions.row(static_cast<Eigen::Index>(p)) =
           contraction_->positions().row(static_cast<Eigen::Index>(proxy_->input_of_proxy[p]));
     }
-    const Mesh_contraction_internal::Positions& positions = contracts_on_proxy() || !proxy_ ? contraction_->positions() : proxy_positions;
-    Mesh_contraction_internal::Connectivity_surgery surgery(proxy_ ? proxy_->mesh.faces : mesh_.faces, positions, surgery_parameters_);
+    const Mesh_contraction_internal::Positions& positions =
+      proxy_ && !contracts_on_proxy() ? proxy_positions : contraction_->positions();
+    Mesh_contraction_internal::Connectivity_surgery surgery(proxy_ ? proxy_->mesh.faces : mesh_.faces, positions,
+                                                            surgery_parameters_);
     surgery_ = surgery.run();
     unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, positions);
     if(proxy_)
