@@ -153,15 +153,25 @@ if [ "$run_fast_path" = 1 ]; then
   if [ ${#proxy_meshes[@]} -gt 0 ]; then
     echo "== proxy vs direct solve on ${#proxy_meshes[@]} meshes" >&2
     load="$(cut -d ' ' -f 1-3 /proc/loadavg)"
+    # the skeleton table of the evaluation with these options on the meshes
+    skeleton_table() {
+      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness "$@" "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+    }
+    # one copy under invisible noise (seed $seed) with these options, as spread_MODE_SEED.csv
+    spread_csv() {
+      local mode=$1; shift
+      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" "$@" \
+        --csv "$results/spread_${mode}_$seed.csv" "${proxy_meshes[@]}" > /dev/null
+    }
     {
       echo "#### With the proxy (default: contraction and surgery on a 20000-vertex proxy, thin parts kept finer)"
-      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      skeleton_table
       echo "#### Without the thin-part stage (--uniform-proxy: the proxy only keeps the input's sampling density)"
-      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --uniform-proxy "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      skeleton_table --uniform-proxy
       echo "#### Direct solve, surgery on the proxy (--full-resolution-contraction: the contraction on every vertex, the surgery on the 20000-vertex proxy's connectivity)"
-      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --full-resolution-contraction "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      skeleton_table --full-resolution-contraction
       echo "#### Direct solve at full resolution (--proxy-vertex-count 0: contraction and surgery on every vertex)"
-      "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --proxy-vertex-count 0 "${proxy_meshes[@]}" | sed -n '/^### Skeletons/,/^### /p' | sed '1d;$d'
+      skeleton_table --proxy-vertex-count 0
       # "The same figures within noise": how much each figure varies by chance, from copies of each
       # mesh under noise too small to see, with the proxy, with the direct solve under the proxy's
       # surgery and with the direct solve at full resolution.
@@ -171,12 +181,9 @@ if [ "$run_fast_path" = 1 ]; then
       echo
       rm -f "$results"/spread_*.csv
       for seed in 1 2 3 4 5; do
-        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" \
-          --csv "$results/spread_proxy_$seed.csv" "${proxy_meshes[@]}" > /dev/null
-        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --full-resolution-contraction \
-          --csv "$results/spread_direct_$seed.csv" "${proxy_meshes[@]}" > /dev/null
-        "$bin/mcs_quality_evaluation" --no-mcf --no-robustness --perturb 0.02 --seed "$seed" --proxy-vertex-count 0 \
-          --csv "$results/spread_full_$seed.csv" "${proxy_meshes[@]}" > /dev/null
+        spread_csv proxy
+        spread_csv direct --full-resolution-contraction
+        spread_csv full --proxy-vertex-count 0
       done
       echo "| mesh | method | nodes | terminals | junctions | samples inside (%) | centredness | centredness per vertex |"
       echo "|---|---|---:|---:|---:|---:|---:|---:|"

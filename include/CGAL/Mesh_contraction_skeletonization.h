@@ -510,8 +510,10 @@ public:
     if(iterations() == 0)
       contract_until_convergence();
     // the surgery's mesh: the proxy where there is one, with the contracted positions of its vertices
+    // (taken from the full mesh's contraction when that ran at full resolution)
+    const bool proxy_from_full_contraction = proxy_ && !contracts_on_proxy();
     Mesh_contraction_internal::Positions proxy_positions;
-    if(proxy_ && !contracts_on_proxy())
+    if(proxy_from_full_contraction)
     {
       proxy_positions.resize(static_cast<Eigen::Index>(proxy_->input_of_proxy.size()), 3);
       for(std::size_t p = 0; p < proxy_->input_of_proxy.size(); ++p)
@@ -519,7 +521,7 @@ public:
           contraction_->positions().row(static_cast<Eigen::Index>(proxy_->input_of_proxy[p]));
     }
     const Mesh_contraction_internal::Positions& positions =
-      proxy_ && !contracts_on_proxy() ? proxy_positions : contraction_->positions();
+      proxy_from_full_contraction ? proxy_positions : contraction_->positions();
     Mesh_contraction_internal::Connectivity_surgery surgery(proxy_ ? proxy_->mesh.faces : mesh_.faces, positions,
                                                             surgery_parameters_);
     surgery_ = surgery.run();
