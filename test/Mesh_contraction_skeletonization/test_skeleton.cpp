@@ -873,6 +873,122 @@ BOOST_AUTO_TEST_CASE(a_sphere_shrinks_to_its_centre_and_a_capsule_keeps_its_ends
   BOOST_TEST((ends[1] >= half && ends[1] <= half + r), "north end at z = " << ends[1]);
 }
 
+// Two linked rings in one file (a chain's links, a vessel looping through another): two components
+// of genus 1 each, 1 tube diameter apart where they pass through each other. The skeleton is two
+// loops, one per ring: every sample within a quarter tube radius of its ring's core circle, every
+// point of both core circles near the skeleton, and every input vertex mapped to a node of its own
+// ring's loop (the surgery and the merges never join the components). Run in a random frame, since
+// the rings' own axes are the coordinate axes.
+BOOST_AUTO_TEST_CASE(linked_rings_give_one_loop_each)
+{
+  const double R = 2., r = 0.5;
+  std::vector<Point> points, second_points;
+  std::vector<Index_triangle> triangles, second_triangles;
+  mesh_to_arrays(make_torus(R, r, 64, 20), points, triangles);
+  // the second ring: core circle in the xz plane through the first ring's hole, centred at (R, 0, 0)
+  mesh_to_arrays(transformed(make_torus(R, r, 64, 20), [R](const Point& q) { return Point(q.x() + R, q.z(), q.y()); }),
+                 second_points, second_triangles);
+  const std::size_t first_size = points.size();
+  points.insert(points.end(), second_points.begin(), second_points.end());
+  for(const Index_triangle& t : second_triangles)
+    triangles.push_back({t[0] + first_size, t[2] + first_size, t[1] + first_size}); // y <-> z mirrors: reverse
+  const Similarity frame = random_rotation(7);
+  const std::unique_ptr<Pipeline> p = run_pipeline(transformed(mesh_from_arrays(points, triangles), frame));
+  const Skeleton& g = p->refined;
+  const Skeleton_invariants i = invariants(g);
+  BOOST_TEST(i.components == 2u, i.str());
+  BOOST_TEST(i.cycles == 2, i.str());
+  BOOST_TEST(i.terminals == 0u, i.str());
+  // distance from q (input frame) to the core circle of ring 0 or 1
+  const auto core_distance = [R](const Point& q, int ring) {
+    const double a = ring == 0 ? q.x() : q.x() - R, b = ring == 0 ? q.y() : q.z(), off = ring == 0 ? q.z() : q.y();
+    const double rho = std::sqrt(a * a + b * b);
+    return std::sqrt((rho - R) * (rho - R) + off * off);
+  };
+  double worst = 0.;
+  for(const Point& q : sample_skeleton(g, 0.01))
+  {
+    const Point back = frame.inverse(q);
+    worst = std::max(worst, std::min(core_distance(back, 0), core_distance(back, 1)));
+  }
+  BOOST_TEST(worst <= 0.25 * r, "a skeleton point is " << worst / r << " tube radii from both core circles");
+  std::vector<std::size_t> component(num_vertices(g));
+  boost::connected_components(g, component.data());
+  const std::vector<Point> samples = sample_skeleton(g, 0.01);
+  double gap = 0.;
+  for(int ring = 0; ring < 2; ++ring)
+    for(int k = 0; k < 360; ++k)
+    {
+      const double c = R * std::cos(k * pi / 180.), s = R * std::sin(k * pi / 180.);
+      const Point on_core = frame(ring == 0 ? Point(c, s, 0.) : Point(R + c, 0., s));
+      double best = 1e300;
+      for(const Point& q : samples)
+        best = std::min(best, std::sqrt(CGAL::squared_distance(on_core, q)));
+      gap = std::max(gap, best);
+    }
+  BOOST_TEST(gap <= 0.25 * r, "a point of a core circle is " << gap / r << " tube radii from the skeleton");
+  std::set<std::size_t> ring_components[2];
+  std::size_t mapped = 0;
+  for(auto n : CGAL::make_range(boost::vertices(g)))
+    for(auto v : g[n].vertices)
+    {
+      ring_components[static_cast<std::size_t>(v) < first_size ? 0 : 1].insert(component[n]);
+      ++mapped;
+    }
+  BOOST_TEST(mapped == points.size());
+  BOOST_TEST(ring_components[0].size() == 1u);
+  BOOST_TEST(ring_components[1].size() == 1u);
+  BOOST_TEST(*ring_components[0].begin() != *ring_components[1].begin());
+}
+
+// A needle: a capsule 250 diameters long whose triangles are 3 times longer along it than across
+// (cylinders from CAD, hair, a vessel segment). One path from one end to the other in a random
+// frame: no cycle, two terminals, every sample within a tenth of a radius of the axis, and the ends
+// within a radius beyond the poles' cap centres (as for the capsule above).
+BOOST_AUTO_TEST_CASE(a_needle_is_one_path_along_its_axis)
+{
+  const double r = 0.01, length = 5.;
+  std::vector<std::pair<double, double> > profile;
+  const std::size_t cap_rings = 4, body_rings = 160;
+  for(std::size_t k = 0; k <= cap_rings; ++k)
+  {
+    const double t = -0.5 * pi + 0.5 * pi * double(k) / double(cap_rings);
+    profile.emplace_back(k == 0 ? 0. : r * std::cos(t), -0.5 * length + r * std::sin(t));
+  }
+  for(std::size_t k = 1; k < body_rings; ++k)
+    profile.emplace_back(r, -0.5 * length + length * double(k) / double(body_rings));
+  for(std::size_t k = 0; k <= cap_rings; ++k)
+  {
+    const double t = 0.5 * pi * double(k) / double(cap_rings);
+    profile.emplace_back(k == cap_rings ? 0. : r * std::cos(t), 0.5 * length + r * std::sin(t));
+  }
+  const Mesh needle = make_revolution(profile, 16);
+  const Similarity frame = random_rotation(11);
+  const std::unique_ptr<Pipeline> p = run_pipeline(transformed(needle, frame));
+  const Skeleton& g = p->refined;
+  const Skeleton_invariants i = invariants(g);
+  BOOST_TEST(i.components == 1u, i.str());
+  BOOST_TEST(i.cycles == 0, i.str());
+  BOOST_TEST(i.terminals == 2u, i.str());
+  BOOST_TEST(i.junctions == 0u, i.str());
+  double worst = 0.;
+  for(const Point& q : sample_skeleton(g, 0.01))
+  {
+    const Point back = frame.inverse(q);
+    worst = std::max(worst, std::sqrt(back.x() * back.x() + back.y() * back.y()));
+  }
+  BOOST_TEST(worst <= 0.1 * r, "a skeleton point is " << worst / r << " radii off the axis");
+  std::vector<double> ends;
+  for(auto n : CGAL::make_range(boost::vertices(g)))
+    if(degree(n, g) == 1)
+      ends.push_back(frame.inverse(g[n].point).z());
+  BOOST_TEST_REQUIRE(ends.size() == 2u);
+  std::sort(ends.begin(), ends.end());
+  const double half = 0.5 * length;
+  BOOST_TEST((ends[0] <= -half + r && ends[0] >= -half - r), "south end at z = " << ends[0]);
+  BOOST_TEST((ends[1] >= half - r && ends[1] <= half + r), "north end at z = " << ends[1]);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // =====================================================================================================
