@@ -941,10 +941,10 @@ BOOST_AUTO_TEST_CASE(linked_rings_give_one_loop_each)
   BOOST_TEST(*ring_components[0].begin() != *ring_components[1].begin());
 }
 
-// A needle: a capsule 250 diameters long whose triangles are 3 times longer along it than across
+// A needle: a capsule 250 diameters long whose triangles are 8 times longer along it than across
 // (cylinders from CAD, hair, a vessel segment). One path from one end to the other in a random
 // frame: no cycle, two terminals, every sample within a tenth of a radius of the axis, and the ends
-// within a radius beyond the poles' cap centres (as for the capsule above).
+// within a radius of the cap centres (the capsule above: between the centre and the pole).
 BOOST_AUTO_TEST_CASE(a_needle_is_one_path_along_its_axis)
 {
   const double r = 0.01, length = 5.;
