@@ -884,9 +884,10 @@ BOOST_AUTO_TEST_CASE(linked_rings_give_one_loop_each)
   const double R = 2., r = 0.5;
   std::vector<Point> points, second_points;
   std::vector<Index_triangle> triangles, second_triangles;
-  mesh_to_arrays(make_torus(R, r, 64, 20), points, triangles);
+  const Mesh ring = make_torus(R, r, 64, 20);
+  mesh_to_arrays(ring, points, triangles);
   // the second ring: core circle in the xz plane through the first ring's hole, centred at (R, 0, 0)
-  mesh_to_arrays(transformed(make_torus(R, r, 64, 20), [R](const Point& q) { return Point(q.x() + R, q.z(), q.y()); }),
+  mesh_to_arrays(transformed(ring, [R](const Point& q) { return Point(q.x() + R, q.z(), q.y()); }),
                  second_points, second_triangles);
   const std::size_t first_size = points.size();
   points.insert(points.end(), second_points.begin(), second_points.end());
@@ -905,16 +906,14 @@ BOOST_AUTO_TEST_CASE(linked_rings_give_one_loop_each)
     const double rho = std::sqrt(a * a + b * b);
     return std::sqrt((rho - R) * (rho - R) + off * off);
   };
+  const std::vector<Point> samples = sample_skeleton(g, 0.01);
   double worst = 0.;
-  for(const Point& q : sample_skeleton(g, 0.01))
+  for(const Point& q : samples)
   {
     const Point back = frame.inverse(q);
     worst = std::max(worst, std::min(core_distance(back, 0), core_distance(back, 1)));
   }
   BOOST_TEST(worst <= 0.25 * r, "a skeleton point is " << worst / r << " tube radii from both core circles");
-  std::vector<std::size_t> component(num_vertices(g));
-  boost::connected_components(g, component.data());
-  const std::vector<Point> samples = sample_skeleton(g, 0.01);
   double gap = 0.;
   for(int ring = 0; ring < 2; ++ring)
     for(int k = 0; k < 360; ++k)
@@ -927,6 +926,8 @@ BOOST_AUTO_TEST_CASE(linked_rings_give_one_loop_each)
       gap = std::max(gap, best);
     }
   BOOST_TEST(gap <= 0.25 * r, "a point of a core circle is " << gap / r << " tube radii from the skeleton");
+  std::vector<std::size_t> component(num_vertices(g));
+  boost::connected_components(g, component.data());
   std::set<std::size_t> ring_components[2];
   std::size_t mapped = 0;
   for(auto n : CGAL::make_range(boost::vertices(g)))
@@ -948,21 +949,7 @@ BOOST_AUTO_TEST_CASE(linked_rings_give_one_loop_each)
 BOOST_AUTO_TEST_CASE(a_needle_is_one_path_along_its_axis)
 {
   const double r = 0.01, length = 5.;
-  std::vector<std::pair<double, double> > profile;
-  const std::size_t cap_rings = 4, body_rings = 160;
-  for(std::size_t k = 0; k <= cap_rings; ++k)
-  {
-    const double t = -0.5 * pi + 0.5 * pi * double(k) / double(cap_rings);
-    profile.emplace_back(k == 0 ? 0. : r * std::cos(t), -0.5 * length + r * std::sin(t));
-  }
-  for(std::size_t k = 1; k < body_rings; ++k)
-    profile.emplace_back(r, -0.5 * length + length * double(k) / double(body_rings));
-  for(std::size_t k = 0; k <= cap_rings; ++k)
-  {
-    const double t = 0.5 * pi * double(k) / double(cap_rings);
-    profile.emplace_back(k == cap_rings ? 0. : r * std::cos(t), 0.5 * length + r * std::sin(t));
-  }
-  const Mesh needle = make_revolution(profile, 16);
+  const Mesh needle = make_capsule(r, length, 16, 160); // bands 0.031 long, 0.0039 around
   const Similarity frame = random_rotation(11);
   const std::unique_ptr<Pipeline> p = run_pipeline(transformed(needle, frame));
   const Skeleton& g = p->refined;

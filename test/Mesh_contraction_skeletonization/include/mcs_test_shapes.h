@@ -227,12 +227,14 @@ inline Mesh make_sphere(double radius, std::size_t n_around, std::size_t n_rings
 
 /// Capsule along the z axis: a cylinder of radius `radius` and length `length` (z in
 /// [-length/2, length/2]) closed by two hemispheres. Ring spacing is about the arc length between
-/// two vertices of a ring, so the triangles are close to isotropic.
-inline Mesh make_capsule(double radius, double length, std::size_t n_around)
+/// two vertices of a ring, so the triangles are close to isotropic; a nonzero `body_rings` cuts the
+/// cylinder into that many bands instead (stretched triangles where it is small).
+inline Mesh make_capsule(double radius, double length, std::size_t n_around, std::size_t body_rings = 0)
 {
   const double h = 2. * pi * radius / double(n_around);
   const std::size_t cap_rings = std::max<std::size_t>(2, std::size_t(std::ceil(0.5 * pi * radius / h)));
-  const std::size_t body_rings = std::max<std::size_t>(1, std::size_t(std::ceil(length / h)));
+  if(body_rings == 0)
+    body_rings = std::max<std::size_t>(1, std::size_t(std::ceil(length / h)));
   std::vector<std::pair<double, double> > profile;
   for(std::size_t k = 0; k <= cap_rings; ++k) // south cap, pole to equator
   {
