@@ -14,7 +14,7 @@ if(MCS_BUILD_TESTS)
     # Each case generates its input files in its own folder under the build tree at test time.
     set(MCS_TOOL_TEST_CASES
       help usage_errors missing_empty_garbage unknown_extension non_finite output_is_input
-      tetrahedron cube_quads octahedron hole duplicates unreferenced non_manifold orientation
+      tetrahedron cube_quads octahedron hole wrap duplicates unreferenced non_manifold orientation
       zero_area no_repair skip_refinement uniform_proxy full_resolution_contraction node_spacing not_converged scale components round_sphere default_mesh cad_part_tunnels
       atomic_outputs fuzz_regressions)
     foreach(case IN LISTS MCS_TOOL_TEST_CASES)

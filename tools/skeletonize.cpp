@@ -11,6 +11,7 @@
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 
 #include "svg_writer.h"
@@ -54,8 +55,9 @@ void usage(std::ostream& out)
 {
   out << "Usage: " << program << " [INPUT] [options]\n"
       << "\n"
-      << "Extracts the curve skeleton of a closed triangle mesh by mesh contraction (Au et al., SIGGRAPH 2008).\n"
-      << "INPUT is an OFF, OBJ, PLY or STL file; without it the tool runs on CGAL's elephant:\n"
+      << "Extracts the curve skeleton of a shape by mesh contraction (Au et al., SIGGRAPH 2008).\n"
+      << "INPUT is a mesh (OFF, OBJ, PLY, STL) or a point cloud (XYZ, or OFF/PLY with vertices and no\n"
+      << "faces); without it the tool runs on CGAL's elephant:\n"
       << "  " << MCS_DEFAULT_MESH << "\n"
       << "\n"
       << "Outputs (each written to a temporary file in the same folder, then renamed; never over INPUT):\n"
@@ -72,6 +74,8 @@ void usage(std::ostream& out)
       << "  --correspondence FILE  CSV 'vertex,node': the skeleton node of every input vertex\n"
       << "  --contracted FILE      contracted mesh as OFF, with the input's vertex order and faces\n"
       << "  --svg FILE             picture: front, side and top views of the mesh with the skeleton\n"
+      << "  --closed-mesh FILE     the closed mesh the skeleton was computed on (the input repaired, its\n"
+      << "                         holes filled, or its wrap) as OFF\n"
       << "\n"
       << "Parameters:\n"
       << "  --contraction-strength K  kappa in W_L^0 = kappa * area / mean face area (> 0, default 2e-3)\n"
@@ -91,21 +95,40 @@ void usage(std::ostream& out)
       << "                            (> 0, default 0.75; larger: sparser skeletons)\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
+      << "Input route (see the user manual, \"Input routes\"):\n"
+      << "  --wrap auto|always|never  auto (default): a closed 2-manifold (after the repairs below) whose\n"
+      << "                            shells neither cross nor nest is used as it is; an open one gets its\n"
+      << "                            holes filled; anything else (non-manifold, cracks, crossing or nested\n"
+      << "                            shells, soups, point clouds) is first wrapped into a closed surface\n"
+      << "                            by CGAL's alpha wrapping, and every input vertex or point is mapped\n"
+      << "                            to the wrap vertex nearest to it. always: wrap every input. never:\n"
+      << "                            no wrap, no automatic hole filling (an open mesh is an error)\n"
+      << "  --wrap-alpha F            the wrap's alpha, the ball that carves the space around the input,\n"
+      << "                            as a fraction of the bounding-box diagonal (0 < F < 1; default\n"
+      << "                            0.02, and at least 3 point spacings for a point cloud); gaps\n"
+      << "                            narrower than about alpha are closed over, smaller is finer and slower\n"
+      << "  --wrap-offset F           distance of the wrap from the input, as a fraction of the diagonal\n"
+      << "                            (0 < F < 1; default alpha / 10)\n"
+      << "  --keep-outliers           point clouds: do not drop outliers before the wrap\n"
+      << "  A flat input (a sheet, a planar drawing) encloses no volume and is an error.\n"
+      << "\n"
       << "Input repair (on by default):\n"
       << "  vertices with identical coordinates on boundary edges are merged (a closed surface that\n"
       << "  touches itself keeps its vertices apart), degenerate and duplicate faces dropped,\n"
       << "  orientation made consistent, non-manifold vertices split, polygons triangulated, zero-area\n"
       << "  faces removed where that keeps the surface closed (kept on a mesh with an edge of\n"
       << "  length 0, where the removal could corrupt the surface). Each repair prints a notice.\n"
-      << "  --fill-holes              close the holes of an open mesh (otherwise an open mesh is an error);\n"
-      << "                            vertices added to fill them belong to no input vertex and appear\n"
-      << "                            in no output vertex list\n"
+      << "  --fill-holes              close the holes of an open mesh even with --wrap never (auto does it\n"
+      << "                            by itself); vertices added to fill them belong to no input vertex\n"
+      << "                            and appear in no output vertex list\n"
       << "  --no-repair               only triangulate polygons and leave out unreferenced vertices;\n"
       << "                            duplicates, degenerate faces, non-manifold vertices and bad\n"
-      << "                            orientation are errors\n"
+      << "                            orientation are errors, and so is an open mesh (no automatic\n"
+      << "                            hole filling or wrap, unless --wrap always)\n"
       << "  Every input vertex is mapped to exactly one node: a merged duplicate to the node of the\n"
       << "  vertex it was merged with, a vertex removed with a zero-area face to the node of the nearest\n"
-      << "  kept vertex, an unreferenced vertex (used by no face) to the nearest node.\n"
+      << "  kept vertex, an unreferenced vertex (used by no face) to the nearest node, and after the wrap\n"
+      << "  every vertex or point to the node of the wrap vertex nearest to it.\n"
       << "\n"
       << "Other:\n"
       << "  --quiet                   no progress lines or repair notices (warnings and errors remain)\n"
@@ -115,8 +138,9 @@ void usage(std::ostream& out)
       << "Exit status: 0 success; 1 an output file could not be written; 2 usage error (unknown option,\n"
       << "bad value, an output equal to INPUT); 3 the input cannot be processed (missing, empty,\n"
       << "garbage or truncated file, unknown extension, NaN/infinite coordinates, coordinates above\n"
-      << "1e150 in magnitude or a mesh less than 1e-150 across, open mesh without --fill-holes,\n"
-      << "unrepairable surface, solver failure), with a one-line reason on stderr.\n";
+      << "1e150 in magnitude or a mesh less than 1e-150 across, a flat input, with --wrap never an\n"
+      << "open mesh without --fill-holes or an unrepairable surface, solver failure), with a one-line\n"
+      << "reason on stderr.\n";
 }
 
 struct Usage_error
@@ -127,7 +151,7 @@ struct Usage_error
 struct Options
 {
   std::string input = MCS_DEFAULT_MESH;
-  std::string json, obj, polylines, correspondence, contracted, svg;
+  std::string json, obj, polylines, correspondence, contracted, svg, closed_mesh;
   double contraction_strength = 2e-3;
   double node_spacing = 0.75;
   double attraction_weight = 1.;
@@ -136,7 +160,17 @@ struct Options
   bool uniform_proxy = false;
   bool full_resolution_contraction = false;
   bool skip_refinement = false, quiet = false, fill_holes = false, repair = true, help = false;
+  CGAL::Skeletonizable_mesh_options route;
 };
+
+double parse_fraction(const std::string& option, const std::string& value)
+{
+  char* end = nullptr;
+  const double d = std::strtod(value.c_str(), &end);
+  if(value.empty() || *end != '\0' || !(d > 0.) || !(d < 1.))
+    throw Usage_error{option + " needs a fraction of the bounding-box diagonal, 0 < F < 1, got '" + value + "'"};
+  return d;
+}
 
 double parse_positive(const std::string& option, const std::string& value)
 {
@@ -180,12 +214,24 @@ Options parse(int argc, char** argv)
     else if(arg == "--full-resolution-contraction") o.full_resolution_contraction = flag();
     else if(arg == "--fill-holes") o.fill_holes = flag();
     else if(arg == "--no-repair") o.repair = !flag();
+    else if(arg == "--keep-outliers") o.route.remove_outliers = !flag();
+    else if(arg == "--wrap")
+    {
+      const std::string v = next();
+      if(v == "auto") o.route.wrap = CGAL::Input_wrap_mode::AUTOMATIC;
+      else if(v == "always") o.route.wrap = CGAL::Input_wrap_mode::ALWAYS;
+      else if(v == "never") o.route.wrap = CGAL::Input_wrap_mode::NEVER;
+      else throw Usage_error{"--wrap needs auto, always or never, got '" + v + "'"};
+    }
+    else if(arg == "--wrap-alpha") o.route.relative_alpha = parse_fraction(arg, next());
+    else if(arg == "--wrap-offset") o.route.relative_offset = parse_fraction(arg, next());
     else if(arg == "--json") o.json = next();
     else if(arg == "--obj") o.obj = next();
     else if(arg == "--polylines") o.polylines = next();
     else if(arg == "--correspondence") o.correspondence = next();
     else if(arg == "--contracted") o.contracted = next();
     else if(arg == "--svg") o.svg = next();
+    else if(arg == "--closed-mesh") o.closed_mesh = next();
     else if(arg == "--contraction-strength") o.contraction_strength = parse_positive(arg, next());
     else if(arg == "--attraction-weight") o.attraction_weight = parse_positive(arg, next());
     else if(arg == "--node-spacing") o.node_spacing = parse_positive(arg, next());
@@ -217,7 +263,7 @@ Options parse(int argc, char** argv)
       have_input = true;
     }
   }
-  for(const std::string* out : {&o.json, &o.obj, &o.polylines, &o.correspondence, &o.contracted, &o.svg})
+  for(const std::string* out : {&o.json, &o.obj, &o.polylines, &o.correspondence, &o.contracted, &o.svg, &o.closed_mesh})
     if(out != nullptr && !out->empty() && out->back() == '/')
       throw Usage_error{"output '" + *out + "' is a folder"};
   return o;
@@ -380,7 +426,7 @@ struct Result
               edge_splits = 0;
   std::size_t tunnels = 0, cycles = 0;
   std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
-  std::vector<long long> node_of_input;                       // per input vertex
+  std::vector<std::size_t> node_of_input;                     // per input vertex
 };
 
 int run(const Options& o)
@@ -388,7 +434,8 @@ int run(const Options& o)
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::pair<const char*, const std::string*> > outputs = {
     {"--json", &o.json}, {"--obj", &o.obj}, {"--polylines", &o.polylines},
-    {"--correspondence", &o.correspondence}, {"--contracted", &o.contracted}, {"--svg", &o.svg}};
+    {"--correspondence", &o.correspondence}, {"--contracted", &o.contracted}, {"--svg", &o.svg},
+    {"--closed-mesh", &o.closed_mesh}};
   for(std::size_t i = 0; i < outputs.size(); ++i)
   {
     if(outputs[i].second->empty())
@@ -407,8 +454,10 @@ int run(const Options& o)
   Report report;
   std::string cgal_output;
   read_input(o.input, points, polygons, cgal_output);
-  CGAL::repair_triangle_mesh(points, polygons, mesh, report, o.input,
-                             CGAL::parameters::fill_holes(o.fill_holes).repair_polygon_soup(o.repair));
+  CGAL::Skeletonizable_mesh_options input_options = o.route;
+  input_options.fill_holes = o.fill_holes;
+  input_options.repair = o.repair;
+  const CGAL::Input_wrap_report route = CGAL::make_skeletonizable_mesh(points, polygons, mesh, report, o.input, input_options);
   if(!o.quiet)
   {
     if(!cgal_output.empty())
@@ -476,39 +525,14 @@ int run(const Options& o)
               << " tunnel(s) (its genus): the skeleton is not homotopic to the shape (known to happen on "
                  "CAD parts with holes through thin walls; see the user manual, \"Topology\")\n";
 
-  // --- Map the skeleton back to the input file's vertices.
+  // --- Map the skeleton back to the input file's vertices (an unreferenced one to the nearest node).
   const std::size_t number_of_nodes = boost::num_vertices(skeleton);
-  std::vector<long long> node_of_mesh(mesh.number_of_vertices(), -1);
-  for(std::size_t k = 0; k < number_of_nodes; ++k)
-    for(Mesh::Vertex_index v : skeleton[k].vertices)
-      node_of_mesh[static_cast<std::size_t>(v)] = static_cast<long long>(k);
-  r.node_of_input.assign(points.size(), -1);
+  const std::vector<std::size_t> node_of_input = CGAL::nodes_of_input_vertices(skeleton, report, points);
+  r.node_of_input.assign(node_of_input.begin(), node_of_input.end());
   r.node_input_vertices.assign(number_of_nodes, {});
   for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    long long node = -1;
-    const std::size_t m = report.input_to_mesh[i];
-    if(m != Report::npos)
-      node = node_of_mesh[m];
-    if(node < 0)
-    {
-      // An unreferenced vertex belongs to no region Pi_k: give it the nearest node, so that every
-      // input vertex is in exactly one node, as for a clean mesh.
-      double best = std::numeric_limits<double>::infinity();
-      for(std::size_t k = 0; k < number_of_nodes; ++k)
-      {
-        const double d = CGAL::squared_distance(points[i], skeleton[k].point);
-        if(d < best)
-        {
-          best = d;
-          node = static_cast<long long>(k);
-        }
-      }
-    }
-    r.node_of_input[i] = node;
-    if(node >= 0)
-      r.node_input_vertices[static_cast<std::size_t>(node)].push_back(i);
-  }
+    if(node_of_input[i] < number_of_nodes)
+      r.node_input_vertices[node_of_input[i]].push_back(i);
 
   std::vector<std::pair<std::size_t, std::size_t> > edges;
   for(auto e : CGAL::make_range(boost::edges(skeleton)))
@@ -562,6 +586,11 @@ int run(const Options& o)
         out << '\n';
       }
     });
+  if(!o.closed_mesh.empty())
+    writers.emplace_back(o.closed_mesh, [&](std::ostream& out) {
+      out << std::setprecision(17);
+      CGAL::IO::write_OFF(out, mesh);
+    });
   if(!o.svg.empty())
     writers.emplace_back(o.svg, [&](std::ostream& out) {
       mcs_tool::Svg_scene scene;
@@ -591,7 +620,20 @@ int run(const Options& o)
   if(!o.json.empty())
     writers.emplace_back(o.json, [&](std::ostream& out) {
       out << "{\n  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
-          << ", \"faces\": " << report.number_of_input_faces << "},\n"
+          << ", \"faces\": " << report.number_of_input_faces << ", \"route\": \""
+          << (route.route == CGAL::Input_route::WRAPPED        ? "wrapped"
+              : route.route == CGAL::Input_route::HOLES_FILLED ? "holes_filled"
+                                                               : "as_given")
+          << "\", \"filled_holes\": " << report.filled_holes;
+      if(route.route == CGAL::Input_route::WRAPPED)
+        out << ", \"wrap\": {\"reason\": " << json_string(route.reason) << ", \"alpha\": " << json_number(route.alpha)
+            << ", \"offset\": " << json_number(route.offset) << ", \"vertices\": " << route.vertices
+            << ", \"faces\": " << route.faces << ", \"removed_outliers\": " << route.removed_outliers
+            << ", \"dropped_components\": " << route.dropped_components
+            << ", \"dropped_cavities\": " << route.dropped_cavities
+            << ", \"largest_mapping_distance\": " << json_number(route.largest_mapping_distance)
+            << ", \"seconds\": " << json_number(route.seconds) << "}";
+      out << "},\n"
           << "  \"contraction\": {\"iterations\": " << r.iterations << ", \"volume_ratio\": " << json_number(r.volume_ratio)
           << ", \"converged\": " << (r.converged ? "true" : "false") << ", \"on_proxy\": " << (r.contraction_on_proxy ? "true" : "false")
           << ", \"seconds\": " << json_number(r.contraction_seconds)

@@ -6,7 +6,8 @@ set(MCS_EXAMPLES
   step_by_step_example           # contraction, surgery, refinement one at a time, with a visitor
   polyhedron_example             # the same on a Polyhedron_3
   correspondence_example         # input vertex -> skeleton node, as CSV
-  branch_thickness_example)      # local thickness per branch (segmentation, Section 8.1)
+  branch_thickness_example       # local thickness per branch (segmentation, Section 8.1)
+  any_input_example)             # open meshes, shells, soups, point clouds: make_skeletonizable_mesh()
 
 set(MCS_EXAMPLE_MESH "${MCS_MESH_DIR}/elephant.off")
 
@@ -32,6 +33,10 @@ add_test(NAME example_polyhedron COMMAND polyhedron_example "${MCS_EXAMPLE_MESH}
 add_test(NAME example_correspondence
          COMMAND correspondence_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_correspondence.csv")
 add_test(NAME example_branch_thickness COMMAND branch_thickness_example "${MCS_EXAMPLE_MESH}")
+add_test(NAME example_any_input_open COMMAND any_input_example "${MCS_MESH_DIR}/elephant-with-holes.off")
+add_test(NAME example_any_input_cloud COMMAND any_input_example "${MCS_DATA_DIR}/points_3/kitten.xyz")
+set_tests_properties(example_any_input_open PROPERTIES PASS_REGULAR_EXPRESSION "holes filled")
+set_tests_properties(example_any_input_cloud PROPERTIES PASS_REGULAR_EXPRESSION "wrapped \\(a point set\\)")
 
 # The step-by-step example must report a converged contraction (the iteration limit is not an error
 # for the library, but on the elephant it would mean a regression).

@@ -61,6 +61,11 @@ mcs_add_boost_test(test_skeleton
   SOURCES test_skeleton.cpp
   SUITES real_meshes generated invariance refinement api)
 
+# Any input: holes filled, the alpha wrap of broken meshes and shells, point sets.
+mcs_add_boost_test(test_input_routes
+  SOURCES test_input_routes.cpp
+  SUITES corpus shapes point_sets)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MCS_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -10,7 +10,7 @@ import xml.etree.ElementTree as ET
 
 TOP_KEYS = {"input", "contraction", "skeleton", "surgery", "refinement", "topology", "total_seconds"}
 KEYS = {
-    "input": {"path", "vertices", "faces"},
+    "input": {"path", "vertices", "faces", "route", "filled_holes"},
     "contraction": {"iterations", "volume_ratio", "converged", "on_proxy", "seconds"},
     "skeleton": {"nodes", "edges"},
     "surgery": {"on_proxy", "seconds"},
@@ -19,6 +19,9 @@ KEYS = {
     "topology": {"tunnels", "cycles", "homotopic"},
 }
 NODE_KEYS = {"id", "position", "vertices", "radius"}
+# input.wrap: present exactly when the input was wrapped
+WRAP_KEYS = {"reason", "alpha", "offset", "vertices", "faces", "removed_outliers", "dropped_components",
+             "dropped_cavities", "largest_mapping_distance", "seconds"}
 
 
 def fail(message):
@@ -52,8 +55,19 @@ def main(argv):
     if set(doc) != TOP_KEYS:
         fail("top-level keys %s" % sorted(doc))
     for k, keys in KEYS.items():
-        if set(doc[k]) != keys:
+        if set(doc[k]) - {"wrap"} != keys:
             fail("keys of %s: %s" % (k, sorted(doc[k])))
+    route = doc["input"]["route"]
+    if route not in ("as_given", "holes_filled", "wrapped"):
+        fail("input.route = %r" % route)
+    if ("wrap" in doc["input"]) != (route == "wrapped"):
+        fail("input.wrap present: %s, route %s" % ("wrap" in doc["input"], route))
+    if route == "wrapped":
+        w = doc["input"]["wrap"]
+        if set(w) != WRAP_KEYS:
+            fail("keys of input.wrap: %s" % sorted(w))
+        if not (finite(w["alpha"]) and w["alpha"] > 0 and finite(w["offset"]) and w["offset"] > 0 and w["vertices"] > 0):
+            fail("input.wrap: %s" % w)
     if doc["input"]["vertices"] != nv:
         fail("input.vertices = %s, expected %d" % (doc["input"]["vertices"], nv))
     c = doc["contraction"]

@@ -137,6 +137,22 @@ def main():
     off(p("octahedron_duplicate.off"), OCTA_V + [OCTA_V[4]],
         [(0, 2, 4), (2, 1, 6), (1, 3, 6), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)])
 
+    # Point clouds: the vertices of a finer ellipsoid as XYZ (with normals on every other line), as
+    # OFF and as PLY without faces.
+    cv, _ = ellipsoid(rings=24, segments=48)
+    with open(p("ellipsoid_cloud.xyz"), "w") as f:
+        f.write("# x y z [nx ny nz]\n")
+        for i, v in enumerate(cv):
+            f.write("%r %r %r%s\n" % (float(v[0]), float(v[1]), float(v[2]), " 0 0 1" if i % 2 else ""))
+    off(p("ellipsoid_cloud.off"), cv, [])
+    ply(p("ellipsoid_cloud.ply"), cv, [])
+    # Crossing shells: two ellipsoids through each other (a plus sign), one object.
+    pv = ev + [(y, x, z) for x, y, z in ev]
+    pf = ef + [tuple(i + len(ev) for i in f) for f in ef]
+    off(p("plus_shells.off"), pv, pf)
+    # A non-manifold edge: a fin triangle on an edge of the octahedron (three faces on that edge).
+    off(p("octahedron_fin.off"), OCTA_V + [(1, 1, 1)], OCTA_F + [(0, 2, 6)])
+
     # Flat: one triangle seen from both sides; closing it gives a surface without interior.
     off(p("flat.off"), TETRA_V[:3], [(0, 1, 2), (0, 2, 1)])
 
@@ -156,7 +172,7 @@ def main():
     off(p("inf.off"), TETRA_V[:3] + [(0, 0, "inf")], TETRA_F)
     obj(p("nan.obj"), TETRA_V[:1] + [("nan", 0, 0)] + TETRA_V[2:], TETRA_F)
     stl_binary(p("nan.stl"), TETRA_V[:3] + [(0, 0, float("nan"))], TETRA_F)
-    off(p("tetrahedron.xyz"), TETRA_V, TETRA_F)
+    off(p("tetrahedron.dat"), TETRA_V, TETRA_F)
     off(p("tetrahedron_noext"), TETRA_V, TETRA_F)
 
 

@@ -24,13 +24,16 @@ stderr_has() { grep -Eq -- "$1" err.txt || { cat err.txt; fail "stderr does not 
 one_line() { [ "$(grep -c . err.txt)" -eq 1 ] || { cat err.txt; fail "expected a one-line message"; }; }
 check() { "$PY" "$HERE/check_outputs.py" "$@" || fail "outputs: check_outputs.py $*"; }
 vertices_of() { "$PY" -c "import sys; t=[l.split('#')[0].split() for l in open(sys.argv[1])]; t=[x for x in t if x]; print(t[1][0])" "$1"; }
+# route_of JSON: the route and, when wrapped, the wrap's vertex count ("None" without a wrap key).
+route_of() { "$PY" -c "import json, sys; i = json.load(open(sys.argv[1]))['input']; print(i['route'], i.get('wrap', {}).get('vertices'))" "$1"; }
 faces_of() { "$PY" -c "import sys; t=[l.split('#')[0].split() for l in open(sys.argv[1])]; t=[x for x in t if x]; print(t[1][1])" "$1"; }
 
 case "$CASE" in
 help)
   run 0 --help
   for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --full-resolution-contraction --quiet \
-                --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair; do
+                --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair \
+                --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
   grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
@@ -56,7 +59,8 @@ missing_empty_garbage)
   run 3 m/does_not_exist.off; stderr_has "cannot open"
   run 3 m/empty.off; stderr_has "empty"
   run 3 m/bad_index.off; stderr_has "m/bad_index.off: .*face 3 .*9"
-  run 3 m/no_faces.off; stderr_has "no faces"
+  run 3 m/no_faces.off; stderr_has "m/no_faces.off: the input is flat"
+  run 3 m/no_faces.off --wrap never; stderr_has "no faces"
   run 3 m; stderr_has "m: is a folder"
   run 3 m/truncated_binary.off; stderr_has "m/truncated_binary.off: truncated binary OFF"; one_line
   # PLY headers that CGAL 5.5's reader accepts and then crashes on (null pointer; found by fuzzing)
@@ -81,7 +85,7 @@ missing_empty_garbage)
   run 3 bad_format.ply; stderr_has "^skeletonize: error: bad_format.ply: not a valid ply mesh .*; CGAL's reader said: Error: unknown file format \"ascii_or_not\""; one_line
   ;;
 unknown_extension)
-  run 3 m/tetrahedron.xyz; stderr_has "m/tetrahedron.xyz.*unknown file extension"; one_line
+  run 3 m/tetrahedron.dat; stderr_has "m/tetrahedron.dat.*unknown file extension"; one_line
   run 3 m/tetrahedron_noext; stderr_has "unknown file extension"
   ;;
 non_finite)
@@ -122,14 +126,61 @@ octahedron)
   check o.json 6 --components 1 --cycles 0 --svg o.svg
   ;;
 hole)
-  run 3 m/cube_open1.off; stderr_has "m/cube_open1.off: .*1 boundary loop \\(--fill-holes closes them\\)"; one_line
-  run 3 m/cube_open2.off; stderr_has "2 boundary loops"
-  run 0 m/cube_open1.off --fill-holes --json h.json --correspondence h.csv
+  # --wrap never: an open mesh is an error unless --fill-holes; the default fills the holes itself.
+  run 3 m/cube_open1.off --wrap never; stderr_has "m/cube_open1.off: .*1 boundary loop \\(--fill-holes closes them\\)"; one_line
+  run 3 m/cube_open2.off --wrap never; stderr_has "2 boundary loops"
+  run 0 m/cube_open1.off --wrap never --fill-holes --json h.json --correspondence h.csv
   stderr_has "holes filled"
   check h.json 8 --components 1 --cycles 0 --csv h.csv
-  run 0 m/cube_open2.off --fill-holes --json h2.json
+  run 0 m/cube_open1.off --json h1.json
+  stderr_has "holes filled"
+  check h1.json 8 --components 1 --cycles 0
+  route_of h1.json | grep -qx "holes_filled None" || fail "cube_open1: route $(route_of h1.json)"
+  run 0 m/cube_open2.off --json h2.json
   check h2.json 8 --components 1
-  run 3 m/flat.off --fill-holes; stderr_has "m/flat.off: .*encloses no volume"; one_line
+  run 3 m/flat.off --fill-holes --wrap never; stderr_has "m/flat.off: .*encloses no volume"; one_line
+  run 3 m/flat.off; stderr_has "m/flat.off: the input is flat .*encloses no volume"; one_line
+  ;;
+wrap)
+  # Point clouds in every format: wrapped, every point in one node.
+  n=$(vertices_of m/ellipsoid_cloud.off)
+  for f in ellipsoid_cloud.xyz ellipsoid_cloud.off ellipsoid_cloud.ply; do
+    run 0 m/$f --json c.json --correspondence c.csv --closed-mesh c.off
+    stderr_has "wrapped \(a point set\)"
+    check c.json "$n" --components 1 --cycles 0 --csv c.csv
+    route_of c.json | grep -q "^wrapped [0-9]" || fail "$f: route $(route_of c.json)"
+    "$PY" - c.json c.off <<'EOF' || fail "$f: the JSON's wrap record or the closed mesh is wrong"
+import json, sys
+w = json.load(open(sys.argv[1]))["input"]["wrap"]
+assert w["reason"] == "a point set" and w["alpha"] > 0 and w["offset"] > 0 and w["seconds"] >= 0, w
+t = [l.split() for l in open(sys.argv[2]) if l.strip() and not l.startswith("#")]
+assert t[0][0] == "OFF" and int(t[1][0]) == w["vertices"] and int(t[1][1]) == w["faces"], (t[1], w)
+EOF
+  done
+  # A closed mesh goes straight (no "wrap" key), unless the wrap is asked for.
+  run 0 m/ellipsoid.off --json d.json
+  route_of d.json | grep -qx "as_given None" || fail "ellipsoid: route $(route_of d.json)"
+  run 0 m/ellipsoid.off --wrap always --wrap-alpha 0.05 --wrap-offset 0.002 --json a.json
+  check a.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0
+  "$PY" - <<'EOF' || fail "--wrap-alpha / --wrap-offset not applied as fractions of the diagonal"
+import json, math
+w = json.load(open("a.json"))["input"]["wrap"]
+d = math.sqrt(6 ** 2 + 2 ** 2 + 2 ** 2)  # the ellipsoid's box: 6 x 2 x 2
+assert abs(w["alpha"] - 0.05 * d) < 1e-6 * d and abs(w["offset"] - 0.002 * d) < 1e-6 * d, w
+EOF
+  # Crossing shells are one object; a non-manifold fin is wrapped away.
+  run 0 m/plus_shells.off --json p.json --correspondence p.csv
+  stderr_has "wrapped \(its 2 shells cross or nest"
+  check p.json "$(vertices_of m/plus_shells.off)" --components 1 --cycles 0 --csv p.csv
+  run 0 m/plus_shells.off --wrap never --json p2.json
+  check p2.json "$(vertices_of m/plus_shells.off)" --components 2
+  run 0 m/octahedron_fin.off --json fin.json --correspondence fin.csv
+  check fin.json 7 --components 1 --csv fin.csv
+  # Usage errors.
+  run 2 m/ellipsoid.off --wrap sometimes; stderr_has "--wrap needs auto, always or never"; one_line
+  run 2 m/ellipsoid.off --wrap-alpha 0; stderr_has "--wrap-alpha needs a fraction"
+  run 2 m/ellipsoid.off --wrap-alpha 1.5
+  run 2 m/ellipsoid.off --wrap-offset abc
   ;;
 duplicates)
   # 24 vertices, each cube corner 3 times: every copy in the correspondence, in its twin's node.
@@ -152,9 +203,13 @@ unreferenced)
   check u.json 6 --components 1 --csv u.csv --contracted u.off 4
   ;;
 non_manifold)
+  # two tetrahedra that touch at a vertex: split apart by the repair, then wrapped as one object
   run 0 m/bowtie.off --json b.json --correspondence b.csv
   stderr_has "non-manifold vertices split"
-  check b.json 7 --components 2 --cycles 0 --csv b.csv
+  stderr_has "wrapped \(its 2 shells cross or nest"
+  check b.json 7 --components 1 --cycles 0 --csv b.csv
+  run 0 m/bowtie.off --wrap never --json b2.json --correspondence b2.csv
+  check b2.json 7 --components 2 --cycles 0 --csv b2.csv
   run 3 m/bowtie.off --no-repair; stderr_has "m/bowtie.off: .*manifold"; one_line
   ;;
 orientation)

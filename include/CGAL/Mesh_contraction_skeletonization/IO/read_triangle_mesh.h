@@ -21,6 +21,7 @@
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
+#include <CGAL/IO/read_xyz_points.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -257,14 +258,16 @@ inline std::size_t first_non_finite_vertex_in_text(std::istream& in, const std::
       t.push_back(w);
     return t;
   };
-  if(ext == "obj")
+  if(ext == "obj" || ext == "xyz")
   {
     std::size_t index = 0;
     while(std::getline(in, line))
     {
-      const std::vector<std::string> t = tokens_of(line);
-      if(t.empty() || t[0] != "v")
+      std::vector<std::string> t = tokens_of(line);
+      if(t.empty() || (ext == "obj" && t[0] != "v"))
         continue;
+      if(ext == "xyz")
+        t.insert(t.begin(), "v"); // every line with numbers is a point
       for(std::size_t i = 1; i < t.size() && i <= 3; ++i)
         if(is_non_finite_token(t[i]))
           return index;
@@ -415,13 +418,30 @@ std::vector<char> vertices_on_boundary_edges(const PolygonRange& polygons, std::
   return on_boundary;
 }
 
-// Checks that a soup just read is usable at all: not empty, finite, indices in range.
+// CGAL's XYZ reader (Point_set_processing_3); a normal after the point is read and dropped.
+template <class PointRange>
+bool read_XYZ_points(const std::string& fname, PointRange& points)
+{
+  typedef typename PointRange::value_type Point;
+  std::vector<std::pair<Point, typename Kernel_traits<Point>::Kernel::Vector_3> > with_normals;
+  if(!CGAL::IO::read_XYZ(fname, std::back_inserter(with_normals),
+                         parameters::point_map(First_of_pair_property_map<typename decltype(with_normals)::value_type>())
+                           .normal_map(Second_of_pair_property_map<typename decltype(with_normals)::value_type>())))
+    return false;
+  for(const auto& pn : with_normals)
+    points.push_back(pn.first);
+  return true;
+}
+
+// Checks that a soup just read is usable at all: not empty, finite, indices in range. A file without
+// faces is a point set, which only the wrap (make_skeletonizable_mesh.h) can take.
 template <class PointRange, class PolygonRange>
-void check_polygon_soup(const std::string& name, const PointRange& points, const PolygonRange& polygons)
+void check_polygon_soup(const std::string& name, const PointRange& points, const PolygonRange& polygons,
+                        bool faces_required = true)
 {
   if(points.empty())
     throw Error(Error::EMPTY_MESH, name + ": no vertices");
-  if(polygons.empty())
+  if(polygons.empty() && faces_required)
     throw Error(Error::EMPTY_MESH, name + ": no faces");
   for(std::size_t v = 0; v < points.size(); ++v)
     if(!is_finite_point(points[v]))
@@ -794,6 +814,7 @@ bool is_walkable_closed_triangle_mesh(const Surface_mesh<Point>& tm)
 /// \param name names the stream in error messages
 /// \param points receives the vertices, in the order of the stream
 /// \param polygons receives the faces (indices into `points`)
+/// A stream with vertices and no face is a point set (`polygons` stays empty).
 /// \throws Mesh_contraction_skeletonization_error if the stream is not valid OFF, is empty, has a
 ///         non-finite coordinate (the message names the first such vertex) or an out-of-range index.
 template <class PointRange, class PolygonRange>
@@ -832,20 +853,23 @@ void read_OFF_polygon_soup_for_skeletonization(std::istream& in, const std::stri
   }
   else
     Mesh_contraction_internal::parse_ascii_OFF(text, name, points, polygons);
-  Mesh_contraction_internal::check_polygon_soup(name, points, polygons);
+  Mesh_contraction_internal::check_polygon_soup(name, points, polygons, false);
 }
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
 ///
 /// Reads a mesh file (OFF, OBJ, PLY or STL, chosen by the extension, case-insensitive) as a polygon
-/// soup and checks it. The points keep the order of the file (for STL: the order in which distinct
-/// points first appear), so indices into `points` are the file's vertex indices.
+/// soup, or a point set (XYZ: `x y z` per line, optionally followed by a normal, which is ignored),
+/// and checks it. The points keep the order of the file (for STL: the order in which distinct
+/// points first appear), so indices into `points` are the file's vertex indices. An OFF or PLY file
+/// with vertices and no face, and every XYZ file, give a point set: `polygons` stays empty
+/// (`make_skeletonizable_mesh()` wraps it; `repair_triangle_mesh()` refuses it).
 /// \param fname the file name
 /// \param points receives the vertices
 /// \param polygons receives the faces (indices into `points`)
 /// \throws Mesh_contraction_skeletonization_error whose message starts with `fname` if the file is
 ///         missing, unreadable, empty, of an unknown extension, not parseable (truncated, garbage),
-///         has no face, a non-finite coordinate (the message names the first such vertex) or an
+///         has no vertex, a non-finite coordinate (the message names the first such vertex) or an
 ///         out-of-range vertex index.
 template <class PointRange, class PolygonRange>
 void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange& points, PolygonRange& polygons)
@@ -857,8 +881,9 @@ void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange&
   if(std::filesystem::is_directory(fname, ec))
     throw Error(Error::EMPTY_MESH, fname + ": is a folder, not a mesh file");
   const std::string ext = Mesh_contraction_internal::lowercase_extension(fname);
-  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
-    throw Error(Error::EMPTY_MESH, fname + ": unknown file extension '" + ext + "' (expected .off, .obj, .ply or .stl)");
+  if(ext != "off" && ext != "obj" && ext != "ply" && ext != "stl" && ext != "xyz")
+    throw Error(Error::EMPTY_MESH, fname + ": unknown file extension '" + ext
+                                     + "' (expected .off, .obj, .ply, .stl or .xyz)");
   {
     std::ifstream probe(fname, std::ios::binary);
     if(!probe)
@@ -882,7 +907,9 @@ void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange&
   bool ok = false;
   try
   {
-    if(ext == "obj")
+    if(ext == "xyz")
+      ok = Mesh_contraction_internal::read_XYZ_points(fname, points);
+    else if(ext == "obj")
       ok = CGAL::IO::read_OBJ(fname, points, polygons);
     else if(ext == "ply")
       ok = CGAL::IO::read_PLY(fname, points, polygons);
@@ -901,7 +928,7 @@ void read_polygon_soup_for_skeletonization(const std::string& fname, PointRange&
                 fname + ": vertex " + std::to_string(bad) + " has a non-finite coordinate (NaN or infinity)");
   if(!ok)
     throw Error(Error::EMPTY_MESH, fname + ": not a valid " + ext + " mesh (truncated or malformed)");
-  Mesh_contraction_internal::check_polygon_soup(fname, points, polygons);
+  Mesh_contraction_internal::check_polygon_soup(fname, points, polygons, false);
 }
 
 /// \ingroup PkgMeshContractionSkeletonizationRef

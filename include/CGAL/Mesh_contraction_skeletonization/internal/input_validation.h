@@ -107,6 +107,13 @@ private:
   std::vector<int> index_;
 };
 
+inline std::array<double, 3> coordinates_of(const std::array<double, 3>& p) { return p; }
+template <class Point>
+std::array<double, 3> coordinates_of(const Point& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
 /// Coordinates the pipeline can compute with: every step squares lengths (distances, areas, the
 /// normal equations), so a coordinate above 1e150 in magnitude overflows and a mesh less than 1e-150
 /// across underflows. Measured on an octahedron scaled by s: the skeleton is the scaled one from
@@ -114,23 +121,10 @@ private:
 /// infinity, stopped the program (SIGFPE from GMP); at 1e-200 every node landed on 0. The bounds
 /// leave a margin on both sides. Only the vertices of `faces` count (an unused vertex is ignored by
 /// the pipeline). Throws COORDINATE_OUT_OF_RANGE, naming the value and what to do.
-inline void check_coordinate_range(const std::vector<std::array<double, 3> >& xyz, const std::vector<Triangle>& faces)
+inline void check_coordinate_range(double largest, const std::array<double, 3>& low, const std::array<double, 3>& high)
 {
   typedef Mesh_contraction_skeletonization_error Error;
   const double largest_coordinate = 1e150, smallest_diagonal = 1e-150;
-  double largest = 0.;
-  std::array<double, 3> low, high;
-  low.fill(std::numeric_limits<double>::infinity());
-  high.fill(-std::numeric_limits<double>::infinity());
-  for(const Triangle& t : faces)
-    for(int v : t)
-      for(std::size_t i = 0; i < 3; ++i)
-      {
-        const double c = xyz[static_cast<std::size_t>(v)][i];
-        largest = (std::max)(largest, std::abs(c));
-        low[i] = (std::min)(low[i], c);
-        high[i] = (std::max)(high[i], c);
-      }
   std::ostringstream value;
   value.precision(3);
   if(largest > largest_coordinate)
@@ -146,6 +140,39 @@ inline void check_coordinate_range(const std::vector<std::array<double, 3> >& xy
     throw Error(Error::COORDINATE_OUT_OF_RANGE, "the mesh is " + value.str()
                                                   + " across (bounding-box diagonal), less than 1e-150: squared lengths would underflow (rescale the mesh)");
   }
+}
+
+/// The same check over the points `xyz` (each a point with `x()`, `y()`, `z()` or an array) that
+/// `is_used(i)` selects.
+template <class PointRange, class IsUsed>
+void check_coordinate_range(const PointRange& xyz, const IsUsed& is_used)
+{
+  double largest = 0.;
+  std::array<double, 3> low, high;
+  low.fill(std::numeric_limits<double>::infinity());
+  high.fill(-std::numeric_limits<double>::infinity());
+  for(std::size_t v = 0; v < xyz.size(); ++v)
+  {
+    if(!is_used(v))
+      continue;
+    const std::array<double, 3> c = coordinates_of(xyz[v]);
+    for(std::size_t i = 0; i < 3; ++i)
+    {
+      largest = (std::max)(largest, std::abs(c[i]));
+      low[i] = (std::min)(low[i], c[i]);
+      high[i] = (std::max)(high[i], c[i]);
+    }
+  }
+  check_coordinate_range(largest, low, high);
+}
+
+inline void check_coordinate_range(const std::vector<std::array<double, 3> >& xyz, const std::vector<Triangle>& faces)
+{
+  std::vector<char> used(xyz.size(), 0);
+  for(const Triangle& t : faces)
+    for(int v : t)
+      used[static_cast<std::size_t>(v)] = 1;
+  check_coordinate_range(xyz, [&used](std::size_t v) { return used[v] != 0; });
 }
 
 /// Copies positions and faces of `tm` into arrays (vertex i of the arrays is `vertex_list[i]`) and
