@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# Builds the benchmark programs, runs the quality evaluation (ours vs CGAL's MCF, issue 4) and the
-# scaling series (issue 5), and writes benchmark/Mesh_contraction_skeletonization/RESULTS.md with the
-# tables, the machine, the compiler and flags, and the date.
+# Builds the benchmark programs, runs the quality evaluation (ours vs CGAL's MCF, issue 4), the
+# scaling series (issue 5) and the input routes benchmark (issue 45), and writes
+# benchmark/Mesh_contraction_skeletonization/RESULTS.md with the tables, the machine, the compiler and
+# flags, and the date.
 #
 # usage: run_benchmarks.sh [--build DIR] [--full] [--max-vertices N]
-#                          [--quality-only | --scaling-only | --fast-path-only | --report-only]
+#                          [--quality-only | --scaling-only | --fast-path-only | --input-routes-only
+#                           | --report-only]
 #                          [--meshes "elephant armadillo ..."] [--time-limit S] [--output FILE]
 #   --build DIR        build folder (default: build/ at the repository root; configured if needed)
 #   --full             scaling series up to 1.12M vertices (default: up to 104k). Slow: CGAL's MCF
-#                      alone takes ~66 s and 1.7 GB at 416k, ~121 s and 3.2 GB at 711k
+#                      alone takes ~66 s and 1.7 GB at 416k, ~121 s and 3.2 GB at 711k; the input
+#                      routes benchmark with --large (the 416k armadillo with holes, 1M points)
 #   --max-vertices N   scaling series up to N vertices
 #   --quality-only / --scaling-only
 #                      run one part (the scaling part includes the fast-path comparison); the
@@ -16,13 +19,19 @@
 #                      DIR/benchmark_results/ (if any); each section says which code it measured
 #   --fast-path-only   only the fast path against the direct solve (needs the scaling series'
 #                      meshes in DIR/benchmark_cache/ from an earlier run)
+#   --input-routes-only
+#                      only input_routes_benchmark.py (open meshes, shells, soups, point clouds
+#                      through the command-line tool; its corpus in DIR/input_routes/); the
+#                      other sections are taken from the last raw outputs
 #   --report-only      run nothing: rewrite the report from the last raw outputs
 #   --meshes "..."     quality meshes (names in the CGAL data set, or paths to .off files)
 #   --time-limit S     kill a scaling run after S seconds (default: none)
 #   --output FILE      where to write the report (default: RESULTS.md beside this script)
 # Environment: MCS_BENCHMARK_CODE_LABEL names the code measured when the tree is no git checkout.
 # Raw outputs (Markdown and CSV) stay in DIR/benchmark_results/; generated meshes in
-# DIR/benchmark_cache/ (never in git).
+# DIR/benchmark_cache/ and DIR/input_routes/ (never in git). The input routes section lies between
+# markers (<!-- input routes begin/end -->): input_routes_benchmark.py --output RESULTS.md writes it
+# there too, and a rerun keeps it unless its raw output in DIR/benchmark_results/ is newer.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -32,6 +41,8 @@ scaling_args=()
 run_quality=1
 run_scaling=1
 run_fast_path=1
+run_input_routes=1
+input_routes_args=()
 meshes="elephant armadillo camel man dino elk hand bull cow homer knot eight bones fandisk triceratops femur"
 time_limit=0
 output="$here/RESULTS.md"
@@ -39,16 +50,17 @@ output="$here/RESULTS.md"
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$(realpath -m "$2")"; shift 2 ;;
-    --full) scaling_args+=(--full); shift ;;
+    --full) scaling_args+=(--full); input_routes_args+=(--large); shift ;;
     --max-vertices) scaling_args+=(--max-vertices "$2"); shift 2 ;;
-    --quality-only) run_scaling=0; run_fast_path=0; shift ;;
-    --scaling-only) run_quality=0; shift ;;
-    --fast-path-only) run_quality=0; run_scaling=0; shift ;;
-    --report-only) run_quality=0; run_scaling=0; run_fast_path=0; shift ;;
+    --quality-only) run_scaling=0; run_fast_path=0; run_input_routes=0; shift ;;
+    --scaling-only) run_quality=0; run_input_routes=0; shift ;;
+    --fast-path-only) run_quality=0; run_scaling=0; run_input_routes=0; shift ;;
+    --input-routes-only) run_quality=0; run_scaling=0; run_fast_path=0; shift ;;
+    --report-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; shift ;;
     --meshes) meshes="$2"; shift 2 ;;
     --time-limit) time_limit="$2"; shift 2 ;;
     --output) output="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
     *) echo "run_benchmarks.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -223,6 +235,19 @@ if [ "$run_fast_path" = 1 ]; then
   fi
 fi
 
+# === Input routes (issue 45): the command-line tool on open meshes, crossing shells, cracks, soups
+# and point clouds (a corpus generated in DIR/input_routes/ from the data set, and the data set's own
+# open and point-set files). The script prints the whole section, with its own date line. It needs
+# numpy and scipy: Debian's interpreter, which has them.
+if [ "$run_input_routes" = 1 ]; then
+  echo "== input routes" >&2
+  python_with_numpy=/usr/bin/python3
+  [ -x "$python_with_numpy" ] || python_with_numpy=python3
+  "$python_with_numpy" "$here/input_routes_benchmark.py" --tool "$bin/skeletonize" --quality "$bin/mcs_quality_evaluation" \
+    --data "$(cache_value MCS_DATA_DIR)" --work "$build/input_routes" "${input_routes_args[@]}" > "$results/input_routes.md.partial"
+  mv "$results/input_routes.md.partial" "$results/input_routes.md"
+fi
+
 # === Report.
 cpu="$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)"
 cores="$(nproc)"
@@ -246,6 +271,23 @@ if [ -f "$output" ]; then
 fi
 if [ -z "$notes" ]; then
   notes="$(printf '%s\n%s\n%s' '<!-- analysis begin -->' '_No analysis written yet._' '<!-- analysis end -->')"
+fi
+
+# The input routes section, between its markers: the section already in the report (written by
+# input_routes_benchmark.py --output or by an earlier run) unless the raw output of this run or of
+# the last one is newer, or the report has none.
+input_routes_begin='<!-- input routes begin -->'
+input_routes_end='<!-- input routes end -->'
+input_routes=""
+[ -f "$output" ] && input_routes="$(sed -n "/^$input_routes_begin\$/,/^$input_routes_end\$/p" "$output")"
+if [ -f "$results/input_routes.md" ] && { [ -z "$input_routes" ] || [ "$results/input_routes.md" -nt "$output" ]; }; then
+  input_routes="$(printf '%s\n' "$input_routes_begin"; cat "$results/input_routes.md"; printf '%s' "$input_routes_end")"
+else
+  if [ -z "$input_routes" ]; then
+    input_routes="$(printf '%s\n%s\n\n%s\n%s' "$input_routes_begin" \
+      '## Input routes: open, multi-shell, soups and point clouds (issue 45)' \
+      '_Not measured yet: run `run_benchmarks.sh --input-routes-only`._' "$input_routes_end")"
+  fi
 fi
 
 # The scaling curve (issue 5: "show the curve"), an SVG next to the report, drawn from the table.
@@ -365,6 +407,8 @@ of each mesh under noise too small to see (\`mcs_quality_evaluation --perturb 0.
 for "the same figures within noise".
 
 $(section "$results/proxy.md" "$results/proxy.date")
+
+$input_routes
 EOF
 } > "$tmp"
 mv "$tmp" "$output"
