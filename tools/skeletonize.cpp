@@ -96,17 +96,22 @@ void usage(std::ostream& out)
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
       << "Input route (see the user manual, \"Input routes\"):\n"
-      << "  --wrap auto|always|never  auto (default): a closed 2-manifold (after the repairs below) whose\n"
-      << "                            shells neither cross nor nest is used as it is; an open one gets its\n"
-      << "                            holes filled; anything else (non-manifold, cracks, crossing or nested\n"
-      << "                            shells, soups, point clouds) is first wrapped into a closed surface\n"
-      << "                            by CGAL's alpha wrapping, and every input vertex or point is mapped\n"
-      << "                            to the wrap vertex nearest to it. always: wrap every input. never:\n"
-      << "                            no wrap, no automatic hole filling (an open mesh is an error)\n"
+      << "  --wrap auto|always|never  auto (default): a closed 2-manifold (after the repairs below) is used\n"
+      << "                            as it is, an open one gets its holes filled, shells that cross or\n"
+      << "                            nest are united into one surface; anything else (non-manifold edges,\n"
+      << "                            crossing shells of which one intersects itself, shells closer than\n"
+      << "                            alpha, soups that no repair closes, point clouds) is first wrapped\n"
+      << "                            into a closed surface by CGAL's alpha wrapping. (One closed shell\n"
+      << "                            that intersects itself goes straight: the contraction copes.) After\n"
+      << "                            a union or a wrap every input vertex or point is mapped to the mesh\n"
+      << "                            vertex nearest to it. always: wrap every input.\n"
+      << "                            never: no wrap, no union, no automatic hole filling (an open mesh\n"
+      << "                            is an error)\n"
       << "  --wrap-alpha F            the wrap's alpha, the ball that carves the space around the input,\n"
       << "                            as a fraction of the bounding-box diagonal (0 < F < 1; default\n"
-      << "                            0.02, and at least 3 point spacings for a point cloud); gaps\n"
-      << "                            narrower than about alpha are closed over, smaller is finer and slower\n"
+      << "                            0.01, and at least 3 point spacings for a point cloud); gaps and\n"
+      << "                            tunnels narrower than about alpha are closed over, smaller is finer\n"
+      << "                            and slower\n"
       << "  --wrap-offset F           distance of the wrap from the input, as a fraction of the diagonal\n"
       << "                            (0 < F < 1; default alpha / 10)\n"
       << "  --keep-outliers           point clouds: do not drop outliers before the wrap\n"
@@ -621,9 +626,10 @@ int run(const Options& o)
     writers.emplace_back(o.json, [&](std::ostream& out) {
       out << "{\n  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
           << ", \"faces\": " << report.number_of_input_faces << ", \"route\": \""
-          << (route.route == CGAL::Input_route::WRAPPED        ? "wrapped"
-              : route.route == CGAL::Input_route::HOLES_FILLED ? "holes_filled"
-                                                               : "as_given")
+          << (route.route == CGAL::Input_route::WRAPPED         ? "wrapped"
+              : route.route == CGAL::Input_route::SHELLS_UNITED ? "shells_united"
+              : route.route == CGAL::Input_route::HOLES_FILLED  ? "holes_filled"
+                                                                : "as_given")
           << "\", \"filled_holes\": " << report.filled_holes;
       if(route.route == CGAL::Input_route::WRAPPED)
         out << ", \"wrap\": {\"reason\": " << json_string(route.reason) << ", \"alpha\": " << json_number(route.alpha)

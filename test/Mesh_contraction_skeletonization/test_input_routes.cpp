@@ -174,7 +174,10 @@ void check_mapping(const Outcome& o, const Soup& s)
 
 const char* route_name(CGAL::Input_route r)
 {
-  return r == CGAL::Input_route::WRAPPED ? "wrapped" : r == CGAL::Input_route::HOLES_FILLED ? "holes filled" : "as given";
+  return r == CGAL::Input_route::WRAPPED         ? "wrapped"
+         : r == CGAL::Input_route::SHELLS_UNITED ? "shells united"
+         : r == CGAL::Input_route::HOLES_FILLED  ? "holes filled"
+                                                 : "as given";
 }
 
 // Mean distance from the samples of `a` to those of `b` (brute force; a few thousand samples).
@@ -250,8 +253,8 @@ BOOST_AUTO_TEST_CASE(broken_elephants_give_one_skeleton_each)
   std::vector<Case> cases;
   cases.push_back({"five holes", with_holes(clean, 5, 0.03 * diagonal, 1), CGAL::Input_route::HOLES_FILLED});
   cases.push_back({"a crack of coincident vertices", with_crack(clean, 0.), CGAL::Input_route::AS_GIVEN});
-  // its sides filled would be two shells 1e-4 diagonals apart: closer than alpha, so wrapped
-  cases.push_back({"a crack 1e-4 diagonals wide", with_crack(clean, 1e-4 * diagonal), CGAL::Input_route::WRAPPED});
+  // its two sides, filled, cross where the fills meet: united
+  cases.push_back({"a crack 1e-4 diagonals wide", with_crack(clean, 1e-4 * diagonal), CGAL::Input_route::SHELLS_UNITED});
   {
     Soup flipped = clean;
     for(std::size_t f = 0; f < flipped.polygons.size(); f += 7)
@@ -311,13 +314,13 @@ BOOST_AUTO_TEST_CASE(broken_elephants_give_one_skeleton_each)
   }
 }
 
-// Shells that cross or nest are one object: wrapped into one skeleton. Shells apart stay apart.
+// Shells that cross or nest are one object: united into one skeleton. Shells apart stay apart.
 BOOST_AUTO_TEST_CASE(crossing_and_nested_shells_are_one_object)
 {
   const Soup bar = soup_of(placed_capsule(Point(-2., 0., 0.), Point(2., 0., 0.), 0.4, 24, 0));
   const Soup cross = merged(bar, soup_of(placed_capsule(Point(0., -2., 0.), Point(0., 2., 0.), 0.4, 24, 0)));
   const Outcome crossing = skeletonize(cross);
-  BOOST_TEST(route_name(crossing.route.route) == "wrapped");
+  BOOST_TEST(route_name(crossing.route.route) == "shells united");
   BOOST_TEST(crossing.route.reason.find("cross or nest") != std::string::npos, crossing.route.reason);
   BOOST_TEST(crossing.invariants.components == 1u);
   BOOST_TEST(crossing.invariants.terminals == 4u, crossing.invariants.str());
@@ -329,7 +332,7 @@ BOOST_AUTO_TEST_CASE(crossing_and_nested_shells_are_one_object)
                                                                  return p + Vector(0.5, 0., 0.);
                                                                })));
   const Outcome head = skeletonize(eye);
-  BOOST_TEST(route_name(head.route.route) == "wrapped");
+  BOOST_TEST(route_name(head.route.route) == "shells united");
   BOOST_TEST(head.invariants.components == 1u);
   check_mapping(head, eye);
 
@@ -447,24 +450,22 @@ BOOST_AUTO_TEST_SUITE(shapes)
 BOOST_AUTO_TEST_CASE(thin_branches_survive)
 {
   const std::vector<Tree_branch> branches = vessel_tree_branches(6, 0.1, 0.5, 0.75);
-  Soup tree;
+  Soup tree, opened;
+  std::mt19937 rng(5);
   for(const Tree_branch& b : branches)
   {
     const double length = std::sqrt(CGAL::squared_distance(b.start, b.end));
-    tree = merged(tree, soup_of(placed_capsule(b.start, b.end, b.radius, 12, std::min<std::size_t>(40, std::size_t(length / b.radius) + 2))));
+    const Soup capsule = soup_of(placed_capsule(b.start, b.end, b.radius, 12, std::min<std::size_t>(40, std::size_t(length / b.radius) + 2)));
+    tree = merged(tree, capsule);
+    // a hole in every branch, half as wide as the branch (a hole, not a cut)
+    opened = merged(opened, with_holes(capsule, 1, 0.5 * b.radius, unsigned(rng())));
   }
   const double diagonal = diagonal_of(tree.points);
   const double thinnest = 2. * branches.back().radius / diagonal;
   BOOST_TEST_MESSAGE("tree: " << branches.size() << " branches, " << tree.points.size() << " vertices, thinnest "
                               << 100. * thinnest << "% of the diagonal");
   BOOST_TEST(thinnest < 0.0025);
-  const Soup opened = with_holes(tree, 6, 0.05, 5);
   BOOST_REQUIRE(opened.polygons.size() < tree.polygons.size());
-  const Outcome o = skeletonize(opened);
-  BOOST_TEST_MESSAGE("route " << route_name(o.route.route) << " (" << o.route.reason << "), " << o.invariants.str());
-  check_mapping(o, opened);
-  BOOST_TEST(o.invariants.components == 1u);
-  BOOST_TEST(o.invariants.cycles == 0);
   std::vector<Point> axes;
   for(const Tree_branch& b : branches)
   {
@@ -472,13 +473,27 @@ BOOST_AUTO_TEST_CASE(thin_branches_survive)
     for(std::size_t k = 0; k <= pieces; ++k)
       axes.push_back(b.start + (double(k) / pieces) * (b.end - b.start));
   }
-  const std::vector<Point> samples = sample_skeleton(o.skeleton, 0.002 * diagonal);
-  const double axes_to_skeleton = mean_distance(axes, samples) / diagonal;
-  const double skeleton_to_axes = mean_distance(samples, axes) / diagonal;
-  BOOST_TEST_MESSAGE("axes to skeleton " << 100. * axes_to_skeleton << "%, skeleton to axes " << 100. * skeleton_to_axes << "%");
-  BOOST_TEST(axes_to_skeleton < 0.01);
-  BOOST_TEST(skeleton_to_axes < 0.005);
-  BOOST_TEST(o.invariants.terminals >= 30u, o.invariants.str()); // 32 twigs and the root
+  // closed shells (united), and the same opened (its holes filled, then united or wrapped)
+  for(const Soup* input : {&tree, &opened})
+  {
+    BOOST_TEST_CONTEXT((input == &tree ? "closed shells" : "opened"))
+    {
+      const Outcome o = skeletonize(*input);
+      BOOST_TEST_MESSAGE("route " << route_name(o.route.route) << " (" << o.route.reason << "), " << o.invariants.str());
+      if(input == &tree)
+        BOOST_TEST(route_name(o.route.route) == "shells united");
+      check_mapping(o, *input);
+      BOOST_TEST(o.invariants.components == 1u);
+      BOOST_TEST(o.invariants.cycles == 0);
+      const std::vector<Point> samples = sample_skeleton(o.skeleton, 0.002 * diagonal);
+      const double axes_to_skeleton = mean_distance(axes, samples) / diagonal;
+      const double skeleton_to_axes = mean_distance(samples, axes) / diagonal;
+      BOOST_TEST_MESSAGE("axes to skeleton " << 100. * axes_to_skeleton << "%, skeleton to axes " << 100. * skeleton_to_axes << "%");
+      BOOST_TEST(axes_to_skeleton < 0.01);
+      BOOST_TEST(skeleton_to_axes < 0.005);
+      BOOST_TEST(o.invariants.terminals >= 30u, o.invariants.str()); // 32 twigs and the root
+    }
+  }
 }
 
 // Two fingers side by side, wider apart than alpha: the wrap keeps them apart, and no vertex of one

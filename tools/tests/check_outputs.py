@@ -58,7 +58,7 @@ def main(argv):
         if set(doc[k]) - {"wrap"} != keys:
             fail("keys of %s: %s" % (k, sorted(doc[k])))
     route = doc["input"]["route"]
-    if route not in ("as_given", "holes_filled", "wrapped"):
+    if route not in ("as_given", "holes_filled", "shells_united", "wrapped"):
         fail("input.route = %r" % route)
     if ("wrap" in doc["input"]) != (route == "wrapped"):
         fail("input.wrap present: %s, route %s" % ("wrap" in doc["input"], route))

@@ -147,7 +147,7 @@ def main():
     off(p("ellipsoid_cloud.off"), cv, [])
     ply(p("ellipsoid_cloud.ply"), cv, [])
     # Crossing shells: two ellipsoids through each other (a plus sign), one object.
-    pv = ev + [(y, x, z) for x, y, z in ev]
+    pv = ev + [(y, x, 0.8 * z) for x, y, z in ev]  # flatter, so that the poles do not touch
     pf = ef + [tuple(i + len(ev) for i in f) for f in ef]
     off(p("plus_shells.off"), pv, pf)
     # A non-manifold edge: a fin triangle on an edge of the octahedron (three faces on that edge).

@@ -168,14 +168,16 @@ w = json.load(open("a.json"))["input"]["wrap"]
 d = math.sqrt(6 ** 2 + 2 ** 2 + 2 ** 2)  # the ellipsoid's box: 6 x 2 x 2
 assert abs(w["alpha"] - 0.05 * d) < 1e-6 * d and abs(w["offset"] - 0.002 * d) < 1e-6 * d, w
 EOF
-  # Crossing shells are one object; a non-manifold fin is wrapped away.
+  # Crossing shells are one object, united; a non-manifold fin is wrapped away.
   run 0 m/plus_shells.off --json p.json --correspondence p.csv
-  stderr_has "wrapped \(its 2 shells cross or nest"
+  stderr_has "its 2 shells cross or nest \(shells 0 and 1\): united"
+  route_of p.json | grep -qx "shells_united None" || fail "plus_shells: route $(route_of p.json)"
   check p.json "$(vertices_of m/plus_shells.off)" --components 1 --cycles 0 --csv p.csv
   run 0 m/plus_shells.off --wrap never --json p2.json
   check p2.json "$(vertices_of m/plus_shells.off)" --components 2
   run 0 m/octahedron_fin.off --json fin.json --correspondence fin.csv
   check fin.json 7 --components 1 --csv fin.csv
+  route_of fin.json | grep -q "^wrapped [0-9]" || fail "octahedron_fin: route $(route_of fin.json)"
   # Usage errors.
   run 2 m/ellipsoid.off --wrap sometimes; stderr_has "--wrap needs auto, always or never"; one_line
   run 2 m/ellipsoid.off --wrap-alpha 0; stderr_has "--wrap-alpha needs a fraction"
@@ -203,11 +205,12 @@ unreferenced)
   check u.json 6 --components 1 --csv u.csv --contracted u.off 4
   ;;
 non_manifold)
-  # two tetrahedra that touch at a vertex: split apart by the repair, then wrapped as one object
+  # two tetrahedra that touch at a vertex: split apart by the repair; their union is exact, two
+  # solids that share a point
   run 0 m/bowtie.off --json b.json --correspondence b.csv
   stderr_has "non-manifold vertices split"
-  stderr_has "wrapped \(its 2 shells cross or nest"
-  check b.json 7 --components 1 --cycles 0 --csv b.csv
+  stderr_has "its 2 shells cross or nest \(shells 0 and 1\): united"
+  check b.json 7 --components 2 --cycles 0 --csv b.csv
   run 0 m/bowtie.off --wrap never --json b2.json --correspondence b2.csv
   check b2.json 7 --components 2 --cycles 0 --csv b2.csv
   run 3 m/bowtie.off --no-repair; stderr_has "m/bowtie.off: .*manifold"; one_line

@@ -9,6 +9,7 @@
 // 1. as given: `repair_triangle_mesh()` (IO/read_triangle_mesh.h) makes a closed 2-manifold out of
 //    it with safe repairs, and its shells neither cross nor nest;
 // 2. holes filled: the same with every boundary loop closed, where that is all it lacks;
+// then shells that cross or nest are united (PMP's corefinement), exactly;
 // 3. wrapped: everything else (non-manifold edges, cracks, crossing or nested shells, soups, point
 //    clouds) goes through CGAL's 3D alpha wrapping, which returns a watertight, 2-manifold,
 //    intersection-free surface that encloses the input at a distance `offset`.
@@ -28,7 +29,10 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/alpha_wrap_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/linear_least_squares_fitting_3.h>
@@ -74,8 +78,8 @@ struct Skeletonizable_mesh_options
   /// Point sets: drop outliers first (`CGAL::remove_outliers()`: points whose mean distance to
   /// their 12 nearest neighbours exceeds alpha), so that a stray point does not become a part.
   bool remove_outliers = true;
-  /// Passed on to `repair_triangle_mesh()` for the route as given: `fill_holes` closes holes (the
-  /// automatic route tries that by itself when the mesh is open).
+  /// Passed on to `repair_triangle_mesh()` for the route as given: close holes even with
+  /// `Input_wrap_mode::NEVER` (the automatic route tries that by itself when the mesh is open).
   bool fill_holes = false;
   /// The safe repairs of `repair_triangle_mesh()`. `false` asks for the input exactly as it is: a
   /// closed 2-manifold or an error, so `AUTOMATIC` then neither fills holes nor wraps (`ALWAYS`
@@ -101,6 +105,7 @@ struct Skeletonizable_mesh_options
 enum class Input_route {
   AS_GIVEN,     ///< the input, repaired by `repair_triangle_mesh()`
   HOLES_FILLED, ///< the same, with its boundary loops closed
+  SHELLS_UNITED, ///< the same, its crossing or nested shells united into one surface (PMP's corefinement)
   WRAPPED       ///< the alpha wrap of the input
 };
 
@@ -108,14 +113,20 @@ enum class Input_route {
 /// What `make_skeletonizable_mesh()` did; the vertex maps are in its `Triangle_mesh_repair_report`.
 struct Input_wrap_report
 {
+  /// The route taken.
   Input_route route = Input_route::AS_GIVEN;
-  /// Why the input was wrapped (empty on the other routes): the problem the direct route met.
+  /// Why the input was wrapped or its shells united (empty on the other routes): the problem the
+  /// direct route met.
   std::string reason;
-  /// The wrap's alpha and offset, in the input's units (0 when it did not run).
-  double alpha = 0., offset = 0.;
-  /// Vertices and faces of the wrap that were kept.
-  std::size_t vertices = 0, faces = 0;
-  /// Seconds spent wrapping and mapping the input onto the wrap.
+  /// The wrap's alpha, in the input's units (0 when it did not run).
+  double alpha = 0.;
+  /// The wrap's offset, in the input's units (0 when it did not run).
+  double offset = 0.;
+  /// Vertices of the wrap that were kept, or of the union.
+  std::size_t vertices = 0;
+  /// Faces of the wrap that were kept, or of the union.
+  std::size_t faces = 0;
+  /// Seconds spent on the route (the repair, the union or the wrap, and the mapping); 0 as given.
   double seconds = 0.;
   /// Points dropped as outliers before the wrap (point sets only); they are still mapped.
   std::size_t removed_outliers = 0;
@@ -135,8 +146,14 @@ namespace Mesh_contraction_internal {
 // none): such shells are one object (a character's eyes in its head, clothes over a body, the two
 // sides of a cut whose holes were filled), which the direct route would cut into one skeleton per
 // shell. Only shells whose boxes come within `gap` are compared.
+struct Shell_overlap
+{
+  std::string sentence; // "" if the shells are apart
+  bool crossing = false; // they cross or nest (else: they come closer than `gap`)
+};
+
 template <class Mesh>
-std::string overlapping_shells(const Mesh& tm, double gap)
+Shell_overlap overlapping_shells(const Mesh& tm, double gap)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor Vertex;
@@ -145,7 +162,7 @@ std::string overlapping_shells(const Mesh& tm, double gap)
   std::vector<Mesh> shells;
   PMP::split_connected_components(tm, shells);
   if(shells.size() < 2)
-    return std::string();
+    return Shell_overlap();
   std::vector<Bbox_3> boxes;
   for(const Mesh& shell : shells)
   {
@@ -153,8 +170,11 @@ std::string overlapping_shells(const Mesh& tm, double gap)
     boxes.push_back(Bbox_3(b.xmin() - gap, b.ymin() - gap, b.zmin() - gap, b.xmax() + gap, b.ymax() + gap, b.zmax() + gap));
   }
   const auto sentence = [&](std::size_t i, std::size_t j, const std::string& what) {
-    return "its " + std::to_string(shells.size()) + " shells " + what + " (shells " + std::to_string(i) + " and "
-           + std::to_string(j) + ")";
+    Shell_overlap overlap;
+    overlap.sentence = "its " + std::to_string(shells.size()) + " shells " + what + " (shells " + std::to_string(i)
+                       + " and " + std::to_string(j) + ")";
+    overlap.crossing = what == "cross or nest";
+    return overlap;
   };
   for(std::size_t i = 0; i < shells.size(); ++i)
     for(std::size_t j = i + 1; j < shells.size(); ++j)
@@ -172,7 +192,105 @@ std::string overlapping_shells(const Mesh& tm, double gap)
         if(CGAL::to_double(tree.squared_distance(small.point(v))) < gap * gap)
           return sentence(i, j, "come closer than the wrap's alpha");
     }
+  return Shell_overlap();
+}
+
+// The union of the shells of a closed mesh (PMP's corefinement, exact), in place: shells that
+// cross or nest become one surface with the input's own vertices wherever they are outside the
+// other shells, so no gap is bridged and no tunnel added, as a wrap would. Pairs are united in a
+// balanced order (each union refines both meshes: a running union would be refined again at every
+// step). Returns "" or why the corefinement cannot help (`tm` is then unchanged): a shell that
+// intersects itself, a failed union, a result that is not a closed 2-manifold.
+template <class Mesh>
+std::string unite_shells(Mesh& tm)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::vector<Mesh> parts;
+  PMP::split_connected_components(tm, parts);
+  for(std::size_t i = 0; i < parts.size(); ++i)
+  {
+    if(PMP::does_self_intersect(parts[i]))
+      return "shell " + std::to_string(i) + " intersects itself";
+    // a shell that faces inwards (a mirrored copy) would be united as the space around it
+    if(!PMP::is_outward_oriented(parts[i]))
+      PMP::reverse_face_orientations(parts[i]);
+  }
+  try
+  {
+    while(parts.size() > 1)
+    {
+      std::vector<Mesh> united;
+      for(std::size_t i = 0; i + 1 < parts.size(); i += 2)
+      {
+        united.emplace_back();
+        if(!PMP::corefine_and_compute_union(parts[i], parts[i + 1], united.back()))
+          return "their union is not a closed 2-manifold";
+      }
+      if(parts.size() % 2 == 1)
+        united.push_back(parts.back());
+      parts.swap(united);
+    }
+  }
+  catch(const std::exception&)
+  {
+    return "their union failed";
+  }
+  Mesh& result = parts.front();
+  std::vector<typename boost::graph_traits<Mesh>::halfedge_descriptor> pinched;
+  PMP::non_manifold_vertices(result, std::back_inserter(pinched));
+  if(result.is_empty() || !is_closed(result) || !is_triangle_mesh(result) || !pinched.empty())
+    return "their union is not a closed 2-manifold";
+  result.collect_garbage();
+  tm = result;
   return std::string();
+}
+
+// Every point to the vertex of `tm` nearest to it among the corners of the face of `tm` nearest to
+// it; the largest distance so found.
+template <class Point>
+double map_points_to_nearest_vertices(const std::vector<Point>& points, const Surface_mesh<Point>& tm,
+                                      std::vector<std::size_t>& input_to_mesh)
+{
+  typedef Surface_mesh<Point> Mesh;
+  typedef typename Kernel_traits<Point>::Kernel K;
+  typedef AABB_tree<AABB_traits<K, AABB_face_graph_triangle_primitive<Mesh> > > Tree;
+  Tree tree(faces(tm).first, faces(tm).second, tm);
+  tree.accelerate_distance_queries();
+  input_to_mesh.resize(points.size());
+  double largest = 0.;
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    const typename Mesh::Face_index f = tree.closest_point_and_primitive(points[i]).second;
+    typename Mesh::Vertex_index best;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for(typename Mesh::Vertex_index v : vertices_around_face(tm.halfedge(f), tm))
+    {
+      const double d = CGAL::to_double(squared_distance(points[i], tm.point(v)));
+      if(d < best_distance)
+        best_distance = d, best = v;
+    }
+    input_to_mesh[i] = static_cast<std::size_t>(best);
+    largest = (std::max)(largest, std::sqrt(best_distance));
+  }
+  return largest;
+}
+
+// The report of a mesh made anew from the input (a union, a wrap): every input vertex to the mesh
+// vertex nearest to it, no mesh vertex from the input; the notices so far kept.
+template <class Point>
+double remap_report(const std::vector<Point>& points, std::size_t number_of_input_faces, const Surface_mesh<Point>& tm,
+                    Triangle_mesh_repair_report& report)
+{
+  Triangle_mesh_repair_report remapped;
+  remapped.notices = report.notices;
+  remapped.boundary_loops = report.boundary_loops;
+  remapped.filled_holes = report.filled_holes;
+  remapped.hole_vertices = report.hole_vertices;
+  report = remapped;
+  report.number_of_input_vertices = points.size();
+  report.number_of_input_faces = number_of_input_faces;
+  report.mesh_to_input.assign(tm.number_of_vertices(), Triangle_mesh_repair_report::npos);
+  return map_points_to_nearest_vertices(points, tm, report.input_to_mesh);
 }
 
 // Largest distance of the points to their least-squares plane, and the box diagonal.
@@ -207,9 +325,13 @@ std::pair<double, double> flatness_and_diagonal(const std::vector<Point>& points
 /// 2. if the repair found the mesh open, it is tried again with its holes filled
 ///    (`triangulate_and_refine_hole()`): a mesh with holes is otherwise sound, and the fill keeps
 ///    the input's own vertices and resolution;
-/// 3. anything else is wrapped by `CGAL::alpha_wrap_3()`: the closed mesh of step 1 or 2 where
-///    there is one (its shells cross: their holes are already closed, so the wrap cannot enter
-///    them), else the input's triangles (polygons fanned; degenerate ones left out), else, for a
+/// 3. if the shells of that closed mesh cross or nest (a character's eyes, clothes, a tree built of
+///    one capsule per branch), they are united by `PMP::corefine_and_compute_union()`: the union
+///    keeps the input's surface exactly wherever it is outside the other shells, so it bridges no
+///    gap and adds no tunnel, which the wrap can; each input vertex is then mapped as after the wrap;
+/// 4. anything else is wrapped by `CGAL::alpha_wrap_3()`: the closed mesh of step 1 or 2 where
+///    there is one (shells that intersect themselves, or come closer than alpha: their holes are
+///    already closed, so the wrap cannot enter them), else the input's triangles (polygons fanned; degenerate ones left out), else, for a
 ///    point set, its points after `CGAL::remove_outliers()`. Wrap components smaller than alpha
 ///    across are left out. Each input vertex is then mapped to the wrap vertex nearest to it among
 ///    the corners of the wrap face nearest to it: the wrap follows the input at `offset`, far below
@@ -224,8 +346,8 @@ std::pair<double, double> flatness_and_diagonal(const std::vector<Point>& points
 /// \param tm receives the closed triangle mesh (cleared first), without garbage
 /// \param report receives the vertex maps: `input_to_mesh[i]` is the vertex of `tm` for input vertex
 ///        `i`, or `npos` for a vertex no face uses (on the routes without the wrap; see
-///        `Triangle_mesh_repair_report`); after the wrap every input vertex has one, and
-///        `mesh_to_input` is `npos` everywhere (a wrap vertex is no input vertex)
+///        `Triangle_mesh_repair_report`); after the union or the wrap every input vertex has one,
+///        and `mesh_to_input` is `npos` everywhere
 /// \param name names the input in error messages
 /// \param options the route and the wrap's size
 /// \returns what was done
@@ -262,46 +384,63 @@ Input_wrap_report make_skeletonizable_mesh(const std::vector<Point>& points, con
   bool have_closed_mesh = false; // tm holds a closed mesh (steps 1 and 2) that the wrap may take
   if(!point_set && mode != Input_wrap_mode::ALWAYS)
   {
-    auto repair = [&](bool fill) {
+    // The repair, then the shells: apart, the mesh is done; crossing or nested, their union.
+    auto repaired_mesh_is_done = [&](bool fill) {
       repair_triangle_mesh(points, polygons, tm, report, name,
                            parameters::fill_holes(fill).repair_polygon_soup(options.repair));
       have_closed_mesh = true;
+      result.route = report.filled_holes > 0 ? Input_route::HOLES_FILLED : Input_route::AS_GIVEN;
       if(mode == Input_wrap_mode::NEVER)
-        return std::string();
+        return true;
       const Bbox_3 box = Polygon_mesh_processing::bbox(tm);
       const double diagonal = Mesh_contraction_internal::box_diagonal({box.xmin(), box.ymin(), box.zmin()}, {box.xmax(), box.ymax(), box.zmax()});
-      return Mesh_contraction_internal::overlapping_shells(tm, diagonal * (options.relative_alpha > 0. ? options.relative_alpha : Skeletonizable_mesh_options::default_relative_alpha));
+      const Mesh_contraction_internal::Shell_overlap overlap = Mesh_contraction_internal::overlapping_shells(
+        tm, diagonal * (options.relative_alpha > 0. ? options.relative_alpha : Skeletonizable_mesh_options::default_relative_alpha));
+      result.reason = overlap.sentence;
+      if(overlap.sentence.empty())
+        return true;
+      if(!overlap.crossing)
+        return false;
+      const std::string not_united = Mesh_contraction_internal::unite_shells(tm);
+      if(!not_united.empty())
+      {
+        result.reason += " and " + not_united;
+        return false;
+      }
+      result.route = Input_route::SHELLS_UNITED;
+      result.largest_mapping_distance = Mesh_contraction_internal::remap_report(points, polygons.size(), tm, report);
+      report.notices.push_back(overlap.sentence + ": united into one surface, every input vertex mapped to the nearest vertex of the union");
+      result.vertices = tm.number_of_vertices();
+      result.faces = tm.number_of_faces();
+      result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return true;
     };
     try
     {
-      result.reason = repair(options.fill_holes);
-      if(result.reason.empty())
-      {
-        result.route = report.filled_holes > 0 ? Input_route::HOLES_FILLED : Input_route::AS_GIVEN;
+      if(repaired_mesh_is_done(options.fill_holes))
         return result;
-      }
     }
     catch(const Error& e)
     {
       if(mode == Input_wrap_mode::NEVER || e.kind() == Error::INVALID_PARAMETER)
         throw;
-      result.reason = e.what();
+      // the repair's message without the input's name, which the caller's message has already
+      const auto problem = [&name](const Error& error) {
+        const std::string what = error.what();
+        return what.compare(0, name.size() + 2, name + ": ") == 0 ? what.substr(name.size() + 2) : what;
+      };
+      result.reason = problem(e);
       if(e.kind() == Error::OPEN_MESH && !options.fill_holes)
       {
         try
         {
-          const std::string overlap = repair(true);
-          if(overlap.empty())
-          {
-            result.route = Input_route::HOLES_FILLED;
-            result.reason.clear();
+          if(repaired_mesh_is_done(true))
             return result;
-          }
-          result.reason = overlap;
         }
-        catch(const Error&)
+        catch(const Error& fill_error)
         {
           // the fill failed too: the wrap takes the input as it is
+          result.reason = "it is open and " + problem(fill_error);
         }
       }
     }
@@ -415,31 +554,7 @@ Input_wrap_report make_skeletonizable_mesh(const std::vector<Point>& points, con
     throw Error(Error::EMPTY_MESH, name + ": the alpha wrap gave no closed surface");
 
   // === Every input vertex to one wrap vertex.
-  typedef AABB_face_graph_triangle_primitive<Mesh> Primitive;
-  typedef AABB_tree<AABB_traits<K, Primitive> > Tree;
-  Tree tree(faces(wrap).first, faces(wrap).second, wrap);
-  tree.accelerate_distance_queries();
-  const std::vector<std::string> repairs = report.notices; // what the direct route did before it gave up
-  report = Triangle_mesh_repair_report();
-  report.notices = repairs;
-  report.number_of_input_vertices = points.size();
-  report.number_of_input_faces = polygons.size();
-  report.input_to_mesh.resize(points.size());
-  report.mesh_to_input.assign(wrap.number_of_vertices(), Triangle_mesh_repair_report::npos);
-  for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    const Face_index f = tree.closest_point_and_primitive(points[i]).second;
-    Vertex_index best;
-    double best_distance = std::numeric_limits<double>::infinity();
-    for(Vertex_index v : vertices_around_face(wrap.halfedge(f), wrap))
-    {
-      const double d = CGAL::to_double(squared_distance(points[i], wrap.point(v)));
-      if(d < best_distance)
-        best_distance = d, best = v;
-    }
-    report.input_to_mesh[i] = static_cast<std::size_t>(best);
-    result.largest_mapping_distance = (std::max)(result.largest_mapping_distance, std::sqrt(best_distance));
-  }
+  result.largest_mapping_distance = Mesh_contraction_internal::remap_report(points, polygons.size(), wrap, report);
   tm = wrap;
   result.vertices = tm.number_of_vertices();
   result.faces = tm.number_of_faces();
