@@ -205,12 +205,12 @@ unreferenced)
   check u.json 6 --components 1 --csv u.csv --contracted u.off 4
   ;;
 non_manifold)
-  # two tetrahedra that touch at a vertex: split apart by the repair; their union is exact, two
-  # solids that share a point
+  # two tetrahedra that touch at a vertex: split apart by the repair; their exact union is still two
+  # solids that share a point, so they are wrapped into one
   run 0 m/bowtie.off --json b.json --correspondence b.csv
   stderr_has "non-manifold vertices split"
-  stderr_has "its 2 shells cross or nest \(shells 0 and 1\): united"
-  check b.json 7 --components 2 --cycles 0 --csv b.csv
+  stderr_has "wrapped \(its 2 shells cross or nest \(shells 0 and 1\) and, united, its 2 shells cross or nest"
+  check b.json 7 --components 1 --cycles 0 --csv b.csv
   run 0 m/bowtie.off --wrap never --json b2.json --correspondence b2.csv
   check b2.json 7 --components 2 --cycles 0 --csv b2.csv
   run 3 m/bowtie.off --no-repair; stderr_has "m/bowtie.off: .*manifold"; one_line

@@ -7,12 +7,14 @@
 // non-manifold meshes, surfaces with boundaries and point sets as future work). Real files are
 // rarely that. This header picks, for each input, the cheapest route that gives one:
 // 1. as given: `repair_triangle_mesh()` (IO/read_triangle_mesh.h) makes a closed 2-manifold out of
-//    it with safe repairs, and its shells neither cross nor nest;
+//    it with safe repairs, and its shells are apart;
 // 2. holes filled: the same with every boundary loop closed, where that is all it lacks;
-// then shells that cross or nest are united (PMP's corefinement), exactly;
-// 3. wrapped: everything else (non-manifold edges, cracks, crossing or nested shells, soups, point
-//    clouds) goes through CGAL's 3D alpha wrapping, which returns a watertight, 2-manifold,
-//    intersection-free surface that encloses the input at a distance `offset`.
+// 3. shells united: where the shells of that mesh cross or nest, they become one surface by PMP's
+//    corefinement, exact, with the input's own vertices outside the other shells;
+// 4. wrapped: everything else (non-manifold edges, shells that intersect themselves or nearly
+//    touch, soups no repair closes, point clouds) goes through CGAL's 3D alpha wrapping, which
+//    returns a watertight, 2-manifold, intersection-free surface that encloses the input at a
+//    distance `offset`.
 // Every input vertex (or point) is then given one vertex of the mesh returned, so that each of them
 // lands in exactly one skeleton node.
 
@@ -30,9 +32,9 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/alpha_wrap_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/linear_least_squares_fitting_3.h>
@@ -42,19 +44,20 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
-#include <limits>
 #include <vector>
 
 #include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
 
 namespace CGAL {
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
 /// When `make_skeletonizable_mesh()` wraps its input.
 enum class Input_wrap_mode {
-  AUTOMATIC, ///< only where the input is not, or cannot be repaired into, a closed 2-manifold whose shells neither cross nor nest
+  AUTOMATIC, ///< only where neither the repair, nor the hole filling, nor the union of crossing shells gives a closed 2-manifold whose shells are apart
   ALWAYS,    ///< every input, closed or not
   NEVER      ///< never: what `repair_triangle_mesh()` cannot close is an error (a point set too)
 };
@@ -95,8 +98,9 @@ struct Skeletonizable_mesh_options
   /// neighbours): at 2 the wrap of CGAL's sphere_20k.xyz falls between the points; 3 leaves a margin
   /// for uneven sampling and noise.
   static constexpr double point_spacing_factor = 3.;
-  /// offset = alpha / 10: a tenth of the carving ball keeps the wrap close to the input, and
-  /// fewer points than CGAL's example ratio (1/30) for the same alpha (about half, twice as fast).
+  /// offset = alpha / 10: a tenth of the carving ball keeps the wrap close to the input with fewer
+  /// points than CGAL's example ratio (1/30): on the armadillo at alpha 1/50, half the vertices in
+  /// 0.6 of the time.
   static constexpr double default_alpha_to_offset = 10.;
 };
 
@@ -142,16 +146,17 @@ struct Input_wrap_report
 
 namespace Mesh_contraction_internal {
 
-// A sentence that says which shells of a closed mesh cross, nest or come closer than `gap` ("" if
-// none): such shells are one object (a character's eyes in its head, clothes over a body, the two
-// sides of a cut whose holes were filled), which the direct route would cut into one skeleton per
-// shell. Only shells whose boxes come within `gap` are compared.
+// Two shells of a closed mesh that are not apart.
 struct Shell_overlap
 {
-  std::string sentence; // "" if the shells are apart
-  bool crossing = false; // they cross or nest (else: they come closer than `gap`)
+  std::string sentence; // which shells, in words; "" if the shells are apart
+  bool crossing = false; // they cross or nest (else: they come closer than the gap asked for)
 };
 
+// Which shells of a closed mesh cross, nest or come closer than `gap`: such shells are one object
+// (a character's eyes in its head, clothes over a body, the two sides of a cut whose holes were
+// filled), which the direct route would cut into one skeleton per shell. Only shells whose boxes
+// come within `gap` are compared; a mesh of one shell is not copied.
 template <class Mesh>
 Shell_overlap overlapping_shells(const Mesh& tm, double gap)
 {
@@ -159,6 +164,11 @@ Shell_overlap overlapping_shells(const Mesh& tm, double gap)
   typedef typename boost::graph_traits<Mesh>::vertex_descriptor Vertex;
   typedef typename Kernel_traits<typename Mesh::Point>::Kernel K;
   typedef AABB_tree<AABB_traits<K, AABB_face_graph_triangle_primitive<Mesh> > > Tree;
+  {
+    std::vector<std::size_t> component(num_faces(tm));
+    if(PMP::connected_components(tm, boost::make_iterator_property_map(component.begin(), get(boost::face_index, tm))) < 2)
+      return Shell_overlap();
+  }
   std::vector<Mesh> shells;
   PMP::split_connected_components(tm, shells);
   if(shells.size() < 2)
@@ -394,8 +404,8 @@ Input_wrap_report make_skeletonizable_mesh(const std::vector<Point>& points, con
         return true;
       const Bbox_3 box = Polygon_mesh_processing::bbox(tm);
       const double diagonal = Mesh_contraction_internal::box_diagonal({box.xmin(), box.ymin(), box.zmin()}, {box.xmax(), box.ymax(), box.zmax()});
-      const Mesh_contraction_internal::Shell_overlap overlap = Mesh_contraction_internal::overlapping_shells(
-        tm, diagonal * (options.relative_alpha > 0. ? options.relative_alpha : Skeletonizable_mesh_options::default_relative_alpha));
+      const double gap = diagonal * (options.relative_alpha > 0. ? options.relative_alpha : Skeletonizable_mesh_options::default_relative_alpha);
+      const Mesh_contraction_internal::Shell_overlap overlap = Mesh_contraction_internal::overlapping_shells(tm, gap);
       result.reason = overlap.sentence;
       if(overlap.sentence.empty())
         return true;
@@ -405,6 +415,13 @@ Input_wrap_report make_skeletonizable_mesh(const std::vector<Point>& points, con
       if(!not_united.empty())
       {
         result.reason += " and " + not_united;
+        return false;
+      }
+      // what the union left must be apart too (shells that only come close are not united)
+      const Mesh_contraction_internal::Shell_overlap left = Mesh_contraction_internal::overlapping_shells(tm, gap);
+      if(!left.sentence.empty())
+      {
+        result.reason += " and, united, " + left.sentence;
         return false;
       }
       result.route = Input_route::SHELLS_UNITED;
