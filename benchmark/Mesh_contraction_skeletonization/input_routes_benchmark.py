@@ -33,6 +33,11 @@
 # (mcs_quality_evaluation --no-robustness, which reads with CGAL's read_polygon_mesh) is timed on
 # every mesh input it accepts (closed after that reader, one component).
 #
+# The alpha trade-off (always run): on CGAL's 16 quality meshes (ALPHA_MESHES), clean, the tool with its
+# default route (the direct one, `as_given`) and with `--wrap always --wrap-alpha A` for each A of ALPHAS,
+# timed; per mesh and alpha the wrap's vertices and seconds, the wall time, skelcompare's b2b of the
+# wrapped skeleton to the direct one and both cycle counts, and a summary per alpha.
+#
 # usage: input_routes_benchmark.py [--tool build/bin/skeletonize] [--quality build/bin/mcs_quality_evaluation]
 #                                  [--data build/data] [--work DIR] [--large] [--timeout S]
 #                                  [--compare skelcompare.py] [--output RESULTS.md]
@@ -64,6 +69,11 @@ END = "<!-- input routes end -->"
 BASE_MESHES = ["elephant", "armadillo", "man", "hand", "bull", "eight", "knot", "homer"]
 DERIVED = ["holes", "overlap", "crack", "crack_open", "flipped", "duplicates", "self_intersecting",
            "soup", "cloud", "noisy_cloud"]
+# The alpha trade-off: the clean quality meshes wrapped (--wrap always) at these alphas (fractions of
+# the diagonal; 0.01 is the tool's default) against their direct route.
+ALPHA_MESHES = ["elephant", "armadillo", "camel", "man", "dino", "elk", "hand", "bull", "cow", "homer", "knot",
+                "eight", "bones", "fandisk", "triceratops", "femur"]
+ALPHAS = [0.02, 0.01, 0.005]
 # CGAL's data set as it is: open meshes, several shells, soups, point sets (path under --data).
 DATA_SET_FILES = [
     "meshes/elephant-with-holes.off", "meshes/mesh_with_border.off", "meshes/blobby_3cc.off",
@@ -516,12 +526,14 @@ def mapping_check(nodes, n):
     return ", ".join(parts), False
 
 
-def run_tool(tool, case, work, timeout):
-    out = os.path.join(work, "out", case.file + ".json")
+def run_tool(tool, case, work, timeout, extra=(), tag=""):
+    """The tool on the case with its default route, or with the options extra (the output files named
+    with tag)."""
+    out = os.path.join(work, "out", case.file + tag + ".json")
     if os.path.exists(out):
         os.remove(out)
-    status, err, wall, peak, _ = run_timed([tool, case.path, "--quiet", "--json", out], timeout,
-                                           os.path.join(work, "out", case.file + ".time"))
+    status, err, wall, peak, _ = run_timed([tool, case.path, "--quiet", "--json", out] + list(extra), timeout,
+                                           os.path.join(work, "out", case.file + tag + ".time"))
     r = {"status": status, "wall": wall, "peak": peak, "json": out,
          "error": err.strip().splitlines()[-1] if err.strip() else ""}
     if status == 0 and os.path.exists(out):
@@ -595,6 +607,137 @@ def shifted_reference(reference_json, shift, path):
     return path
 
 
+def run_alpha(options, data, work):
+    """The alpha trade-off runs: per mesh of ALPHA_MESHES the direct route and one wrap per alpha."""
+    corpus = os.path.join(work, "corpus")
+    os.makedirs(corpus, exist_ok=True)
+    os.makedirs(os.path.join(work, "out"), exist_ok=True)
+    keep = ("status", "wall", "peak", "error", "vertices", "route", "wrap", "total", "nodes", "components", "cycles",
+            "mapped", "mapped_ok")
+    results = {}
+    for m in ALPHA_MESHES:
+        src = os.path.join(data, "meshes", m + ".off")
+        if not os.path.exists(src):
+            continue
+        xyz = os.path.join(corpus, m + "_vertices.xyz")   # skelcompare cannot read every OFF header (dino's COFF)
+        write_xyz(xyz, read_off(src)[0])
+        case = Case("alpha/" + m, src, "mesh", m)
+        case.file = "alpha_" + m
+        print("== alpha trade-off: %s" % m, file=sys.stderr)
+        direct = run_tool(options.tool, case, work, options.timeout)
+        runs = {"direct": {k: direct.get(k) for k in keep}}
+        for a in ALPHAS:
+            r = run_tool(options.tool, case, work, options.timeout, ["--wrap", "always", "--wrap-alpha", repr(a)],
+                         "_alpha%g" % a)
+            r["b2b"] = None
+            if r["status"] == 0 and direct["status"] == 0:
+                c = skelcompare(options.compare, xyz, r["json"], direct["json"])
+                if c:
+                    r["b2b"] = c["b2b"]
+            runs[repr(a)] = dict({k: r.get(k) for k in keep}, b2b=r["b2b"])
+            print("   alpha %g: %s %s s" % (a, r["status"], fmt(r["wall"])), file=sys.stderr)
+        results[m] = runs
+    return results
+
+
+def table(header, rows, left=1):
+    """A Markdown table: the first left columns aligned left, the others right."""
+    out = ["| " + " | ".join(header) + " |",
+           "|" + "|".join("---" if i < left else "---:" for i in range(len(header))) + "|"]
+    out += ["| " + " | ".join(r) + " |" for r in rows]
+    return out
+
+
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
+def alpha_report(alpha, timeout):
+    """The alpha trade-off tables (per mesh, then per alpha) and the runs that went wrong."""
+    out = ["### Alpha trade-off: the clean quality meshes wrapped", ""]
+    out.append("""On CGAL's %d quality meshes, clean and closed, the tool with its default route (`--quiet --json`:
+the direct route, `input.route` `as_given`) and with `--wrap always --wrap-alpha A` for A = %s
+(fractions of the bounding-box diagonal; 0.01 is the default), each run timed as above (%d s timeout):
+what a wrap costs and how far it moves the skeleton where it is not needed. Columns of the per-mesh
+table:
+- **input vertices**; **direct route**: the direct run's `input.route`; **direct cycles**: its
+  `topology.cycles`; **direct wall (s)**: its whole process, `/usr/bin/time`.
+- per alpha A: **wrap vertices** (`input.wrap.vertices`), **wrap (s)** (`input.wrap.seconds`, the
+  wrap's own time), **wall (s)** (the whole wrapped run, reading and writing included,
+  `/usr/bin/time`), **b2b**: `skelcompare.py`'s b2b of the wrapped skeleton to the direct one (the
+  mean symmetric distance between the two sampled skeletons, in %% of the mesh's bounding-box
+  diagonal; skelcompare is given the mesh's vertices as `.xyz`), **cycles**: the wrapped run's
+  `topology.cycles`, marked * where it differs from the direct run's.
+
+Summary, one row per alpha, over the meshes where both runs succeeded: **mean b2b** (%%);
+**b2b > 1%%**: the meshes whose b2b exceeds 1%% of the diagonal; **cycles differ**: the meshes whose
+wrapped cycle count differs from the direct one (their names, with wrapped/direct counts); **mean
+wrap vertices**, **mean wrap (s)**, **mean wall (s)** (the wrapped run's whole process; the direct
+runs' mean wall in the text below).""" % (len(alpha), ", ".join("%g" % a for a in ALPHAS), timeout))
+    out.append("")
+    header = ["mesh", "input vertices", "direct route", "direct cycles", "direct wall (s)"]
+    for a in ALPHAS:
+        header += ["%g: %s" % (a, h) for h in ("wrap vertices", "wrap (s)", "wall (s)", "b2b", "cycles")]
+    rows, problems = [], []
+    for m, runs in alpha.items():
+        d = runs["direct"]
+        if d["status"] != 0:
+            rows.append([m, "-", "exit %s" % d["status"], "-", fmt(d["wall"])] + ["-"] * (5 * len(ALPHAS)))
+            problems.append("%s direct: %s" % (m, "timeout" if d["status"] == "timeout" else "exit %s (%s)" % (
+                d["status"], d["error"])))
+            continue
+        cells = [m, str(d["vertices"]), d["route"], str(d["cycles"]), fmt(d["wall"])]
+        if d["route"] != "as_given":
+            problems.append("%s direct: route %s%s (its row's b2b is to that skeleton)" % (
+                m, d["route"], " (%s)" % d["wrap"]["reason"] if d.get("wrap") else ""))
+        if not d["mapped_ok"]:
+            problems.append("%s direct: input vertices %s" % (m, d["mapped"]))
+        for a in ALPHAS:
+            r = runs[repr(a)]
+            if r["status"] != 0:
+                what = "timeout" if r["status"] == "timeout" else "exit %s" % r["status"]
+                cells += [what, "-", fmt(r["wall"]), "-", "-"]
+                problems.append("%s alpha %g: %s (%s)" % (m, a, what, r["error"] or "no message"))
+                continue
+            w = r["wrap"] or {}
+            cells += [str(w.get("vertices", "-")), fmt(w.get("seconds")), fmt(r["wall"]),
+                      fmt(r["b2b"]), str(r["cycles"]) + ("*" if r["cycles"] != d["cycles"] else "")]
+            if r["route"] != "wrapped":
+                problems.append("%s alpha %g: route %s" % (m, a, r["route"]))
+            if not r["mapped_ok"]:
+                problems.append("%s alpha %g: input vertices %s" % (m, a, r["mapped"]))
+        rows.append(cells)
+    out += table(header, rows, 3)
+    out.append("")
+    summary = []
+    for a in ALPHAS:
+        ok = [(m, runs["direct"], runs[repr(a)]) for m, runs in alpha.items()
+              if runs["direct"]["status"] == 0 and runs[repr(a)]["status"] == 0]
+        far = [m for m, d, r in ok if r["b2b"] is not None and r["b2b"] > 1.0]
+        differ = ["%s (%d/%d)" % (m, r["cycles"], d["cycles"]) for m, d, r in ok if r["cycles"] != d["cycles"]]
+        summary.append(["%g%s" % (a, " (default)" if a == 0.01 else ""), "%d of %d" % (len(ok), len(alpha)),
+                        fmt(mean([r["b2b"] for m, d, r in ok])),
+                        "%d%s" % (len(far), ": " + ", ".join(far) if far else ""),
+                        "%d%s" % (len(differ), ": " + ", ".join(differ) if differ else ""),
+                        fmt(mean([(r["wrap"] or {}).get("vertices") for m, d, r in ok]), 0),
+                        fmt(mean([(r["wrap"] or {}).get("seconds") for m, d, r in ok])),
+                        fmt(mean([r["wall"] for m, d, r in ok]))])
+    out += table(["alpha (of the diagonal)", "runs", "mean b2b (%)", "b2b > 1%", "cycles differ (wrapped/direct)",
+                  "mean wrap vertices", "mean wrap (s)", "mean wall (s)"], summary, 1)
+    out.append("")
+    direct = [runs["direct"] for runs in alpha.values() if runs["direct"]["status"] == 0]
+    out.append("The direct runs: mean wall %s s over %d meshes." % (fmt(mean([d["wall"] for d in direct])),
+                                                                     len(direct)))
+    out.append("")
+    runs = sum(len(r) for r in alpha.values())
+    out.append("Checks of these %d runs (crashes, timeouts, routes, unmapped vertices): %s." % (
+        runs, "; ".join(problems) if problems else
+        "no crash, no timeout, every direct run `as_given` and every wrapped run `wrapped`, every input "
+        "vertex in exactly one node"))
+    return out
+
+
 # === Report.
 def code_label():
     if os.environ.get("MCS_BENCHMARK_CODE_LABEL"):
@@ -663,7 +806,7 @@ HEADER = ["case", "made by", "input vertices", "input faces", "shells", "route",
           "peak (MiB)", "vertices mapped", "same cycles", "CGAL MCF (s)"]
 
 
-def report(cases, results, stamp, options):
+def report(cases, results, stamp, options, alpha=None):
     out = [TITLE, ""]
     out.append("""`input_routes_benchmark.py` (run by `run_benchmarks.sh`; `--input-routes-only` for this
 section alone) runs the command-line tool with its default route (`skeletonize INPUT --quiet --json
@@ -825,6 +968,9 @@ points sampled on it (the last rows).""")
         out.append("")
         out.append("Refused with exit status 3 (input the tool cannot process; its reason in the table): " +
                    ", ".join(exits3) + ".")
+    if alpha:
+        out.append("")
+        out += alpha_report(alpha, options.timeout)
     return "\n".join(out) + "\n"
 
 
@@ -872,7 +1018,7 @@ def main():
         for case in cases:   # counted here, cheap: recounted with this version of the script
             r = state["results"][case.name]
             r["shells"] = input_shells(case) if r.get("faces") != 0 and case.kind != "points" else None
-        finish(report(cases, state["results"], state["stamp"], options), options)
+        finish(report(cases, state["results"], state["stamp"], options, state.get("alpha")), options)
         return
 
     load = " ".join(open("/proc/loadavg").read().split()[:3])
@@ -910,14 +1056,16 @@ def main():
         r.pop("skeleton", None)
         results[case.name] = r
         print("   %s %s %s" % (r["status"], r.get("route"), r["mcf"]), file=sys.stderr)
+    alpha = run_alpha(options, options.data, work)
     if built and os.path.getmtime(options.tool) != built:
         print("warning: %s was rebuilt during the run: rerun" % options.tool, file=sys.stderr)
         stamp += "; the tool was rebuilt during the run (%s)" % utc(os.path.getmtime(options.tool))
-    state = {"stamp": stamp, "large": options.large, "timeout": options.timeout, "results": results,
+    stamp += "; load average after the run: " + " ".join(open("/proc/loadavg").read().split()[:3])
+    state = {"stamp": stamp, "large": options.large, "timeout": options.timeout, "results": results, "alpha": alpha,
              "cases": [dict(name=c.name, path=c.path, kind=c.kind, base=c.base, note=c.note, large=c.large)
                        for c in cases]}
     json.dump(state, open(saved, "w"), indent=1)
-    finish(report(cases, results, stamp, options), options)
+    finish(report(cases, results, stamp, options, alpha), options)
 
 
 def finish(section, options):
