@@ -29,7 +29,7 @@
 # timeout. Recorded: the route, the wrap, the times and peak memory, the skeleton's nodes, connected
 # components and cycles, whether every input vertex or point is in exactly one node's `vertices`,
 # and, for the inputs derived from a closed mesh, the distance to the skeleton of the clean mesh
-# (/work/shared/eval/skelcompare.py, or --compare) and whether the cycle count is the same. CGAL's MCF
+# (../shared/eval/skelcompare.py beside the repository, or --compare) and whether the cycle count is the same. CGAL's MCF
 # (mcs_quality_evaluation --no-robustness, which reads with CGAL's read_polygon_mesh) is timed on
 # every mesh input it accepts (closed after that reader, one component).
 #
@@ -997,7 +997,8 @@ def main():
     p.add_argument("--quality", default=os.path.join(ROOT, "build", "bin", "mcs_quality_evaluation"))
     p.add_argument("--data", default=os.path.join(ROOT, "build", "data"))
     p.add_argument("--work", default=os.path.join(ROOT, "build", "input_routes"))
-    p.add_argument("--compare", default="/work/shared/eval/skelcompare.py")
+    # the scorer of the project's shared folder, beside the repository
+    p.add_argument("--compare", default=os.path.join(ROOT, "..", "shared", "eval", "skelcompare.py"))
     p.add_argument("--large", action="store_true")
     p.add_argument("--timeout", type=int, default=300)
     p.add_argument("--output", help="also write the section into this file, between its markers")

@@ -241,6 +241,12 @@ fi
 # numpy and scipy: Debian's interpreter, which has them.
 if [ "$run_input_routes" = 1 ]; then
   echo "== input routes" >&2
+  # the script and the scorer it calls need Debian's NumPy and SciPy
+  for package in python3-numpy python3-scipy; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" && continue
+    sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+    $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "$package" >/dev/null
+  done
   python_with_numpy=/usr/bin/python3
   [ -x "$python_with_numpy" ] || python_with_numpy=python3
   "$python_with_numpy" "$here/input_routes_benchmark.py" --tool "$bin/skeletonize" --quality "$bin/mcs_quality_evaluation" \
