@@ -130,7 +130,8 @@ struct Input_wrap_report
   std::size_t vertices = 0;
   /// Faces of the wrap that were kept, or of the union.
   std::size_t faces = 0;
-  /// Seconds spent on the route (the repair, the union or the wrap, and the mapping); 0 as given.
+  /// Seconds spent on the route (the repair, the union or the wrap, and the mapping); 0 on the
+  /// routes without a union or a wrap.
   double seconds = 0.;
   /// Points dropped as outliers before the wrap (point sets only); they are still mapped.
   std::size_t removed_outliers = 0;
@@ -391,7 +392,7 @@ Input_wrap_report make_skeletonizable_mesh(const std::vector<Point>& points, con
     throw Error(Error::EMPTY_MESH, name + ": no faces (a point set needs the wrap, which is turned off)");
 
   Input_wrap_report result;
-  bool have_closed_mesh = false; // tm holds a closed mesh (steps 1 and 2) that the wrap may take
+  bool have_closed_mesh = false; // tm holds a closed mesh (routes 1 to 3) that the wrap may take
   if(!point_set && mode != Input_wrap_mode::ALWAYS)
   {
     // The repair, then the shells: apart, the mesh is done; crossing or nested, their union.
