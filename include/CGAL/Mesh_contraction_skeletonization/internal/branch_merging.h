@@ -34,8 +34,8 @@ constexpr std::size_t smallest_terminal_region = 4;
 /// no face is left, and a vertex whose faces were all collapsed into others can survive as a node of
 /// degree 1 holding itself and at most a couple of neighbours. The refinement then puts that node at
 /// the mean of those surface points, i.e. on the surface: a spur from a junction to the surface that
-/// is no protrusion of the shape (a ball with 24 thin arms got 41 terminals; `femur.off` had 13 such
-/// terminals of 19). A branch that ends in a real protrusion owns the protrusion's cap, at least a
+/// is no protrusion of the shape (on `femur.off`, 13 of 19 terminals without this rule). A branch
+/// that ends in a real protrusion owns the protrusion's cap, at least a
 /// few vertices around the tip (4 enclose a volume). So a terminal node whose region has fewer than
 /// `smallest_terminal_region` vertices is merged into its neighbour: its vertices join the
 /// neighbour's region and the neighbour keeps its position; repeated while the new terminal is as
@@ -208,10 +208,9 @@ std::size_t merge_terminal_branches_into_junctions(Index_skeleton& skeleton, con
 /// past the surface around its junction. A branch that stays inside is a nub of the surgery (a node
 /// that ended next to a junction with a few faces' worth of vertices) moved by the refinement; the
 /// vertex count of `merge_small_terminals()` misses nubs of 4 or more vertices, whose number grows
-/// with the mesh's resolution. On a ball with 24 thin arms the two nubs that rule left (6 and 8
-/// vertices, 0.2 and 0.3 arm radii long) go, leaving one terminal per arm; on `homer.off` a 29-vertex
-/// nub at the mouth, inside the head's ball. The test uses the shape's own length (the ball's radius),
-/// so it means the same at every resolution and scale.
+/// with the mesh's resolution (on `homer.off`, a 29-vertex nub at the mouth, inside the head's
+/// ball). The test uses the shape's own length (the ball's radius), so it means the same at every
+/// resolution and scale.
 template <class Oracle>
 std::size_t merge_branches_inside_junction_balls(Index_skeleton& skeleton, const Oracle& oracle,
                                                  std::size_t& nodes_removed)
@@ -281,16 +280,13 @@ inline double branch_surface_height(const Index_skeleton& skeleton, const std::v
 /// Why: such a branch maps to a patch of the surface that is flush with its surroundings, so it
 /// stands for no protrusion: the surgery left a node holding a few faces' worth of vertices on the
 /// surface, and the refinement moved it out towards them. Their number grows with the resolution,
-/// past the reach of `merge_small_terminals()`'s vertex count: the direct solve of the armadillo
-/// subdivided to 416k vertices had 51 terminals where the shape has 18 limb ends, `femur.off` (3897
-/// vertices) 13 terminals, 5 of them spurs into its round condyle. A protrusion's surface stands out:
-/// a cow's teat (9 vertices of `cow.off`) by 0.085-0.10 of its junction's ball radius, the smallest
-/// real branch on the 16 meshes of the quality table 0.059; the femur's spurs 0.018 at most (measured
-/// with the one-ring averaging, which halves what noise of 0.5 edge lengths adds to the largest
-/// distance). The bound 0.035 lies between. Only branches that leave the ball are tested (the rule
-/// above takes the others, so each rule can be switched off alone); the test is scale-free and uses
-/// no vertex count. `Oracle` provides
-/// `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h).
+/// past the reach of `merge_small_terminals()`'s vertex count (e.g. spurs into `femur.off`'s round
+/// condyle). A protrusion's surface stands out: the smallest real branch on the 16 meshes of the
+/// quality table by 0.059 ball radii (a cow's teat 0.085), the femur's spurs by 0.018 at most, so the
+/// bound 0.035 lies between (heights with the one-ring averaging, which halves what noise adds to
+/// the largest distance). Only branches that leave the ball are tested (the rule above takes the
+/// others, so each rule can be switched off alone); the test is scale-free and uses no vertex count.
+/// `Oracle` provides `is_inside(p)` and `distance_to_surface(p)` (Inside_oracle.h).
 template <class Oracle>
 std::size_t merge_flush_branches(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points,
                                  const Vertex_adjacency& mesh_adjacency, double height, std::size_t& nodes_removed)
@@ -314,18 +310,18 @@ constexpr double round_end_tolerance = 0.1;
 /// branch behind it (a bulb), is merged into that node.
 ///
 /// Why: where a part is round (a sphere, a head, a fist), the surgery can leave a branch that runs
-/// on to the surface inside the part's own ball. On a UV sphere (CGAL's `sphere966.off`) that was a
-/// line of 14 nodes from pole to pole, where the medial axis is one point; the rule before this one
-/// only looks at branches that end in a junction. Such an end stands for no protrusion: the surface
+/// on to the surface inside the part's own ball: on a UV sphere (CGAL's `sphere966.off`), a line of
+/// nodes from pole to pole where the medial axis is one point; the rule before this one only looks at
+/// branches that end in a junction. Such an end stands for no protrusion: the surface
 /// it maps to is no farther from the inner node than that node is from the surface.
 ///
 /// A limb keeps its end. Its tip lies beyond the ball of every node more than a cap's depth behind
 /// it; and where a node's ball holds a round end (on a capsule, a node at a cap's centre), the tube
 /// behind that node is as thick as the ball, so it is no bulb. That is why the ball must be wider:
 /// every node of the path past p_i that lies outside p_i's ball (the junction at its end excepted,
-/// whose ball is the body's) must be thinner by the tolerance. Without that test the capsule's ends
-/// stood on the edge of the rule (the pole 1.098 ball radii from a node just before a cap's centre,
-/// the bound 1.1), where rounding would decide.
+/// whose ball is the body's) must be thinner by the tolerance. Without it a capsule's ends sit on the
+/// edge of the rule (the pole 1.098 ball radii from a node just before a cap's centre, the bound
+/// 1.1), where rounding decides.
 ///
 /// How: for each terminal t, the path t = p_0, ..., p_K to the first node that is not regular (a
 /// junction, or the other end of a branch without junctions); the deepest p_i (i >= 1, largest i)
@@ -425,10 +421,8 @@ constexpr double round_component_spread = 0.05;
 /// Why: the medial axis of a sphere is its centre, but the contraction of a sphere's mesh runs to a
 /// line or a small blob in a direction that its triangulation decides, and the surgery leaves a line
 /// of nodes there. The round-end rule (above) shortens that line where a node lies near the centre;
-/// on an icosphere of 162 vertices none does (a line of 4 nodes, 0.43 radii long), and under the
-/// evaluation's noise (0.5 mean edge lengths along the normals) no end passes its 10% test. The line's
-/// direction then follows the noise: the change under noise was 12-26% of the diagonal on the data
-/// set's spheres (CGAL's MCF: 0.04-6.5%), and 24.6% on `sphere966.off` under float rounding.
+/// on a coarse or noisy sphere (an icosphere of 162 vertices) none does, and the line's direction
+/// follows the noise: up to a quarter of the diagonal between a sphere and its noisy copy.
 ///
 /// How: the sphere through the component's vertices in the least-squares sense (the algebraic fit
 /// |v|^2 = 2 c.v + k, solved in coordinates centred on the vertices' mean); the distances r_i = |v_i - c|,
@@ -440,13 +434,12 @@ constexpr double round_component_spread = 0.05;
 /// on a sphere, its faces do not: CGAL's `beam.off`, a 1 x 1 x 5 box, would have become one node; a
 /// face of the 162-vertex icosphere lies 1% inside the sphere).
 ///
-/// The bound `spread` = 0.05, against the spreads of the averaged distances: clean spheres 0.000,
-/// spheres under the noise above at most 0.044 (162 vertices, 8 draws) and 0.020 (926 vertices); a
-/// prolate spheroid 1.1 : 1 : 1 0.032, 1.15 : 1 : 1 0.046 (round, its medial segment 0.28 minor radii
-/// from its centre) and 1.2 : 1 : 1 0.060 (not round); the least round of the data set's other closed
-/// genus-0 meshes `dragknob.off` 0.066, `ellipsoid.off` 0.18, the 16 quality meshes 0.24 and more.
-/// A component with a cycle (a skeleton of a torus) is no ball and is left alone. The merged node
-/// keeps all the component's vertices, so every input vertex stays in exactly one node. Returns the number of components collapsed and adds the nodes removed to `nodes_removed`.
+/// The bound `spread` = 0.05 lies between the spreads of the averaged distances of noisy spheres
+/// (0.044 at most) and of the least round other shapes (a 1.2 : 1 : 1 spheroid 0.060, `dragknob.off`
+/// 0.066, the 16 quality meshes 0.24 and more). A component with a cycle (a skeleton of a torus) is
+/// no ball and is left alone. The merged node keeps all the component's vertices, so every input
+/// vertex stays in exactly one node. Returns the number of components collapsed and adds the nodes
+/// removed to `nodes_removed`.
 template <class Oracle>
 std::size_t collapse_round_components(Index_skeleton& skeleton, const Positions& points, const std::vector<Triangle>& faces,
                                       const Vertex_adjacency& adjacency, const Oracle& oracle, double spread,
