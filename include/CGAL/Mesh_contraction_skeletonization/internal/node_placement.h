@@ -33,8 +33,8 @@ namespace Mesh_contraction_internal {
 /// closest to the node; the middles of the inward chords at the region's vertices (the 64 nearest);
 /// the mean of the region's vertices; the node's contracted position. The inside candidate nearest to
 /// the node wins: a chord from the tip of a long limb runs along the limb, and its middle can be far
-/// from the tip (a capsule's pole terminal landed at its centre before this rule), while the
-/// contracted position of such a terminal is just inside the tip. `Oracle` provides `is_inside(p)`,
+/// from the tip (for a capsule's pole terminal, the capsule's centre), while the contracted position
+/// of such a terminal is just inside the tip. `Oracle` provides `is_inside(p)`,
 /// `inside_point_near(p, q)` and `inside_point_from_vertex(v, q)` (Inside_oracle.h).
 template <class Oracle>
 std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
@@ -109,9 +109,8 @@ std::size_t move_nodes_inside(Index_skeleton& skeleton, const Oracle& oracle, co
 ///
 /// Terminal nodes are left to `centre_terminal_nodes()`, which moves them along their edge: the only
 /// plane a terminal could be held to is orthogonal to its one edge, whose direction is arbitrary at a
-/// nub of the surgery, and measured on CGAL's meshes moving terminals too kept such nubs out of their
-/// junction's ball (homer's mouth) and raised the mean centredness per vertex by only 0.002 (user
-/// manual, "Medial centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)`
+/// nub of the surgery; moving terminals here keeps such nubs out of their junction's ball (homer's
+/// mouth) for only 0.002 more mean centredness per vertex (user manual, "Medial centring"). `Oracle` provides `is_inside(p)` and `closest_surface_point(p, c)`
 /// (Inside_oracle.h). Returns the number of nodes moved.
 template <class Oracle>
 std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& oracle, const Positions& points)
@@ -189,10 +188,9 @@ std::size_t centre_nodes_on_medial_axis(Index_skeleton& skeleton, const Oracle& 
 ///
 /// Why: the paper puts a terminal at the mean of its region (so do the slices of
 /// `slice_long_regions()`). At a flat end (an elephant's sole) that mean lies on the surface, and at a
-/// rounded end between the cap's centre and its tip, so the end node was the least centred of its
-/// branch. On the proxy of a large mesh the end regions are larger (about 11% of the vertices of
-/// elephant, Loop 2, against 1% with the direct solve), and their off-centre nodes were most of the
-/// proxy's loss of centredness there.
+/// rounded end between the cap's centre and its tip, so the end node is the least centred of its
+/// branch; more so on the proxy of a large mesh, whose end regions are larger (about 11% of the
+/// vertices of elephant, Loop 2, against 1% with the direct solve).
 ///
 /// How: from the node p towards its neighbour a, the distance to the surface d(q) grows as fast as q
 /// moves (slope 1) until the ball at q touches the limb's sides, and then stops growing: at a flat end
@@ -239,11 +237,11 @@ std::size_t centre_terminal_nodes(Index_skeleton& skeleton, const Indexed_mesh& 
       best = std::max(best, score[i]);
     }
     // Where two peaks of the score are nearly as high (an end that widens at about the slope, then
-    // narrows), the first maximum jumped between them under a change of the input's rounding (a
-    // rotated triceratops.off written with 6 digits: a horn's end node 2.3% of the diagonal apart).
-    // So the move is the mean of the peaks (local maxima) weighted by how close each comes to the
-    // best, linearly to 0 at one sample step below it: the node moves continuously with the input, and
-    // with one clear peak (or a score that only falls) it goes to that peak as before.
+    // narrows), the first maximum would jump between them under a change of the input's rounding (a
+    // horn's end node of triceratops.off by 2.3% of the diagonal). So the move is the mean of the
+    // peaks (local maxima) weighted by how close each comes to the best, linearly to 0 at one sample
+    // step below it: the node moves continuously with the input, and with one clear peak (or a score
+    // that only falls) it goes to that peak.
     const double tolerance = reach / steps;
     double weight_sum = 0., weighted_step = 0.;
     for(std::size_t i = 0; i <= steps; ++i)
@@ -275,8 +273,8 @@ inline double distance_to_segment(const Eigen::RowVector3d& q, const Eigen::RowV
 }
 
 /// Our addition, like `move_nodes_inside()`: two inside nodes can still be joined by an edge that
-/// leaves the shape, where a thin part bends between sparse nodes (femur.off: 5% of the edge samples
-/// were outside). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
+/// leaves the shape, where a thin part bends between sparse nodes (on femur.off, 5% of the edge
+/// samples lie outside without the splits). Such an edge (a, b) is split at an inside point: the middle of the inward chord at
 /// the surface point closest to the middle of the edge's outside stretch (or, if that is not inside,
 /// to the stretch's first or last outside sample). The new node takes the
 /// vertices of Pi_a and Pi_b that are closer to it than to their own node (a region never gives away
@@ -323,10 +321,10 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     const auto sample = [&](double s) { return Eigen::RowVector3d(pa + (pb - pa) * (s / (samples + 1))); };
     // The side of each sample: between two crossings of the edge with the surface it does not change,
     // so one inside test and the crossings tell every sample's side, the same as one test per sample
-    // on a surface without self-intersections. One test instead of 32: the refinement of CGAL's
-    // cheese.off (genus 133, 308 splits) took 1.64 s, now 0.27 s, and on a copy with noise of 2 mean
-    // edge lengths (self-intersecting, 4499 splits) 125 s, now 28 s; the same skeletons. Where a
-    // crossing is fragile or lies at a sample, each sample gets its own test.
+    // on a surface without self-intersections. One test instead of 32 makes the refinement of CGAL's
+    // cheese.off (genus 133) six times faster, and a self-intersecting noisy copy of it four times,
+    // with the same skeletons. Where a crossing is fragile or lies at a sample, each sample gets its
+    // own test.
     bool by_crossings = oracle.surface_crossings(pa, pb, crossings);
     for(std::size_t c = 0; c < crossings.size() && by_crossings; ++c)
     {
@@ -335,7 +333,7 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     }
     if(by_crossings)
     {
-      // the middle sample where the edge does not meet the surface (as before crossings were used),
+      // the middle sample where the edge does not meet the surface (the farthest from both ends),
       // else the first
       const int reference = crossings.empty() ? samples / 2 : 1;
       const auto crossings_before = [&](int s) {
@@ -371,11 +369,10 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
       // Grazing is measured against both sizes of the part: in a round tube the thickness and the
       // distance to the surface agree, in a flat part the region's vertices lie far off to the sides
       // while the surface is close. CGAL's rotor.off (a flat ring with three lobes): edges across a
-      // lobe left the mesh by 0.008-0.014, under 5% of their ends' thickness (0.28-0.37) but 40-80%
-      // of their distance to the surface (0.017-0.019); 94% of the samples were inside, 100% now.
-      // 10% and not 5% of the distance: at 5% an edge of hand.off (0.0061 out, 0.0084 allowed by the
-      // thickness) sat on the bound, and single-precision coordinates moved its skeleton by 6% of
-      // the diagonal.
+      // lobe leave the mesh by under 5% of their ends' thickness but by 40-80% of their distance to
+      // the surface, so the thickness bound alone would let them stay outside. 10% and not 5% of the
+      // distance: at 5% an edge of hand.off sits on the bound, where single-precision coordinates
+      // move its skeleton by 6% of the diagonal.
       // (the distance queries only where the thickness bound calls it grazing)
       const bool grazing = deepest <= exit_tolerance * std::min(thickness_a, thickness_b)
                         && deepest <= inscribed_tolerance * std::min(oracle.distance_to_surface(pa), oracle.distance_to_surface(pb));
@@ -387,10 +384,10 @@ std::size_t split_edges_leaving_the_mesh(Index_skeleton& skeleton, const Oracle&
     // the split point: the middle of an inward chord at the surface point closest to the middle of
     // the outside stretch, or else to its first or last sample, or else to its other samples from
     // the middle outwards. It must lie near the edge: an inward chord can run along a limb, and its
-    // middle far from both ends made a node with a bogus region (armadillo_loop1 on the proxy: a
-    // node 27 units from an edge of length 8 between nodes of thickness 3, given one vertex,
-    // thickness 26). Near: within deepest + 2 x the larger thickness of the ends (the chord's
-    // middle lies within about one thickness of the surface point).
+    // middle far from both ends would make a node with a bogus region (on the proxy of
+    // armadillo_loop1, a node 27 units from an edge of length 8 between nodes of thickness 3).
+    // Near: within deepest + 2 x the larger thickness of the ends (the chord's middle lies within
+    // about one thickness of the surface point).
     Eigen::RowVector3d q;
     bool found = false;
     std::vector<double> candidates;
