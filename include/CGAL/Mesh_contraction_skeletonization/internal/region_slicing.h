@@ -4,7 +4,7 @@
 // === A node every few local radii along a branch (our addition to Section 6)
 //
 // The surgery leaves a node wherever a collapse stopped, so the node density along a branch follows
-// the resolution it ran at (the direct solve and the proxy of the same shape differed by a factor 2).
+// the resolution it ran at (the direct solve and the proxy of the same shape differ by a factor 2).
 // `join_regular_chains()` joins each chain of regular nodes into one region, and `slice_long_regions()`
 // cuts regular and terminal regions that are long for their width into slices of a set length, one
 // node each, ordered by the geodesic distance from the region's boundary loops.
@@ -68,11 +68,11 @@ inline void region_distances(const std::vector<int>& sources, int k, const std::
 /// then cuts it again into slices of a set length.
 ///
 /// Why: the surgery leaves a node wherever a collapse stopped, so the node density along a branch
-/// follows the resolution the surgery ran at: the direct solve of armadillo, Loop 1 (104k vertices)
-/// had 326 nodes, its 20000-vertex proxy 153, and CGAL's armadillo (26k) 179. Centredness follows the
-/// density (a short slice of a tube is closer to all its vertices), so the fast path and the direct
-/// solve gave different skeletons of the same shape. Joined and re-cut, a branch gets a node every
-/// `spacing` local widths whatever the resolution.
+/// follows the resolution the surgery ran at: on armadillo, Loop 1 (104k vertices) the direct solve
+/// leaves 326 nodes, its 20000-vertex proxy 153. Centredness follows the density (a short slice of a
+/// tube is closer to all its vertices), so the fast path and the direct solve would give different
+/// skeletons of the same shape. Joined and re-cut, a branch gets a node every `spacing` local widths
+/// whatever the resolution.
 ///
 /// A chain that returns to the node it left (a cycle through one junction) or a cycle of regular
 /// nodes alone is left as it is: one node in its place would fold two edges into one or leave no
@@ -188,7 +188,7 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton, const Vertex_ad
 /// Why: the paper puts a terminal node at the mean of its region. The contraction shortens limbs from
 /// their tips, more so on a noisy surface, and the surgery can then collapse a whole limb into one
 /// terminal node: its mean sits half-way along the limb and the skeleton stops there (a noisy copy of
-/// CGAL's elephant lost half a leg this way, 11% of the diagonal). A regular node whose region spans a
+/// CGAL's elephant loses half a leg). A regular node whose region spans a
 /// long stretch of a tube (few surgery nodes, as on the coarse proxy of a large mesh) is centred, but
 /// stands for the whole stretch.
 ///
@@ -200,20 +200,16 @@ inline std::size_t join_regular_chains(Index_skeleton& skeleton, const Vertex_ad
 /// distance from a boundary's vertices to their mean (the tube's radius there; averaged over both
 /// boundaries of a regular node). Length: the largest d (terminal), or the mean of d_a over the
 /// vertices of boundary b (regular). A regular region is cut into slices of about `spacing` x w:
-/// length / (spacing w) rounded, and only if that is 2 or more. A terminal
-/// region longer than 2 w is cut into floor(length / w) slices: slices of 0.75 w left a fingertip of
-/// `man.off` with an 8-vertex terminal outside the mesh, and the thickness-aware proxy of `man.off`
-/// kept fewer of the direct solve's terminals. Spacing 0.75 is the default: with terminals sliced at
-/// the same spacing, 0.5 gave 0.005 more centredness per vertex on the 16 meshes of the quality table
-/// but more change under noise (5.5% of the diagonal on average against 5.0%), and 1 gave 0.009 less.
-/// Either way a region gets at most 256 slices, or one per 8 of its vertices where that allows more:
-/// a vessel 400 radii long gets its nodes every `spacing` radii like a short limb (the fixed cap of
-/// 256, before, spaced a long helical tube's nodes by its length instead of its radius), while a
-/// coarse mesh's regions are cut as before (one slice per 8 vertices at most there changed 6 of the
-/// 16 meshes of the quality table, not measured further). A region that is not connected, lacks a boundary,
-/// or has fewer than 8 vertices is left alone, and so are junctions. Every vertex stays in exactly one
-/// node; the first slice keeps the node's index. Scale-free, and deterministic in the canonical vertex
-/// order. Returns the number of nodes added.
+/// length / (spacing w) rounded, and only if that is 2 or more. A terminal region longer than 2 w is
+/// cut into floor(length / w) slices, whatever the spacing: thinner end slices leave a fingertip of
+/// `man.off` with a small terminal outside the mesh. The default spacing 0.75: 0.5 is a little more
+/// centred (0.005 per vertex on the 16 meshes of the quality table) but changes more under noise, 1
+/// is less centred (0.009). A region gets at most 256 slices, or one per 8 of its vertices where that
+/// allows more: a vessel 400 radii long gets its nodes every `spacing` radii like a short limb, and
+/// the floor of 256 leaves the regions of a coarse mesh to their length alone. A region that is not
+/// connected, lacks a boundary, or has fewer than 8 vertices is left alone, and so are junctions.
+/// Every vertex stays in exactly one node; the first slice keeps the node's index. Scale-free, and
+/// deterministic in the canonical vertex order. Returns the number of nodes added.
 inline std::size_t slice_long_regions(Index_skeleton& skeleton, const Indexed_mesh& mesh,
                                       const Vertex_adjacency& adjacency, double spacing = 0.75)
 {
