@@ -4,8 +4,8 @@
 // === Inside test and "move back inside" for skeleton nodes (our addition to Section 6)
 //
 // The paper's refinement moves a node to the centre of mass of its region, which lies outside the
-// shape for C-shaped cross-sections. We detect such nodes by ray parity and move each one to the middle of the chord through the surface at its closest point:
-// from the closest surface point c, shoot a ray along the inward normal of c's face; the first hit h
+// shape for C-shaped cross-sections. We detect such nodes by ray parity and move each one to the
+// middle of the chord through the surface at its closest point: from the closest surface point c, shoot a ray along the inward normal of c's face; the first hit h
 // bounds the local cross-section, and (c + h) / 2 is the centre of the largest inscribed segment in
 // that direction, inside the shape whenever the surface is closed and consistently oriented.
 
@@ -72,7 +72,7 @@ public:
       // the thread that constructs the oracle (the second one, during the contraction) and not in
       // the refinement (0.9 s at 416k vertices). The k-d tree first: it takes the primitives in their
       // current order, which build() then permutes, and that order breaks ties between equally
-      // close points (the other order moved femur.off's skeleton: 93.58% -> 94.05% samples inside).
+      // close points, so it is part of the result (swapped, femur.off's skeleton changes).
       if(distance_queries)
         tree_->accelerate_distance_queries();
       tree_->build();
@@ -96,10 +96,9 @@ public:
   /// looks for another candidate). Each ray walks the tree with our own tests in double precision
   /// (`Ray_crossings`) instead of CGAL's listing query, which runs an exact filtered predicate on
   /// every box and face it visits; a face that our test finds fragile is settled by CGAL's exact
-  /// segment-triangle test, as before. The refinement of a self-intersecting copy of CGAL's cheese.off
-  /// (4499 edge splits, most of the time in inside tests) took 20.8-21.4 s with CGAL's ray query,
-  /// 18.0-18.1 s with its segment query, 10.2 s with this walk, and 8.2 s with the rays taken
-  /// shortest way out first, the same skeleton.
+  /// segment-triangle test. On a self-intersecting copy of CGAL's cheese.off, whose refinement is
+  /// mostly inside tests, this walk with the rays taken shortest way out first refines in 8.2 s
+  /// against 21 s with CGAL's ray query, to the same skeleton.
   bool is_inside(const Eigen::RowVector3d& p) const
   {
     constexpr int ray_count = 7;
@@ -168,9 +167,9 @@ public:
   /// Where the segment [a, b] crosses the surface: the parameters t in (0, 1) of the points
   /// a + t (b - a) on a face's interior, in increasing order, in `crossings`. Between two crossings the
   /// segment stays on one side, so one inside test and the crossings tell the side of every point of
-  /// the segment (one query for the whole segment instead of one inside test per point: at 1.12M
-  /// vertices, or on a self-intersecting mesh with thousands of nodes, those tests were most of the
-  /// refinement's time). False if a crossing is fragile (near an edge or a vertex of the mesh, or the
+  /// the segment (one query for the whole segment instead of one inside test per point, tests that
+  /// would be most of the refinement's time at 1.12M vertices or on a self-intersecting mesh with
+  /// thousands of nodes). False if a crossing is fragile (near an edge or a vertex of the mesh, or the
   /// segment near-parallel to a face): the caller then tests each point it needs.
   bool surface_crossings(const Eigen::RowVector3d& a, const Eigen::RowVector3d& b, std::vector<double>& crossings) const
   {
@@ -261,7 +260,7 @@ private:
         ++crossings;
         return;
       }
-      // too close to call in double: as before, only a face that the ray meets (CGAL's exact
+      // too close to call in double: only a face that the ray meets (CGAL's exact
       // segment-triangle test, to beyond the bounding box) makes the ray fragile
       fragile = oracle.exactly_meets(p, d, primitive.id());
     }
