@@ -24,15 +24,15 @@
 //
 // Near ties: where several vertices are the farthest (or the second axis's) within a relative 1e-12,
 // each of them gives a candidate frame, and the candidate whose sorted canonical coordinates come
-// first wins (see `canonical_frame()`), so the choice no longer depends on rounding.
+// first wins (see `canonical_frame()`), so the choice does not depend on rounding.
 // What it does not fix: a shape with an exact symmetry (a surface of revolution, a cube) gives the
 // same canonical coordinates for its candidates, so the same skeleton up to that symmetry, and a
 // skeleton that is not itself symmetric then moves with the pose; so does a shape with more near
 // ties than the candidates allowed (a sphere), which keeps the frame of its farthest vertex.
 // Mirror images: with e3 = e1 x e2 always, a mirrored copy (x -> -x, its faces reversed to keep them
-// facing out) had canonical coordinates (x, y, -z), another input bit for bit, and its skeleton was
-// not the mirror image of the original's: 1.1% of the diagonal apart on the elephant, 4.9% on the
-// femur. The mirrored copy's two candidates are the original's, swapped: (x, y, z) and (x, y, -z),
+// facing out) would have canonical coordinates (x, y, -z), another input bit for bit, and its
+// skeleton would not be the mirror image of the original's (4.9% of the diagonal apart on the
+// femur). The mirrored copy's two candidates are the original's, swapped: (x, y, z) and (x, y, -z),
 // on the very same doubles as for a rotated copy (negation is exact, and so is the grid's rounding
 // of it). So the frame takes the candidate whose third coordinates, sorted, come first against the
 // other's (in practice: whose most negative third coordinate reaches farther than the most
@@ -41,13 +41,12 @@
 // that the two canonical meshes are the same, faces included. The skeleton maps back through the frame:
 // the mirrored copy's is the mirror image of the original's.
 // Far from the origin (a scan in georeferenced coordinates, 1e3 to 1e6 of its size from zero): a
-// plain sum of the coordinates rounds at their magnitude, so the mean came out about 1e-11 of the
-// shape's size off, every canonical coordinate moved by that much, and about one in a thousand
-// crossed a boundary of the grid. Copies translated by 1000 diagonals then changed the skeleton by
-// 1.1% (elephant), 4.9% (femur), 2.3% (man) and 0.8% (armadillo) of the diagonal. The mean is taken in
-// two passes, the second summing the small offsets from the first: the same copies now change it by
-// 0.000%, 0.000%, 0.000% and 0.38%. What remains is the input's own rounding (a coordinate of 1e6
-// keeps about 1e-10 of a shape 1 across), a change made by the file, not by the pipeline.
+// plain sum of the coordinates rounds at their magnitude, so the mean would be about 1e-11 of the
+// shape's size off, every canonical coordinate would move by that much, and about one in a thousand
+// would cross a boundary of the grid (a copy of the femur translated by 1000 diagonals: its skeleton
+// 4.9% of the diagonal apart). So the mean is taken in two passes, the second summing the small
+// offsets from the first. What remains is the input's own rounding (a coordinate of 1e6 keeps about
+// 1e-10 of a shape 1 across), a change made by the file, not by the pipeline.
 // The frame is never visible to the user: positions, displacements and radii are mapped back before
 // they leave the class.
 
@@ -197,18 +196,18 @@ Canonical_frame choose_handedness(const Canonical_frame& frame, const Points& p,
 /// points or points that do not span a plane (the caller has already rejected such meshes).
 ///
 /// Near ties: where several vertices are the farthest within a relative 1e-12 of the distance (or of
-/// the second axis's distance), which one wins was decided by rounding, so a rotated or rescaled copy
-/// could pick another and get another frame (CGAL's `pipe.off`: its skeleton moved by 27% of the
-/// diagonal under rotation; `torus_quad.off` by 2.2%). Each of those candidate frames (at most
+/// the second axis's distance), rounding would decide which one wins, so a rotated or rescaled copy
+/// could pick another and get another frame (CGAL's `pipe.off`: a skeleton 27% of the diagonal
+/// apart under rotation). Each of those candidate frames (at most
 /// `max_candidates`) then maps the points, and the one whose canonical coordinates, sorted, come
 /// first lexicographically wins: that order is a property of the shape, not of its pose. Where the
 /// candidates are related by an exact symmetry of the mesh, they give the same canonical coordinates
 /// and so the same skeleton, up to that symmetry. With more candidates (a sphere) the frame is the
 /// one without the tie rule: the farthest vertex, first in canonical order on an exact tie.
-/// Why 1e-12: enough for the ~1e-15 that rotating or rescaling leaves in the distances. With 1e-6,
-/// ties down to the precision of a float file were broken by this order too, which is decided by the
-/// first coordinate that differs, however little: the float copies of `couplingdown.off` and
-/// `sphere.off` then moved by 9.2% and 11.9% of the diagonal instead of 0.000% and 0.134%.
+/// Why 1e-12: enough for the ~1e-15 that rotating or rescaling leaves in the distances. A looser
+/// tolerance (1e-6) would break ties down to the precision of a float file by this order too, which
+/// the first coordinate that differs decides, however little: the float copies of `couplingdown.off`
+/// and `sphere.off` would move by about a tenth of the diagonal.
 template <class Points>
 Canonical_frame canonical_frame(const Points& p, const std::vector<Triangle>* faces = nullptr)
 {
