@@ -7,8 +7,8 @@
 // keeps connectivity; costs and the rules deciding which collapse is allowed belong to the callers.
 // Every query a collapse loop needs is O(1) or O(degree): edges know how many faces they bound and
 // faces are hashed by their vertex set, because hub vertices of a contracted mesh reach degrees of
-// several thousands, where scanning incident faces per query made the surgery quadratic (5.4 s on
-// 104k vertices).
+// several thousands, where scanning incident faces per query would make the surgery quadratic
+// (5.4 s on 104k vertices).
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_COLLAPSIBLE_COMPLEX_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_COLLAPSIBLE_COMPLEX_H

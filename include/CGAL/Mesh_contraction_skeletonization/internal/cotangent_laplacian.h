@@ -40,9 +40,9 @@ constexpr double max_cotangent = 1e4;
 /// below threshold * longest^2) has collapsed: its cotangents are noise, and clamped values of 1e4 on
 /// thousands of such faces make the normal equations indefinite in floating point. Such a face
 /// contributes nothing to L, so a fully collapsed region is held by its attraction weights alone and
-/// stops moving, which is what the paper's weight update aims at. The test is scale-free.
-/// (1e-3 freezes thin parts too early and leaves the solver unstable on the elephant; 1e-4 was the
-/// largest value that converged on every mesh of CGAL's data set we tried.)
+/// stops moving, which is what the paper's weight update aims at. The test is scale-free. 1e-4 is
+/// the largest value with which the contraction converges on every mesh of CGAL's data set (1e-3
+/// freezes thin parts too early and leaves the solver unstable on the elephant).
 constexpr double degenerate_face_threshold = 1e-4;
 
 /// Cotangent of the angle between `u` and `w`, guarded for degenerate corners (see `max_cotangent`).

@@ -59,8 +59,8 @@ std::size_t number_of_boundary_loops(const TriangleMesh& tm)
 }
 
 // Vertex descriptor -> a non-negative number (position in vertices(tm) here). Descriptors that are
-// integers (Surface_mesh's indices) use an array; others (Polyhedron_3's handles, OpenMesh) a hash
-// map. The hash map was 0.14-0.23 s of the validation at 416k vertices, most of it.
+// integers (Surface_mesh's indices) use an array, which saves most of the validation's time (a hash
+// map takes 0.14-0.23 s at 416k vertices); others (Polyhedron_3's handles, OpenMesh) a hash map.
 template <class VertexDescriptor, bool is_integer = std::is_convertible<VertexDescriptor, std::size_t>::value>
 class Vertex_numbering
 {
@@ -116,10 +116,10 @@ std::array<double, 3> coordinates_of(const Point& p)
 
 /// Coordinates the pipeline can compute with: every step squares lengths (distances, areas, the
 /// normal equations), so a coordinate above 1e150 in magnitude overflows and a mesh less than 1e-150
-/// across underflows. Measured on an octahedron scaled by s: the skeleton is the scaled one from
-/// s = 1e-160 to 1e153; at 1e155 a squared distance overflowed and CGAL's exact predicates, given an
-/// infinity, stopped the program (SIGFPE from GMP); at 1e-200 every node landed on 0. The bounds
-/// leave a margin on both sides. Only the vertices of `faces` count (an unused vertex is ignored by
+/// across underflows. On an octahedron scaled by s the skeleton is the scaled one from s = 1e-160 to
+/// 1e153; at 1e155 a squared distance overflows and CGAL's exact predicates, given an infinity, stop
+/// the program (SIGFPE from GMP); at 1e-200 every node lands on 0. The bounds leave a margin on both
+/// sides. Only the vertices of `faces` count (an unused vertex is ignored by
 /// the pipeline). Throws COORDINATE_OUT_OF_RANGE, naming the value and what to do.
 inline void check_coordinate_range(double largest, const std::array<double, 3>& low, const std::array<double, 3>& high)
 {
