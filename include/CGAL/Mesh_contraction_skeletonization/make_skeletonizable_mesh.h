@@ -89,10 +89,10 @@ struct Skeletonizable_mesh_options
   /// still wraps).
   bool repair = true;
 
-  /// 1/100 of the diagonal: on CGAL's 16 quality meshes a wrap of 6,300 vertices in 1.6 s on
-  /// average, whose skeleton is within 1.16% of the direct one on average (1/50: 1.49% in a third
-  /// of the time, and it closes the elephant's tunnels; 1/200: 1.05%, four times slower). RESULTS.md
-  /// ("Input routes") tabulates the trade-off.
+  /// 1/100 of the diagonal: on CGAL's 16 quality meshes the wrap (6,300 vertices, 1.6 s on average)
+  /// gives a skeleton within 1.16% of the direct one on average; 1/50 is three times faster but
+  /// closes the elephant's tunnels, 1/200 four times slower for little gain. RESULTS.md ("Input
+  /// routes") tabulates the trade-off.
   static constexpr double default_relative_alpha = 0.01;
   /// The automatic alpha of a point set is at least this many average point spacings (6 nearest
   /// neighbours): at 2 the wrap of CGAL's sphere_20k.xyz falls between the points; 3 leaves a margin
