@@ -62,7 +62,7 @@ from scipy.spatial import cKDTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-TITLE = "## Input routes: open, multi-shell, soups and point clouds (issue 45)"
+TITLE = "## Input routes: open, multi-shell, soups and point clouds"
 BEGIN = "<!-- input routes begin -->"
 END = "<!-- input routes end -->"
 
