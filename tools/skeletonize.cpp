@@ -472,14 +472,15 @@ int run(const Options& o)
   }
 
   // --- The three steps.
-  Skeletonization skeletonization(mesh);
-  skeletonization.set_contraction_strength(o.contraction_strength);
-  skeletonization.set_node_spacing(o.node_spacing);
-  skeletonization.set_attraction_weight(o.attraction_weight);
-  skeletonization.set_max_iterations(o.max_iterations);
-  skeletonization.set_proxy_vertex_count(o.proxy_vertices);
-  skeletonization.set_proxy_adapts_to_thickness(!o.uniform_proxy);
-  skeletonization.set_contract_at_full_resolution(o.full_resolution_contraction);
+  CGAL::Mesh_contraction_skeletonization_options options;
+  options.contraction_strength = o.contraction_strength;
+  options.node_spacing = o.node_spacing;
+  options.attraction_weight = o.attraction_weight;
+  options.max_iterations = o.max_iterations;
+  options.proxy_vertex_count = o.proxy_vertices;
+  options.proxy_adapts_to_thickness = !o.uniform_proxy;
+  options.contract_at_full_resolution = o.full_resolution_contraction;
+  Skeletonization skeletonization(mesh, options);
 
   Result r;
   auto step_start = std::chrono::steady_clock::now();
@@ -494,7 +495,7 @@ int run(const Options& o)
   r.volume_ratio = skeletonization.volume_ratio();
   r.converged = skeletonization.is_converged();
   r.surgery_on_proxy = skeletonization.uses_proxy();
-  r.contraction_on_proxy = r.surgery_on_proxy && !skeletonization.contracts_at_full_resolution();
+  r.contraction_on_proxy = r.surgery_on_proxy && !skeletonization.options().contract_at_full_resolution;
   if(!r.converged)
     std::cerr << program << ": warning: " << o.input << ": the contraction did not converge in "
               << r.iterations << " iterations (volume ratio " << r.volume_ratio
@@ -509,16 +510,16 @@ int run(const Options& o)
     step_start = std::chrono::steady_clock::now();
     skeletonization.refine_embedding(skeleton);
     r.refinement_seconds = seconds_since(step_start);
-    r.merged_spurs = skeletonization.number_of_merged_terminal_nodes();
-    r.junction_merges = skeletonization.number_of_junction_merges();
-    r.joined_chain_nodes = skeletonization.number_of_joined_chain_nodes();
-    r.region_slices = skeletonization.number_of_region_slices();
-    r.nodes_moved_inside = skeletonization.number_of_nodes_moved_inside();
-    r.medially_centred = skeletonization.number_of_medially_centred_nodes();
-    r.centred_terminals = skeletonization.number_of_centred_terminal_nodes();
-    r.merged_branches = skeletonization.number_of_merged_branches();
-    r.merged_branch_nodes = skeletonization.number_of_merged_branch_nodes();
-    r.edge_splits = skeletonization.number_of_edge_splits();
+    r.merged_spurs = skeletonization.statistics().merged_terminal_nodes;
+    r.junction_merges = skeletonization.statistics().junction_merges;
+    r.joined_chain_nodes = skeletonization.statistics().joined_chain_nodes;
+    r.region_slices = skeletonization.statistics().region_slices;
+    r.nodes_moved_inside = skeletonization.statistics().nodes_moved_inside;
+    r.medially_centred = skeletonization.statistics().medially_centred_nodes;
+    r.centred_terminals = skeletonization.statistics().centred_terminal_nodes;
+    r.merged_branches = skeletonization.statistics().merged_branches;
+    r.merged_branch_nodes = skeletonization.statistics().merged_branch_nodes;
+    r.edge_splits = skeletonization.statistics().edge_splits;
   }
 
   // --- Topology: the surgery can close a tunnel (see the user manual); never let that pass silently.

@@ -327,11 +327,12 @@ Run run_ours(const Mesh& mesh, bool unrefined, std::size_t proxy_vertex_count, b
   try
   {
     const auto start = std::chrono::steady_clock::now();
-    Mcs skeletonization(mesh);
+    Mcs::Options options;
     if(proxy_vertex_count != std::size_t(-1))
-      skeletonization.set_proxy_vertex_count(proxy_vertex_count);
-    skeletonization.set_proxy_adapts_to_thickness(!uniform_proxy);
-    skeletonization.set_contract_at_full_resolution(full_resolution_contraction);
+      options.proxy_vertex_count = proxy_vertex_count;
+    options.proxy_adapts_to_thickness = !uniform_proxy;
+    options.contract_at_full_resolution = full_resolution_contraction;
+    Mcs skeletonization(mesh, options);
     Mcs::Skeleton skeleton;
     skeletonization(skeleton);
     r.seconds = seconds_since(start);

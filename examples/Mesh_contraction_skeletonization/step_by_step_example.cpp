@@ -1,7 +1,7 @@
 // The three steps of the method one at a time, with what each one did:
 //   1. geometry contraction (paper, Section 4), with a visitor reporting every iteration,
 //   2. connectivity surgery (Section 5),
-//   3. embedding refinement (Section 6).
+//   3. embedding refinement (Section 6), with a visitor naming each of its stages.
 //
 // Usage: step_by_step_example [mesh.off]
 
@@ -22,6 +22,15 @@ typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 typedef CGAL::Mesh_contraction_skeletonization<Mesh> Skeletonization;
 typedef Skeletonization::Skeleton Skeleton;
 
+// A visitor hides the hooks it needs; the others stay the no-ops of the base.
+struct Refinement_stage_printer : CGAL::Mesh_contraction_skeletonization_visitor
+{
+  void refinement_stage(std::size_t stage, std::size_t stages, const char* name)
+  {
+    std::cout << "  refinement stage " << stage << " of " << stages << ": " << name << "\n";
+  }
+};
+
 int main(int argc, char* argv[])
 {
   const std::string input = argc > 1 ? argv[1] : MCS_DEFAULT_MESH;
@@ -35,9 +44,12 @@ int main(int argc, char* argv[])
 
   try
   {
-    Skeletonization skeletonization(mesh); // checks the input: closed, manifold, triangles
+    // Every option is a member of one struct (and a named parameter of the free function of the same
+    // name); these are the defaults. options.node_spacing = 2., for example, gives sparser nodes.
+    Skeletonization::Options options;
+    Skeletonization skeletonization(mesh, options); // checks the input: closed, manifold, triangles
     std::cout << "initial contraction weight W_L^0 = " << skeletonization.initial_contraction_weight()
-              << " (contraction strength " << skeletonization.contraction_strength() << ")\n";
+              << " (contraction strength " << skeletonization.options().contraction_strength << ")\n";
 
     // === Step 1: contract until the volume ratio is below 1e-6 (or 30 iterations)
     skeletonization.contract_until_convergence([](std::size_t iteration, double volume_ratio) {
@@ -51,20 +63,22 @@ int main(int argc, char* argv[])
     Skeleton skeleton;
     skeletonization.connectivity_surgery(skeleton);
     std::cout << "surgery: " << skeletonization.edge_collapses().size() << " edge collapses, "
-              << skeletonization.number_of_forced_collapses() << " forced; skeleton of "
+              << skeletonization.statistics().forced_collapses << " forced; skeleton of "
               << boost::num_vertices(skeleton) << " nodes and " << boost::num_edges(skeleton) << " edges\n";
 
     // === Step 3: move the nodes to the centres of their mesh regions
-    skeletonization.refine_embedding(skeleton);
-    std::cout << "refinement: " << skeletonization.number_of_merged_terminal_nodes() << " spurs merged, "
-              << skeletonization.number_of_merged_branches() << " terminal branches merged (nubs inside a junction's ball or flush with the surface, round ends), "
-              << skeletonization.number_of_junction_merges() << " junction merges, "
-              << skeletonization.number_of_joined_chain_nodes() << " regular nodes joined into their chain, "
-              << skeletonization.number_of_nodes_moved_inside() << " nodes moved back inside, "
-              << skeletonization.number_of_medially_centred_nodes() << " moved towards the medial axis, "
-              << skeletonization.number_of_centred_terminal_nodes() << " terminal nodes centred; nodes added: "
-              << skeletonization.number_of_edge_splits() << " by edge splits, "
-              << skeletonization.number_of_region_slices() << " by slicing long regions; "
+    Refinement_stage_printer printer;
+    skeletonization.refine_embedding(skeleton, printer);
+    const Skeletonization::Statistics& statistics = skeletonization.statistics();
+    std::cout << "refinement: " << statistics.merged_terminal_nodes << " spurs merged, "
+              << statistics.merged_branches << " terminal branches merged (nubs inside a junction's ball or flush with the surface, round ends), "
+              << statistics.junction_merges << " junction merges, "
+              << statistics.joined_chain_nodes << " regular nodes joined into their chain, "
+              << statistics.nodes_moved_inside << " nodes moved back inside, "
+              << statistics.medially_centred_nodes << " moved towards the medial axis, "
+              << statistics.centred_terminal_nodes << " terminal nodes centred; nodes added: "
+              << statistics.edge_splits << " by edge splits, "
+              << statistics.region_slices << " by slicing long regions; "
               << boost::num_vertices(skeleton) << " nodes and " << boost::num_edges(skeleton) << " edges\n";
 
     // The skeleton-mesh mapping survives every step: each node lists its input vertices.

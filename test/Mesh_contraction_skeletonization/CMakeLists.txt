@@ -29,7 +29,7 @@ endfunction()
 # Section 4: the Laplacian, convergence, invariance, resolution, degeneracies, mesh types, API.
 mcs_add_boost_test(test_contraction
   SOURCES test_contraction.cpp
-  SUITES laplacian convergence invariance resolution degenerate mesh_types api)
+  SUITES laplacian convergence invariance resolution degenerate mesh_types api concepts)
 
 # OpenMesh (Debian's libopenmesh-dev, installed by scripts/install_dependencies.sh): the mesh_types
 # suite then also checks that an OpenMesh TriMesh gives the Surface_mesh result.

@@ -636,13 +636,13 @@ BOOST_AUTO_TEST_CASE(allocator_setting_is_accepted)
 BOOST_AUTO_TEST_CASE(defaults_are_the_papers)
 {
   const Skeletonization s(cached_mesh("eight.off"));
-  BOOST_TEST(s.attraction_weight() == 1.);        // W_H^0
-  BOOST_TEST(s.contraction_weight_growth() == 2.); // s_L
-  BOOST_TEST(s.volume_ratio_threshold() == 1e-6); // epsilon_vol
-  BOOST_TEST(s.shape_weight() == 1.);             // w_a
-  BOOST_TEST(s.sampling_weight() == 0.1);         // w_b
-  BOOST_TEST(s.junction_merge_ratio() == 0.9);    // Section 6
-  BOOST_TEST(s.max_iterations() == 30u);
+  BOOST_TEST(s.options().attraction_weight == 1.);        // W_H^0
+  BOOST_TEST(s.options().contraction_weight_growth == 2.); // s_L
+  BOOST_TEST(s.options().volume_ratio_threshold == 1e-6); // epsilon_vol
+  BOOST_TEST(s.options().shape_weight == 1.);             // w_a
+  BOOST_TEST(s.options().sampling_weight == 0.1);         // w_b
+  BOOST_TEST(s.options().junction_merge_ratio == 0.9);    // Section 6
+  BOOST_TEST(s.options().max_iterations == 30u);
   BOOST_TEST(s.iterations() == 0u);
   BOOST_TEST(s.volume_ratio() == 1.);
   BOOST_TEST(!s.is_converged());
@@ -700,7 +700,7 @@ BOOST_AUTO_TEST_CASE(visitor_stops_early)
 BOOST_AUTO_TEST_CASE(iteration_limit)
 {
   Skeletonization s(cached_mesh("elephant.off"));
-  s.set_max_iterations(3);
+  mcs_test::change_options(s, [&](auto& o) { o.max_iterations = 3; });
   BOOST_TEST(s.contract_until_convergence() == 3u);
   BOOST_TEST(s.iterations() == 3u);
   BOOST_TEST(!s.is_converged());
@@ -713,13 +713,13 @@ BOOST_AUTO_TEST_CASE(changing_initial_weights_resets)
   Skeletonization s(mesh);
   s.contract_until_convergence();
   BOOST_TEST(s.iterations() > 0u);
-  s.set_contraction_strength(4e-3);
+  mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = 4e-3; });
   BOOST_TEST(s.iterations() == 0u);
   for(Vertex v : mesh.vertices())
     BOOST_TEST_REQUIRE(s.contracted_point(v) == mesh.point(v));
-  s.set_initial_contraction_weight(7.);
+  mcs_test::change_options(s, [&](auto& o) { o.initial_contraction_weight = 7.; });
   BOOST_TEST(s.initial_contraction_weight() == 7.);
-  s.set_initial_contraction_weight(0.);
+  mcs_test::change_options(s, [&](auto& o) { o.initial_contraction_weight = 0.; });
   BOOST_TEST(s.initial_contraction_weight() == Skeletonization(mesh).initial_contraction_weight() * 2.,
              boost::test_tools::tolerance(1e-12)); // kappa doubled from 2e-3 to 4e-3
 }
@@ -749,26 +749,26 @@ BOOST_AUTO_TEST_CASE(invalid_parameters_throw)
   Skeletonization s(cached_mesh("eight.off"));
   for(double bad : {0., -1., nan, inf})
   {
-    expect_error([&] { s.set_attraction_weight(bad); }, E::INVALID_PARAMETER, "attraction_weight " + std::to_string(bad));
-    expect_error([&] { s.set_contraction_strength(bad); }, E::INVALID_PARAMETER, "contraction_strength " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.attraction_weight = bad; }); }, E::INVALID_PARAMETER, "attraction_weight " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = bad; }); }, E::INVALID_PARAMETER, "contraction_strength " + std::to_string(bad));
   }
   for(double bad : {1., 0.5, -2., nan})
-    expect_error([&] { s.set_contraction_weight_growth(bad); }, E::INVALID_PARAMETER, "contraction_weight_growth " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.contraction_weight_growth = bad; }); }, E::INVALID_PARAMETER, "contraction_weight_growth " + std::to_string(bad));
   for(double bad : {0., 1., -1e-6, 2., nan})
-    expect_error([&] { s.set_volume_ratio_threshold(bad); }, E::INVALID_PARAMETER, "volume_ratio_threshold " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.volume_ratio_threshold = bad; }); }, E::INVALID_PARAMETER, "volume_ratio_threshold " + std::to_string(bad));
   for(double bad : {-1., nan})
   {
-    expect_error([&] { s.set_initial_contraction_weight(bad); }, E::INVALID_PARAMETER, "initial_contraction_weight");
-    expect_error([&] { s.set_shape_weight(bad); }, E::INVALID_PARAMETER, "shape_weight");
-    expect_error([&] { s.set_sampling_weight(bad); }, E::INVALID_PARAMETER, "sampling_weight");
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.initial_contraction_weight = bad; }); }, E::INVALID_PARAMETER, "initial_contraction_weight");
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.shape_weight = bad; }); }, E::INVALID_PARAMETER, "shape_weight");
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.sampling_weight = bad; }); }, E::INVALID_PARAMETER, "sampling_weight");
   }
   for(double bad : {-0.1, 1.5, nan})
-    expect_error([&] { s.set_junction_merge_ratio(bad); }, E::INVALID_PARAMETER, "junction_merge_ratio");
-  expect_error([&] { s.set_max_iterations(0); }, E::INVALID_PARAMETER, "max_iterations 0");
+    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.junction_merge_ratio = bad; }); }, E::INVALID_PARAMETER, "junction_merge_ratio");
+  expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.max_iterations = 0; }); }, E::INVALID_PARAMETER, "max_iterations 0");
 
   // the parameters are unchanged by the refused calls
-  BOOST_TEST(s.attraction_weight() == 1.);
-  BOOST_TEST(s.volume_ratio_threshold() == 1e-6);
+  BOOST_TEST(s.options().attraction_weight == 1.);
+  BOOST_TEST(s.options().volume_ratio_threshold == 1e-6);
 
   // the same checks behind the free function's named parameters
   Skeleton skeleton;
@@ -890,7 +890,7 @@ BOOST_AUTO_TEST_CASE(solver_concept_call_order)
     different += s.contracted_point(v) != reference.contracted_point(v);
   BOOST_TEST(different == 0u);
 
-  s.set_contraction_strength(4e-3); // a restart: the pattern is analysed again
+  mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = 4e-3; }); // a restart: the pattern is analysed again
   s.contract_geometry();
   BOOST_TEST(solver_log.analyses == 2u);
 }
@@ -965,6 +965,272 @@ BOOST_DATA_TEST_CASE(other_eigen_solvers_plug_in, bdata::make(std::vector<std::s
 #ifdef MCS_TEST_CHOLMOD
   check_other_solver<CGAL::Eigen_normal_equation_solver_traits<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double> > > >(name);
 #endif
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// === The documented concepts and the options: a traits class written from
+// MeshContractionSkeletonizationTraits alone, the visitor's hooks, the typed named parameters.
+BOOST_AUTO_TEST_SUITE(concepts)
+
+// Whether two skeletons are the same bit for bit: positions, radii, regions, edges.
+bool same_skeleton(const Skeleton& a, const Skeleton& b)
+{
+  if(num_vertices(a) != num_vertices(b) || num_edges(a) != num_edges(b))
+    return false;
+  for(std::size_t k = 0; k < num_vertices(a); ++k)
+    if(a[k].point != b[k].point || a[k].radius != b[k].radius || a[k].vertices != b[k].vertices)
+      return false;
+  for(auto e : CGAL::make_range(edges(a)))
+    if(!boost::edge(source(e, a), target(e, a), b).second)
+      return false;
+  return true;
+}
+
+// The value type of a named parameter.
+template <class NamedParameter>
+struct value_of;
+template <class T, class Tag, class Base>
+struct value_of<CGAL::Named_function_parameters<T, Tag, Base> >
+{
+  typedef T type;
+};
+
+namespace minimal {
+// Exactly what the concept page lists, nothing more: no kernel, no arithmetic on points.
+struct Point_3
+{
+  double xyz[3] = {0., 0., 0.};
+};
+struct Vector_3
+{
+  double xyz[3] = {0., 0., 0.};
+};
+struct Traits
+{
+  typedef minimal::Point_3 Point_3;
+  typedef minimal::Vector_3 Vector_3;
+  struct Compute_x_3 { double operator()(const Point_3& p) const { return p.xyz[0]; } };
+  struct Compute_y_3 { double operator()(const Point_3& p) const { return p.xyz[1]; } };
+  struct Compute_z_3 { double operator()(const Point_3& p) const { return p.xyz[2]; } };
+  struct Construct_point_3
+  {
+    Point_3 operator()(double x, double y, double z) const { return Point_3{{x, y, z}}; }
+  };
+  struct Construct_vector_3
+  {
+    Vector_3 operator()(double x, double y, double z) const { return Vector_3{{x, y, z}}; }
+  };
+  Compute_x_3 compute_x_3_object() const { return Compute_x_3(); }
+  Compute_y_3 compute_y_3_object() const { return Compute_y_3(); }
+  Compute_z_3 compute_z_3_object() const { return Compute_z_3(); }
+  Construct_point_3 construct_point_3_object() const { return Construct_point_3(); }
+  Construct_vector_3 construct_vector_3_object() const { return Construct_vector_3(); }
+};
+// A readable property map from the mesh's vertices to minimal points.
+struct Point_map
+{
+  typedef Vertex key_type;
+  typedef Point_3 value_type;
+  typedef Point_3 reference;
+  typedef boost::readable_property_map_tag category;
+  const Mesh* mesh = nullptr;
+  friend Point_3 get(const Point_map& map, Vertex v)
+  {
+    const Point& p = map.mesh->point(v);
+    return Point_3{{p.x(), p.y(), p.z()}};
+  }
+};
+} // namespace minimal
+
+BOOST_AUTO_TEST_CASE(traits_written_from_the_concept_alone)
+{
+  typedef CGAL::Mesh_contraction_skeletonization<Mesh, minimal::Traits, minimal::Point_map> Minimal_skeletonization;
+  const Mesh& mesh = cached_mesh("elephant.off");
+  Minimal_skeletonization minimal_run(mesh, minimal::Point_map{&mesh});
+  Minimal_skeletonization::Skeleton minimal_skeleton;
+  minimal_run(minimal_skeleton);
+  Skeletonization kernel_run(mesh);
+  Skeleton kernel_skeleton;
+  kernel_run(kernel_skeleton);
+  // the same doubles in, the same skeleton out
+  BOOST_TEST_REQUIRE(num_vertices(minimal_skeleton) == num_vertices(kernel_skeleton));
+  BOOST_TEST_REQUIRE(num_edges(minimal_skeleton) == num_edges(kernel_skeleton));
+  std::size_t different = 0;
+  for(std::size_t k = 0; k < num_vertices(kernel_skeleton); ++k)
+  {
+    const Point& p = kernel_skeleton[k].point;
+    const minimal::Point_3& q = minimal_skeleton[k].point;
+    different += p.x() != q.xyz[0] || p.y() != q.xyz[1] || p.z() != q.xyz[2]
+                 || minimal_skeleton[k].vertices != kernel_skeleton[k].vertices;
+  }
+  BOOST_TEST(different == 0u);
+  // the displacement goes through Construct_vector_3(x, y, z)
+  const Vertex v = *mesh.vertices().begin();
+  const minimal::Vector_3 d = minimal_run.contraction_displacement(v);
+  const K::Vector_3 e = kernel_run.contraction_displacement(v);
+  BOOST_TEST(d.xyz[0] == e.x());
+  BOOST_TEST(d.xyz[1] == e.y());
+  BOOST_TEST(d.xyz[2] == e.z());
+  // the free function with the same traits and point map as named parameters
+  Minimal_skeletonization::Skeleton from_function;
+  CGAL::extract_mesh_contraction_skeleton(
+    mesh, from_function, CGAL::parameters::geom_traits(minimal::Traits()).vertex_point_map(minimal::Point_map{&mesh}));
+  BOOST_TEST(num_vertices(from_function) == num_vertices(kernel_skeleton));
+}
+
+// Records every hook in the order it was called.
+struct Recording_visitor : CGAL::Mesh_contraction_skeletonization_visitor
+{
+  std::vector<std::string> events;
+  std::vector<double> surgery_fractions;
+  std::size_t iterations = 0, stages = 0;
+  bool stages_consecutive = true;
+  void start_step(CGAL::Mesh_contraction_step step) { events.push_back(std::string("start ") + CGAL::step_name(step)); }
+  void end_step(CGAL::Mesh_contraction_step step) { events.push_back(std::string("end ") + CGAL::step_name(step)); }
+  bool contraction_iteration(std::size_t iteration, double)
+  {
+    stages_consecutive = stages_consecutive && iteration == iterations + 1;
+    iterations = iteration;
+    return true;
+  }
+  void surgery_progress(double fraction) { surgery_fractions.push_back(fraction); }
+  void refinement_stage(std::size_t stage, std::size_t count, const char* name)
+  {
+    stages_consecutive = stages_consecutive && stage == stages + 1 && stage <= count && std::string(name).size() > 0;
+    stages = stage;
+    if(stage == count)
+      events.push_back("last stage");
+  }
+};
+
+BOOST_AUTO_TEST_CASE(the_visitor_hears_every_step)
+{
+  const Mesh& mesh = cached_mesh("elephant.off"); // 2775 vertices: on a proxy of 1000
+  Skeletonization::Options options;
+  options.proxy_vertex_count = 1000;
+  Skeletonization s(mesh, options);
+  Recording_visitor visitor;
+  Skeleton with_visitor;
+  s(with_visitor, visitor);
+  const std::vector<std::string> expected = {"start proxy", "end proxy", "start contraction", "end contraction",
+                                             "start surgery", "end surgery", "start refinement", "last stage",
+                                             "end refinement"};
+  BOOST_TEST(visitor.events == expected, boost::test_tools::per_element());
+  BOOST_TEST(visitor.iterations == s.iterations());
+  BOOST_TEST(visitor.stages_consecutive);
+  BOOST_TEST(visitor.stages >= 3u);
+  BOOST_TEST_REQUIRE(visitor.surgery_fractions.size() >= 10u);
+  BOOST_TEST(std::is_sorted(visitor.surgery_fractions.begin(), visitor.surgery_fractions.end()));
+  BOOST_TEST(visitor.surgery_fractions.back() == 1.);
+  // the statistics of the run
+  const Skeletonization::Statistics& statistics = s.statistics();
+  BOOST_TEST(statistics.input_vertices == mesh.number_of_vertices());
+  BOOST_TEST(statistics.input_faces == mesh.number_of_faces());
+  BOOST_TEST(statistics.proxy_vertices > 0u);
+  BOOST_TEST(statistics.proxy_vertices < mesh.number_of_vertices());
+  BOOST_TEST(statistics.iterations == s.iterations());
+  BOOST_TEST(statistics.converged == s.is_converged());
+  BOOST_TEST(statistics.tunnels == s.number_of_tunnels());
+  BOOST_TEST(statistics.contraction_seconds > 0.);
+  BOOST_TEST(statistics.refinement_seconds > 0.);
+  // listening changes nothing
+  Skeletonization quiet(mesh, options);
+  Skeleton without_visitor;
+  quiet(without_visitor);
+  BOOST_TEST(same_skeleton(with_visitor, without_visitor));
+  // the free function's visitor, kept by reference
+  Recording_visitor from_function;
+  Skeleton function_skeleton;
+  CGAL::extract_mesh_contraction_skeleton(
+    mesh, function_skeleton,
+    CGAL::parameters::proxy_vertex_count(std::size_t(1000), CGAL::parameters::visitor(std::ref(from_function))));
+  BOOST_TEST(from_function.events == expected, boost::test_tools::per_element());
+  BOOST_TEST(same_skeleton(function_skeleton, with_visitor));
+  // a refinement stage that is switched off is not announced
+  Recording_visitor fewer;
+  mcs_test::change_options(quiet, [](Skeletonization::Options& o) { o.merge_round_ends = false; });
+  quiet.refine_embedding(without_visitor, fewer);
+  BOOST_TEST(fewer.stages + 1 == visitor.stages);
+}
+
+BOOST_AUTO_TEST_CASE(every_option_is_a_typed_named_parameter)
+{
+  namespace np = CGAL::parameters;
+  // every option away from its default, through its own named parameter
+  const CGAL::Mesh_contraction_skeletonization_options given = internal::options_from_named_parameters(
+    np::attraction_weight(2., np::contraction_strength(3e-3, np::initial_contraction_weight(5.,
+    np::contraction_weight_growth(3., np::volume_ratio_threshold(1e-5, np::max_iterations(std::size_t(12),
+    np::proxy_vertex_count(std::size_t(12345), np::proxy_adapts_to_thickness(false, np::contract_at_full_resolution(true,
+    np::shape_weight(0.5, np::sampling_weight(0.2, np::junction_merge_ratio(0.7, np::centre_at_boundary_loops(false,
+    np::split_edges_leaving_the_mesh(false, np::slice_long_regions(false, np::node_spacing(1.5,
+    np::merge_small_terminal_nodes(false, np::centre_terminal_nodes(false, np::centre_nodes_on_medial_axis(false,
+    np::merge_branches_inside_junction_balls(false, np::merge_flush_branches(false, np::merge_round_ends(false,
+    np::collapse_round_components(false, np::parallel(false)))))))))))))))))))))))));
+  CGAL::Mesh_contraction_skeletonization_options expected;
+  expected.attraction_weight = 2.;
+  expected.contraction_strength = 3e-3;
+  expected.initial_contraction_weight = 5.;
+  expected.contraction_weight_growth = 3.;
+  expected.volume_ratio_threshold = 1e-5;
+  expected.max_iterations = 12;
+  expected.proxy_vertex_count = 12345;
+  expected.proxy_adapts_to_thickness = false;
+  expected.contract_at_full_resolution = true;
+  expected.shape_weight = 0.5;
+  expected.sampling_weight = 0.2;
+  expected.junction_merge_ratio = 0.7;
+  expected.node_spacing = 1.5;
+  expected.centre_at_boundary_loops = expected.split_edges_leaving_the_mesh = expected.slice_long_regions =
+    expected.merge_small_terminal_nodes = expected.centre_terminal_nodes = expected.centre_nodes_on_medial_axis =
+      expected.merge_branches_inside_junction_balls = expected.merge_flush_branches = expected.merge_round_ends =
+        expected.collapse_round_components = expected.parallel = false;
+  BOOST_TEST(given.same_contraction(expected));
+  BOOST_TEST(given.volume_ratio_threshold == expected.volume_ratio_threshold);
+  BOOST_TEST(given.max_iterations == expected.max_iterations);
+  BOOST_TEST(given.shape_weight == expected.shape_weight);
+  BOOST_TEST(given.sampling_weight == expected.sampling_weight);
+  BOOST_TEST(given.junction_merge_ratio == expected.junction_merge_ratio);
+  BOOST_TEST(given.node_spacing == expected.node_spacing);
+  const bool flags_given[] = {given.centre_at_boundary_loops, given.split_edges_leaving_the_mesh, given.slice_long_regions,
+                              given.merge_small_terminal_nodes, given.centre_terminal_nodes, given.centre_nodes_on_medial_axis,
+                              given.merge_branches_inside_junction_balls, given.merge_flush_branches, given.merge_round_ends,
+                              given.collapse_round_components, given.parallel};
+  for(bool flag : flags_given)
+    BOOST_TEST(!flag);
+  // typed: a count is a count and a flag a flag (no double in between)
+  static_assert(std::is_same<value_of<decltype(np::max_iterations(std::size_t(1)))>::type, std::size_t>::value,
+                "max_iterations is a count");
+  static_assert(std::is_same<value_of<decltype(np::merge_round_ends(true))>::type, bool>::value, "merge_round_ends is a flag");
+  static_assert(std::is_same<value_of<decltype(np::node_spacing(1.))>::type, double>::value, "node_spacing is a length");
+  // the whole struct, a member overridden by its own parameter; CGAL's number_of_iterations too
+  CGAL::Mesh_contraction_skeletonization_options base;
+  base.node_spacing = 2.;
+  const auto both = internal::options_from_named_parameters(np::skeletonization_options(base, np::merge_round_ends(false)).number_of_iterations(7));
+  BOOST_TEST(both.node_spacing == 2.);
+  BOOST_TEST(!both.merge_round_ends);
+  BOOST_TEST(both.max_iterations == 7u);
+  // the free function applies them as the class does
+  const Mesh& mesh = cached_mesh("elephant.off");
+  Skeleton from_function, from_class;
+  CGAL::extract_mesh_contraction_skeleton(mesh, from_function, np::skeletonization_options(base, np::merge_round_ends(false)));
+  Skeletonization::Options options = base;
+  options.merge_round_ends = false;
+  Skeletonization s(mesh, options);
+  s(from_class);
+  BOOST_TEST(same_skeleton(from_function, from_class));
+  // an option out of range is refused by the constructor too
+  options.node_spacing = -1.;
+  bool thrown = false;
+  try
+  {
+    Skeletonization refused(mesh, options);
+  }
+  catch(const CGAL::Mesh_contraction_skeletonization_error& e)
+  {
+    thrown = e.kind() == CGAL::Mesh_contraction_skeletonization_error::INVALID_PARAMETER;
+  }
+  BOOST_TEST(thrown);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -184,7 +184,7 @@ BOOST_DATA_TEST_CASE(cycles_equal_genus, bdata::make(all_meshes()), name)
     BOOST_TEST(genus == stated->second, name << ": the mesh's Euler characteristic gives genus " << genus);
   BOOST_TEST(invariants(p.unrefined).cycles == long(genus), name << ": unrefined " << invariants(p.unrefined).str());
   BOOST_TEST(invariants(p.refined).cycles == long(genus), name << ": refined " << invariants(p.refined).str());
-  BOOST_TEST(p.skeletonization->number_of_forced_collapses() == 0u);
+  BOOST_TEST(p.skeletonization->statistics().forced_collapses == 0u);
   // the class's own genus count and cycle count, which the command-line tool's warning relies on
   BOOST_TEST(p.skeletonization->number_of_tunnels() == genus, name);
   BOOST_TEST(CGAL::number_of_independent_cycles(p.refined) == std::size_t(invariants(p.refined).cycles), name);
@@ -207,9 +207,9 @@ BOOST_DATA_TEST_CASE(cad_parts_keep_their_tunnels, bdata::make(cad_parts), name)
   BOOST_TEST(invariants(p.unrefined).cycles == long(genus), name << ": unrefined " << invariants(p.unrefined).str());
   BOOST_TEST(invariants(p.refined).cycles == long(genus), name << ": refined " << invariants(p.refined).str());
   BOOST_TEST(invariants(p.refined).components == 1u, name);
-  BOOST_TEST(p.skeletonization->number_of_forced_collapses() == 0u, name);
+  BOOST_TEST(p.skeletonization->statistics().forced_collapses == 0u, name);
   // the count did the work: the local rule alone would have closed tunnels on these meshes
-  BOOST_TEST(p.skeletonization->number_of_collapses_refused_to_keep_tunnels() > 0u, name);
+  BOOST_TEST(p.skeletonization->statistics().collapses_refused_to_keep_tunnels > 0u, name);
   BOOST_TEST(check_partition(p.refined, *p.mesh) == "", name);
 }
 
@@ -342,18 +342,18 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
 {
   const Pipeline& p = pipeline(name);
   Skeletonization& s = *p.skeletonization;
-  const std::size_t splits = s.number_of_edge_splits(), slices = s.number_of_region_slices();
-  const std::size_t spurs = s.number_of_merged_terminal_nodes() + s.number_of_merged_branch_nodes();
-  BOOST_TEST(s.number_of_merged_branch_nodes() >= s.number_of_merged_branches());
-  BOOST_TEST(num_vertices(p.refined) + s.number_of_junction_merges() + spurs + s.number_of_joined_chain_nodes()
+  const std::size_t splits = s.statistics().edge_splits, slices = s.statistics().region_slices;
+  const std::size_t spurs = s.statistics().merged_terminal_nodes + s.statistics().merged_branch_nodes;
+  BOOST_TEST(s.statistics().merged_branch_nodes >= s.statistics().merged_branches);
+  BOOST_TEST(num_vertices(p.refined) + s.statistics().junction_merges + spurs + s.statistics().joined_chain_nodes
                  == num_vertices(p.unrefined) + splits + slices,
              name);
-  s.set_split_edges_leaving_the_mesh(false);
-  s.set_slice_long_regions(false);
+  mcs_test::change_options(s, [&](auto& o) { o.split_edges_leaving_the_mesh = false; });
+  mcs_test::change_options(s, [&](auto& o) { o.slice_long_regions = false; });
   Skeleton merged_only;
   s.refine_embedding(merged_only);
-  s.set_split_edges_leaving_the_mesh(true);
-  s.set_slice_long_regions(true);
+  mcs_test::change_options(s, [&](auto& o) { o.split_edges_leaving_the_mesh = true; });
+  mcs_test::change_options(s, [&](auto& o) { o.slice_long_regions = true; });
   std::map<Vertex, std::size_t> unrefined_node;
   for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
     for(Vertex v : p.unrefined[k].vertices)
@@ -368,20 +368,20 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
         ++split;
     }
   BOOST_TEST(split == 0u, name << ": an unrefined region is split between refined nodes");
-  BOOST_TEST(s.number_of_edge_splits() == 0u);
-  BOOST_TEST(num_vertices(merged_only) + s.number_of_junction_merges() + s.number_of_merged_terminal_nodes()
-                 + s.number_of_merged_branch_nodes() == num_vertices(p.unrefined),
-             name << ": " << num_vertices(p.unrefined) << " nodes, " << s.number_of_junction_merges()
-                  << " merges, " << s.number_of_merged_terminal_nodes() << " small terminals merged, "
-                  << s.number_of_merged_branch_nodes() << " branch nodes merged, " << num_vertices(merged_only)
+  BOOST_TEST(s.statistics().edge_splits == 0u);
+  BOOST_TEST(num_vertices(merged_only) + s.statistics().junction_merges + s.statistics().merged_terminal_nodes
+                 + s.statistics().merged_branch_nodes == num_vertices(p.unrefined),
+             name << ": " << num_vertices(p.unrefined) << " nodes, " << s.statistics().junction_merges
+                  << " merges, " << s.statistics().merged_terminal_nodes << " small terminals merged, "
+                  << s.statistics().merged_branch_nodes << " branch nodes merged, " << num_vertices(merged_only)
                   << " refined nodes");
   // refining again with the splits gives the pipeline's skeleton back
   Skeleton again;
   s.refine_embedding(again);
   BOOST_TEST(identical(again, p.refined) == "", name);
-  BOOST_TEST(s.number_of_edge_splits() == splits);
-  BOOST_TEST(s.number_of_region_slices() == slices);
-  BOOST_TEST(s.number_of_joined_chain_nodes() + s.number_of_junction_merges() + spurs <= num_vertices(p.unrefined));
+  BOOST_TEST(s.statistics().edge_splits == splits);
+  BOOST_TEST(s.statistics().region_slices == slices);
+  BOOST_TEST(s.statistics().joined_chain_nodes + s.statistics().junction_merges + spurs <= num_vertices(p.unrefined));
 }
 
 // Issue 4: the refined skeleton lies inside the shape: every node (CGAL::Side_of_triangle_mesh),
@@ -493,7 +493,7 @@ BOOST_AUTO_TEST_CASE(vessel_tree_has_a_node_at_every_bifurcation_and_end)
   for(const std::size_t proxy : {std::size_t(0), std::size_t(4000)})
   {
     Skeletonization s(mesh);
-    s.set_proxy_vertex_count(proxy);
+    mcs_test::change_options(s, [&](auto& o) { o.proxy_vertex_count = proxy; });
     BOOST_TEST(s.uses_proxy() == (proxy > 0));
     Skeleton skeleton;
     s(skeleton);
@@ -834,14 +834,14 @@ BOOST_AUTO_TEST_CASE(a_sphere_shrinks_to_its_centre_and_a_capsule_keeps_its_ends
   BOOST_TEST(p->refined[0].vertices.size() == num_vertices(sphere));
   BOOST_TEST(std::abs(p->refined[0].radius - R) <= 0.02 * R);
   Skeletonization& s = *p->skeletonization;
-  s.set_collapse_round_components(false);
+  mcs_test::change_options(s, [&](auto& o) { o.collapse_round_components = false; });
   Skeleton round_ends_only;
   s.refine_embedding(round_ends_only);
-  s.set_merge_round_ends(false);
+  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = false; });
   Skeleton without;
   s.refine_embedding(without);
-  s.set_merge_round_ends(true);
-  s.set_collapse_round_components(true);
+  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = true; });
+  mcs_test::change_options(s, [&](auto& o) { o.collapse_round_components = true; });
   BOOST_TEST(farthest_from_centre(round_ends_only) <= 0.15 * R, num_vertices(round_ends_only) << " nodes");
   BOOST_TEST(farthest_from_centre(without) > 0.5 * R, "without the rules: " << num_vertices(without) << " nodes");
   for(unsigned seed : {1u, 2u, 3u})
@@ -1734,15 +1734,15 @@ BOOST_DATA_TEST_CASE(medial_centring_centres_the_skeleton, bdata::make(all_meshe
   Skeletonization& s = *p.skeletonization;
   const internal::Indexed_mesh indexed = indexed_mesh(*p.mesh);
   const internal::Inside_oracle oracle(indexed);
-  BOOST_TEST(s.centres_nodes_on_medial_axis());
+  BOOST_TEST(s.options().centre_nodes_on_medial_axis);
   std::size_t outside = 0, outside_without = 0;
   const double with = centredness_per_vertex(p.refined, *p.mesh, oracle, outside);
-  const std::size_t moved = s.number_of_medially_centred_nodes();
-  s.set_centre_nodes_on_medial_axis(false);
+  const std::size_t moved = s.statistics().medially_centred_nodes;
+  mcs_test::change_options(s, [&](auto& o) { o.centre_nodes_on_medial_axis = false; });
   Skeleton without;
   s.refine_embedding(without);
-  s.set_centre_nodes_on_medial_axis(true);
-  BOOST_TEST(s.number_of_medially_centred_nodes() == 0u);
+  mcs_test::change_options(s, [&](auto& o) { o.centre_nodes_on_medial_axis = true; });
+  BOOST_TEST(s.statistics().medially_centred_nodes == 0u);
   const double without_centring = centredness_per_vertex(without, *p.mesh, oracle, outside_without);
   BOOST_TEST_MESSAGE(name << ": centredness per vertex " << without_centring << " without, " << with << " with ("
                           << moved << " nodes moved)");
@@ -1755,7 +1755,7 @@ BOOST_DATA_TEST_CASE(medial_centring_centres_the_skeleton, bdata::make(all_meshe
   Skeleton again;
   s.refine_embedding(again);
   BOOST_TEST(identical(again, p.refined) == "", name);
-  BOOST_TEST(s.number_of_medially_centred_nodes() == moved);
+  BOOST_TEST(s.statistics().medially_centred_nodes == moved);
 }
 
 // Two inside nodes can be joined by an edge that leaves the shape. Forced case: the two tips of the
@@ -1889,9 +1889,9 @@ BOOST_AUTO_TEST_CASE(regular_node_is_centred_at_its_boundary_loops)
 
   // the class option reaches the step: on the elephant the two give different skeletons
   const Pipeline& p = pipeline("elephant.off");
-  BOOST_TEST(p.skeletonization->centres_at_boundary_loops());
+  BOOST_TEST(p.skeletonization->options().centre_at_boundary_loops);
   Skeletonization s(*p.mesh);
-  s.set_centre_at_boundary_loops(false);
+  mcs_test::change_options(s, [&](auto& o) { o.centre_at_boundary_loops = false; });
   Skeleton by_equation_9;
   s(by_equation_9);
   BOOST_TEST(identical(by_equation_9, p.refined) != "");
@@ -1960,13 +1960,13 @@ BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
   BOOST_TEST(identical(again, p.unrefined) == "");
 
   Skeletonization s(*p.mesh);
-  s.set_junction_merge_ratio(0.);
-  s.set_split_edges_leaving_the_mesh(false);
-  s.set_slice_long_regions(false);
+  mcs_test::change_options(s, [&](auto& o) { o.junction_merge_ratio = 0.; });
+  mcs_test::change_options(s, [&](auto& o) { o.split_edges_leaving_the_mesh = false; });
+  mcs_test::change_options(s, [&](auto& o) { o.slice_long_regions = false; });
   Skeleton unrefined, refined;
   s.connectivity_surgery(unrefined);
   s.refine_embedding(refined);
-  BOOST_TEST(s.number_of_junction_merges() == 0u);
+  BOOST_TEST(s.statistics().junction_merges == 0u);
   BOOST_TEST(num_vertices(refined) == num_vertices(unrefined));
   BOOST_TEST(num_edges(refined) == num_edges(unrefined));
   for(std::size_t k = 0; k < num_vertices(refined); ++k)
@@ -2029,20 +2029,20 @@ BOOST_DATA_TEST_CASE(terminal_centring_makes_terminals_deeper, bdata::make(std::
   Skeletonization& s = *p.skeletonization;
   const internal::Indexed_mesh indexed = indexed_mesh(*p.mesh);
   const internal::Inside_oracle oracle(indexed);
-  BOOST_TEST(s.number_of_centred_terminal_nodes() > 0u);
+  BOOST_TEST(s.statistics().centred_terminal_nodes > 0u);
   std::size_t outside = 0, outside_before = 0;
   const double with_centring = mean_terminal_depth(p.refined, oracle, outside);
   // without centring other terminals could stay inside their junction's ball: compare the same nodes
-  BOOST_TEST_REQUIRE(s.number_of_merged_branches() == 0u, name << ": the comparison needs a skeleton without branch merges");
-  s.set_centre_terminal_nodes(false);
-  s.set_merge_branches_inside_junction_balls(false);
-  s.set_merge_round_ends(false);
+  BOOST_TEST_REQUIRE(s.statistics().merged_branches == 0u, name << ": the comparison needs a skeleton without branch merges");
+  mcs_test::change_options(s, [&](auto& o) { o.centre_terminal_nodes = false; });
+  mcs_test::change_options(s, [&](auto& o) { o.merge_branches_inside_junction_balls = false; });
+  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = false; });
   Skeleton without;
   s.refine_embedding(without);
-  s.set_centre_terminal_nodes(true);
-  s.set_merge_branches_inside_junction_balls(true);
-  s.set_merge_round_ends(true);
-  BOOST_TEST(s.number_of_centred_terminal_nodes() == 0u);
+  mcs_test::change_options(s, [&](auto& o) { o.centre_terminal_nodes = true; });
+  mcs_test::change_options(s, [&](auto& o) { o.merge_branches_inside_junction_balls = true; });
+  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = true; });
+  BOOST_TEST(s.statistics().centred_terminal_nodes == 0u);
   const double without_centring = mean_terminal_depth(without, oracle, outside_before);
   BOOST_TEST(with_centring > without_centring, name << ": terminal depth / radius " << without_centring << " without, " << with_centring << " with");
   BOOST_TEST(outside == 0u);
@@ -2080,10 +2080,10 @@ BOOST_AUTO_TEST_CASE(named_parameters_match_setters)
     CGAL::parameters::contraction_strength(3e-3, CGAL::parameters::sampling_weight(0.2, CGAL::parameters::junction_merge_ratio(0.5)))
       .number_of_iterations(20));
   Skeletonization s(mesh);
-  s.set_contraction_strength(3e-3);
-  s.set_sampling_weight(0.2);
-  s.set_junction_merge_ratio(0.5);
-  s.set_max_iterations(20);
+  mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = 3e-3; });
+  mcs_test::change_options(s, [&](auto& o) { o.sampling_weight = 0.2; });
+  mcs_test::change_options(s, [&](auto& o) { o.junction_merge_ratio = 0.5; });
+  mcs_test::change_options(s, [&](auto& o) { o.max_iterations = 20; });
   Skeleton from_setters;
   s(from_setters);
   BOOST_TEST(identical(from_function, from_setters) == "");
@@ -2105,7 +2105,7 @@ BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping,
 {
   const Pipeline& direct = pipeline(name);
   Skeletonization skeletonization(*direct.mesh);
-  skeletonization.set_proxy_vertex_count(std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3));
+  mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3); });
   BOOST_TEST(skeletonization.uses_proxy());
   Skeleton skeleton;
   skeletonization(skeleton);
@@ -2136,10 +2136,10 @@ BOOST_DATA_TEST_CASE(full_resolution_contraction_under_a_proxy_surgery,
 {
   const Pipeline& direct = pipeline(name);
   Skeletonization skeletonization(*direct.mesh);
-  skeletonization.set_proxy_vertex_count(std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3));
-  skeletonization.set_contract_at_full_resolution(true);
+  mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3); });
+  mcs_test::change_options(skeletonization, [&](auto& o) { o.contract_at_full_resolution = true; });
   BOOST_TEST(skeletonization.uses_proxy());
-  BOOST_TEST(skeletonization.contracts_at_full_resolution());
+  BOOST_TEST(skeletonization.options().contract_at_full_resolution);
   skeletonization.contract_until_convergence();
   BOOST_TEST(skeletonization.iterations() == direct.skeletonization->iterations());
   std::size_t moved = 0;
@@ -2158,7 +2158,7 @@ BOOST_DATA_TEST_CASE(full_resolution_contraction_under_a_proxy_surgery,
   Skeleton from_function;
   CGAL::extract_mesh_contraction_skeleton(
     *direct.mesh, from_function,
-    CGAL::parameters::proxy_vertex_count(double(skeletonization.proxy_vertex_count()),
+    CGAL::parameters::proxy_vertex_count(skeletonization.options().proxy_vertex_count,
                                          CGAL::parameters::contract_at_full_resolution(true)));
   BOOST_TEST(identical(from_function, refined) == "", name);
 }
@@ -2202,8 +2202,8 @@ BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std:
   for(bool adapt : {false, true})
   {
     Skeletonization skeletonization(*direct.mesh);
-    skeletonization.set_proxy_vertex_count(direct.mesh->number_of_vertices() / 4);
-    skeletonization.set_proxy_adapts_to_thickness(adapt);
+    mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = direct.mesh->number_of_vertices() / 4; });
+    mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_adapts_to_thickness = adapt; });
     BOOST_TEST(skeletonization.uses_proxy());
     Skeleton skeleton;
     skeletonization(skeleton);
@@ -2250,7 +2250,7 @@ BOOST_AUTO_TEST_CASE(proxy_of_a_long_tube_has_no_slivers)
   BOOST_TEST(*std::max_element(valence.begin(), valence.end()) <= 20u);
 
   Skeletonization skeletonization(mesh);
-  skeletonization.set_proxy_vertex_count(5000);
+  mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = 5000; });
   BOOST_TEST(skeletonization.uses_proxy());
   Skeleton skeleton;
   skeletonization(skeleton);
@@ -2307,9 +2307,9 @@ BOOST_AUTO_TEST_CASE(proxy_keeps_the_input_sampling_density)
 BOOST_AUTO_TEST_CASE(same_result_with_one_or_two_threads)
 {
   const Pipeline& two = pipeline("elephant.off");
-  BOOST_TEST(two.skeletonization->is_parallel());
+  BOOST_TEST(two.skeletonization->options().parallel);
   Skeletonization sequential(*two.mesh);
-  sequential.set_parallel(false);
+  mcs_test::change_options(sequential, [&](auto& o) { o.parallel = false; });
   Skeleton skeleton;
   sequential(skeleton);
   BOOST_TEST(identical(two.refined, skeleton) == "");

@@ -128,8 +128,8 @@ struct Mesh_contraction_skeletonization_options
   /// outside its range.
   void check() const
   {
-    require(std::isfinite(attraction_weight) && attraction_weight > 0., "attraction_weight must be > 0");
-    require(std::isfinite(contraction_strength) && contraction_strength > 0., "contraction_strength must be > 0");
+    require(std::isfinite(attraction_weight) && attraction_weight > 0., "attraction_weight must be a finite number > 0");
+    require(std::isfinite(contraction_strength) && contraction_strength > 0., "contraction_strength must be a finite number > 0");
     require(std::isfinite(initial_contraction_weight) && initial_contraction_weight >= 0.,
             "initial_contraction_weight must be >= 0");
     require(std::isfinite(contraction_weight_growth) && contraction_weight_growth > 1.,
@@ -137,10 +137,10 @@ struct Mesh_contraction_skeletonization_options
     require(volume_ratio_threshold > 0. && volume_ratio_threshold < 1., "volume_ratio_threshold must be in (0, 1)");
     require(max_iterations >= 1, "max_iterations must be >= 1");
     require(proxy_vertex_count == 0 || proxy_vertex_count >= 100, "proxy_vertex_count must be 0 or >= 100");
-    require(std::isfinite(shape_weight) && shape_weight >= 0., "shape_weight must be >= 0");
-    require(std::isfinite(sampling_weight) && sampling_weight >= 0., "sampling_weight must be >= 0");
+    require(std::isfinite(shape_weight) && shape_weight >= 0., "shape_weight must be a finite number >= 0");
+    require(std::isfinite(sampling_weight) && sampling_weight >= 0., "sampling_weight must be a finite number >= 0");
     require(junction_merge_ratio >= 0. && junction_merge_ratio <= 1., "junction_merge_ratio must be in [0, 1]");
-    require(std::isfinite(node_spacing) && node_spacing > 0., "node_spacing must be > 0");
+    require(std::isfinite(node_spacing) && node_spacing > 0., "node_spacing must be a finite number > 0");
   }
 
   /// Whether the two option sets give the same contraction (every option of Step 1 and of the

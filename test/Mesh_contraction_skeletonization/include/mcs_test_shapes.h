@@ -513,6 +513,16 @@ inline Mesh with_degenerate_triangles(const Mesh& mesh, std::size_t count)
   return mesh_from_arrays(points, triangles);
 }
 
+/// Changes the options of a skeletonization `s` (anything with `options()` and `set_options()`):
+/// `change(o)` edits a copy, which is then set.
+template <class Skeletonization, class Change>
+void change_options(Skeletonization& s, Change change)
+{
+  auto options = s.options();
+  change(options);
+  s.set_options(options);
+}
+
 } // namespace mcs_test
 
 #endif // MCS_TEST_SHAPES_H

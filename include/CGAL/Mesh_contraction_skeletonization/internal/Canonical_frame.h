@@ -308,6 +308,44 @@ Canonical_frame canonical_frame(const Points& p, const std::vector<Triangle>* fa
   return winner;
 }
 
+/// The input in its own frame: every step runs there, so that a rotated or rescaled input gives the
+/// same skeleton, rotated or rescaled, and a mirror image the mirrored skeleton.
+struct Canonical_input
+{
+  Canonical_frame frame; // input coordinates -> the coordinates of `mesh`
+  Indexed_mesh mesh;     // canonical vertex order; `mesh.input_index` maps back to the input's
+};
+
+/// The canonical input of a triangle mesh given as positions `xyz` and faces. The frame is computed
+/// over the vertices in canonical order (the faces break ties between a frame and its mirror
+/// image), then the canonical mesh is built from the new coordinates.
+inline Canonical_input make_canonical_input(std::vector<std::array<double, 3> > xyz, std::vector<Triangle> faces)
+{
+  const std::vector<std::size_t> order = canonical_vertex_order(xyz, faces);
+  std::vector<int> position_in_order(xyz.size(), -1);
+  for(std::size_t c = 0; c < order.size(); ++c)
+    position_in_order[order[c]] = static_cast<int>(c);
+  std::vector<Triangle> faces_in_order;
+  faces_in_order.reserve(faces.size());
+  for(const Triangle& f : faces)
+    faces_in_order.push_back({position_in_order[static_cast<std::size_t>(f[0])], position_in_order[static_cast<std::size_t>(f[1])],
+                              position_in_order[static_cast<std::size_t>(f[2])]});
+  Canonical_input result;
+  result.frame = canonical_frame(positions_in_order(xyz, order), &faces_in_order);
+  for(std::array<double, 3>& p : xyz)
+  {
+    const Eigen::RowVector3d q = result.frame.to_canonical(Eigen::RowVector3d(p[0], p[1], p[2]));
+    p = {q(0), q(1), q(2)};
+  }
+  // a left-handed frame mirrors the mesh: reversed faces keep it facing the same way (and give a
+  // mirrored copy the very same canonical mesh)
+  if(result.frame.is_reflection())
+    for(Triangle& f : faces)
+      std::swap(f[1], f[2]);
+  result.mesh = make_canonical_indexed_mesh(xyz, faces);
+  return result;
+}
+
 } // namespace Mesh_contraction_internal
 } // namespace CGAL
 

@@ -23,9 +23,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <future>
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -364,6 +366,40 @@ private:
   double tolerance_ = 0.;
   double box_diagonal_ = 0.;
   Eigen::RowVector3d box_min_ = Eigen::RowVector3d::Zero(), box_max_ = Eigen::RowVector3d::Zero();
+};
+
+/// The refinement's inside test needs a search tree over the input's faces (1 s at 832k faces). It
+/// depends on the input alone, so a second thread builds it while the contraction runs; the result
+/// is the same with one thread or two. The thread works on its own copy of the mesh (the owner may
+/// be moved meanwhile). If no thread can be started, `get()` builds it.
+class Inside_oracle_builder
+{
+public:
+  /// Starts building the oracle of `mesh` on a second thread, unless it is built or being built.
+  void start(const Indexed_mesh& mesh)
+  {
+    if(oracle_ || pending_.valid())
+      return;
+    try
+    {
+      pending_ = std::async(std::launch::async, [mesh]() { return std::make_unique<Inside_oracle>(mesh); });
+    }
+    catch(const std::system_error&)
+    {
+    }
+  }
+
+  /// The oracle of `mesh` (the mesh given to `start()`, if it was called).
+  const Inside_oracle& get(const Indexed_mesh& mesh)
+  {
+    if(!oracle_)
+      oracle_ = pending_.valid() ? pending_.get() : std::make_unique<Inside_oracle>(mesh);
+    return *oracle_;
+  }
+
+private:
+  std::unique_ptr<Inside_oracle> oracle_;
+  std::future<std::unique_ptr<Inside_oracle> > pending_;
 };
 
 } // namespace Mesh_contraction_internal

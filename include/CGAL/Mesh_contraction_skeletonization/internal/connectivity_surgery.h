@@ -130,11 +130,26 @@ public:
 
   Surgery_result run()
   {
+    return run([](double) {});
+  }
+
+  // `progress(fraction)` hears of every hundredth of the faces removed (for a visitor).
+  template <class Progress>
+  Surgery_result run(Progress progress)
+  {
     for(std::size_t i = 0; i < complex_.number_of_vertices(); ++i)
       push_out_edges(static_cast<int>(i));
 
+    const std::size_t initial_faces = complex_.number_of_faces();
+    const std::size_t faces_per_report = std::max<std::size_t>(1, initial_faces / 100);
+    std::size_t next_report = initial_faces > faces_per_report ? initial_faces - faces_per_report : 0;
     while(complex_.number_of_faces() > 0)
     {
+      if(complex_.number_of_faces() <= next_report)
+      {
+        progress(1. - static_cast<double>(complex_.number_of_faces()) / static_cast<double>(initial_faces));
+        next_report = complex_.number_of_faces() > faces_per_report ? complex_.number_of_faces() - faces_per_report : 0;
+      }
       if(queue_.empty())
       {
         if(!exact_rule_only_ && cocycles_.is_active())
@@ -178,6 +193,7 @@ public:
       }
       collapse(e.source, e.target);
     }
+    progress(1.);
     return make_result();
   }
 

@@ -24,23 +24,7 @@
 // Local thickness (Section 8.1): r_k, the mean distance from node k to the vertices of Pi_k
 // (`compute_radii()`).
 //
-// The whole refinement (`Mesh_contraction_skeletonization::refine_embedding()`) runs, in order:
-//   1. `merge_small_terminals()`          spurs of the surgery                  branch_merging.h
-//   2. `centre_nodes()`                   equation (9)                          this header
-//   3. `merge_junctions()`                junction merging                      this header
-//   4. `join_regular_chains()`,           a node every few local radii          region_slicing.h
-//      `slice_long_regions()`
-//   5. `move_nodes_inside()`              no node outside the mesh              node_placement.h
-//   6. `centre_nodes_on_medial_axis()`    regular nodes and junctions centred   node_placement.h
-//   7. `centre_terminal_nodes()`          terminals at their limb's end ball    node_placement.h
-//   8. `merge_branches_inside_junction_balls()`  nubs inside a junction         branch_merging.h
-//      `merge_flush_branches()`          nubs flush with the surface around them   branch_merging.h
-//      `merge_ends_inside_inner_balls()` round ends inside an inner node's ball  branch_merging.h
-//      `collapse_round_components()`     a round component becomes one node   branch_merging.h
-//   9. `split_edges_leaving_the_mesh()`   no edge outside the mesh              node_placement.h
-//  10. `compute_radii()`                  Section 8.1                           this header
-// Steps 1 and 4 to 9 are our additions: the paper leaves nodes outside the mesh where a cross-section
-// is C-shaped (Section 6, last paragraph), and each addition's comment says what it fixed, measured.
+// The order of the whole refinement, with our additions, is written in refinement.h.
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_EMBEDDING_REFINEMENT_H
@@ -67,18 +51,15 @@ namespace Mesh_contraction_internal {
 /// by the loops' mean displacement, which puts it at the loops' centre only if the loops' contracted
 /// vertices sit where the node is. They sit at the borders with the neighbouring nodes, and where the
 /// contraction left a sheet or a thick part (the coarse proxy of a large mesh, a flat torso) the
-/// difference is carried into the node's position. On the 16 meshes of the quality table the mean
-/// centredness rose from 0.545 to 0.566 (higher on every mesh), the samples inside from 99.75% to
-/// 99.80%, and on the proxy of armadillo, Loop 1, from 0.595 to 0.622. Terminals follow the paper
-/// either way. With `at_boundary_loops` false, the paper's equation 9 as written.
+/// difference is carried into the node's position; the loops' own centres give a more central
+/// skeleton on every mesh of the quality table. Terminals follow the paper either way. With `at_boundary_loops` false, the paper's equation 9 as written.
 inline void centre_nodes(Index_skeleton& skeleton, const Indexed_mesh& mesh, const Vertex_adjacency& adjacency,
                          const Positions& contracted, bool at_boundary_loops = true)
 {
   const std::size_t m = skeleton.number_of_nodes();
   const std::vector<int> node = node_of_each_vertex(skeleton, mesh.number_of_vertices());
   // `adjacency`: the mesh's edges at each vertex (the mesh is closed and consistently oriented: each
-  // neighbour is listed once); sorting the unique edges instead made this function take 0.63 s
-  // instead of 0.12 s at 1.12M vertices
+  // neighbour is listed once), which is five times faster than sorting the unique edges
   const std::size_t n = mesh.number_of_vertices();
   const Positions displacement = contracted - mesh.points; // v~_i - v_i
 

@@ -20,15 +20,9 @@
 // factor everywhere: where the input is 4 times denser (a hand or a face modelled finer than the
 // torso), the proxy is too. On a uniform scan this is the plain shortest-edge order. Why: the
 // contraction and the surgery on the proxy then see what they see at full resolution, only coarser.
-// With the squared length alone the proxy was uniform, and it lost the small parts the input had
-// sampled finely. On man x4 (69974 vertices, 5 copies under noise of 0.02 mean edge lengths, as in
-// benchmark/RESULTS.md "Within noise"), with the thin-part stage below, terminals went from 20.2
-// (20-21) to 26.2 (25-27), the direct solve having 27.0 (26-28), and the centredness per vertex from
-// 0.628 (0.616-0.639) to 0.640 (0.626-0.650), against 0.652 (0.643-0.660). Armadillo x4: 18.6 -> 18.0
-// terminals (direct 18.0), 0.752 -> 0.759 (direct 0.757). Elephant x16: 9.8 -> 9.4 terminals (direct
-// 12.0), 0.651 -> 0.654 (direct 0.656). (Garland-Heckbert quadrics, tried first, give an adaptive
-// proxy with large flat triangles; on armadillo x4 it lost the tail and the ears: 11 terminals
-// instead of 17.) Vertices keep their input positions, so the proxy's vertices are a subset of the
+// A uniform proxy (the squared length alone) loses the small parts that the input sampled finely: on
+// man subdivided to 70k vertices it found 20 terminals where the direct solve finds 27, this cost 26.
+// Garland-Heckbert quadrics give large flat triangles that lose tails and ears. Vertices keep their input positions, so the proxy's vertices are a subset of the
 // input's.
 //
 // Thin parts: a proxy of 20000 vertices can have edges too long for a finger (the squared length
@@ -40,10 +34,8 @@
 // length of a uniform proxy of `target` vertices (equilateral triangles of the same total area).
 // Parts thicker than K l keep the first stage's cost; a thinner tube keeps edges of about t / K, i.e. about
 // pi K = 12 edges around its circumference, down to 1/8 of l (a spike thinner than that is not worth
-// the vertices it would take from the rest). Measured before the density term, on man x4: 20-23
-// terminals; armadillo x4 and elephant x16 the same centredness as without this stage. A scale of t
-// over a median thickness instead (every part relative to the others) made armadillo's torso too
-// coarse.
+// the vertices it would take from the rest). The scale is absolute (K l), not relative to a median
+// thickness, so that a thick torso is not coarsened for the sake of thin limbs.
 // The first stage is the same as without this stage, and the diameters are measured on the
 // 4 * target vertex mesh, not the input, so that the rays cost the same (about 0.5 s with their
 // search tree) at any size; the second stage then starts from a sorted list instead of a large heap,
@@ -82,14 +74,10 @@ constexpr std::size_t thickness_stage_factor = 4;
 constexpr double thin_part_edges_per_diameter = 4.;  // K above
 constexpr double smallest_thin_part_scale = 1. / 8.;
 // Height over longest edge below which a collapse may not flatten a face (equilateral: 0.87). Why:
-// on a long thin tube (a helix of radius 0.4 and length 316, 128000 vertices) collapses along the
-// tube, where the flip test lets them pass, made slivers up to 10 long, vertices of valence 114 and
-// a tenth of the faces with an angle above 150 degrees. Their cotangent Laplacian contracted the
-// tube 3000 times less in the first iteration than the input's (volume ratio 1.4e-2 against
-// 4.7e-6), six iterations shrank the whole coil, and the skeleton of the tube got 10 terminals.
-// With 0.2 that proxy has no angle above 150 degrees, valence 14 at most, and a path of 2
-// terminals; on armadillo and man (Loop 1) faces with an angle above 150 degrees go from 3.6% and
-// 1.7% to 0% and 0.6%. 0.1 left 0.9% on the helix.
+// on a long thin tube collapses along the tube, which the flip test lets pass, make slivers of high
+// valence; their cotangent Laplacian hardly contracts the tube, and its skeleton gets spurious
+// terminals (a helix of 128000 vertices: 10 terminals instead of 2). 0.2 keeps every angle of that
+// proxy below 150 degrees.
 constexpr double smallest_face_height = 0.2;
 // The flip test's own bound (the only one before `smallest_face_height`), and the floor of its
 // relaxation.
@@ -504,6 +492,41 @@ private:
   Queue queue_;
   std::vector<std::pair<int, int> > collapses_;
 };
+
+/// The positions of the proxy's vertices in a contraction of the full mesh (`full`: one row per
+/// input vertex), for the surgery on the proxy after a contraction at full resolution.
+inline Positions proxy_positions(const Proxy_mesh& proxy, const Positions& full)
+{
+  Positions result(static_cast<Eigen::Index>(proxy.input_of_proxy.size()), 3);
+  for(std::size_t p = 0; p < proxy.input_of_proxy.size(); ++p)
+    result.row(static_cast<Eigen::Index>(p)) = full.row(static_cast<Eigen::Index>(proxy.input_of_proxy[p]));
+  return result;
+}
+
+/// Every input vertex at the contracted position of the proxy vertex it was collapsed into (`coarse`:
+/// one row per proxy vertex).
+inline void prolongate_positions(const Proxy_mesh& proxy, const Positions& coarse, Positions& fine)
+{
+  fine.resize(static_cast<Eigen::Index>(proxy.proxy_of_vertex.size()), 3);
+  for(std::size_t i = 0; i < proxy.proxy_of_vertex.size(); ++i)
+    fine.row(static_cast<Eigen::Index>(i)) = coarse.row(proxy.proxy_of_vertex[i]);
+}
+
+/// Regions of proxy vertices (`regions[k]`: the proxy vertices of node k) replaced by the input
+/// vertices collapsed into them, in increasing input order.
+inline void regions_to_input_vertices(const Proxy_mesh& proxy, std::vector<std::vector<int> >& regions)
+{
+  std::vector<int> node_of_proxy(proxy.input_of_proxy.size(), -1);
+  for(std::size_t k = 0; k < regions.size(); ++k)
+  {
+    for(int p : regions[k])
+      node_of_proxy[static_cast<std::size_t>(p)] = static_cast<int>(k);
+    regions[k].clear();
+  }
+  for(std::size_t i = 0; i < proxy.proxy_of_vertex.size(); ++i)
+    regions[static_cast<std::size_t>(node_of_proxy[static_cast<std::size_t>(proxy.proxy_of_vertex[i])])]
+      .push_back(static_cast<int>(i));
+}
 
 } // namespace Mesh_contraction_internal
 } // namespace CGAL
