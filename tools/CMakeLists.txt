@@ -4,6 +4,7 @@ add_executable(skeletonize skeletonize.cpp)
 target_link_libraries(skeletonize PRIVATE CGAL::Mesh_contraction_skeletonization)
 # With no INPUT the tool runs on CGAL's elephant, unpacked into the build folder at configure time.
 target_compile_definitions(skeletonize PRIVATE MCS_DEFAULT_MESH="${MCS_MESH_DIR}/elephant.off")
+target_compile_definitions(skeletonize PRIVATE MCS_VERSION="${PROJECT_VERSION}")
 
 if(MCS_BUILD_TESTS)
   find_program(MCS_BASH bash REQUIRED)

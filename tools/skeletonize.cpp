@@ -9,6 +9,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+// (the class's header includes it once it moves onto the options struct)
+#include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_options.h>
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
@@ -19,10 +21,12 @@
 #include <boost/graph/adjacency_list.hpp>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -31,11 +35,15 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <fcntl.h>
 #include <unistd.h>
 #include <vector>
 
 #ifndef MCS_DEFAULT_MESH
 #define MCS_DEFAULT_MESH "elephant.off"
+#endif
+#ifndef MCS_VERSION
+#define MCS_VERSION "unknown"
 #endif
 
 namespace {
@@ -46,6 +54,7 @@ typedef CGAL::Surface_mesh<Point> Mesh;
 typedef CGAL::Mesh_contraction_skeletonization<Mesh> Skeletonization;
 typedef Skeletonization::Skeleton Skeleton;
 typedef CGAL::Triangle_mesh_repair_report Report;
+typedef CGAL::Mesh_contraction_skeletonization_options Skeletonization_options;
 
 enum Exit_code { EXIT_OK = 0, EXIT_OUTPUT_FAILED = 1, EXIT_USAGE = 2, EXIT_BAD_INPUT = 3 };
 
@@ -53,6 +62,7 @@ const char* const program = "skeletonize";
 
 void usage(std::ostream& out)
 {
+  const Skeletonization_options defaults;
   out << "Usage: " << program << " [INPUT] [options]\n"
       << "\n"
       << "Extracts the curve skeleton of a shape by mesh contraction (Au et al., SIGGRAPH 2008).\n"
@@ -60,8 +70,14 @@ void usage(std::ostream& out)
       << "faces); without it the tool runs on CGAL's elephant:\n"
       << "  " << MCS_DEFAULT_MESH << "\n"
       << "\n"
-      << "Outputs (each written to a temporary file in the same folder, then renamed; never over INPUT):\n"
-      << "  --json FILE            result document: input, contraction, skeleton (nodes with id, position,\n"
+      << "Outputs (each written to a temporary file in the same folder, then renamed; never over INPUT).\n"
+      << "FILE '-' is standard output (one output at most; the progress and the summary are on stderr\n"
+      << "anyway). Every FILE's folder is checked before the mesh is read: it must exist and be writable.\n"
+      << "  --json FILE            result document: parameters (every option used, defaults included:\n"
+      << "                         \"skeletonization\" with the library's options by their names,\n"
+      << "                         \"input\" with the input route's, where relative_alpha and\n"
+      << "                         relative_offset 0 mean automatic, and skip_refinement), input,\n"
+      << "                         contraction, skeleton (nodes with id, position,\n"
       << "                         input vertices and radius; edges), surgery, refinement (seconds and\n"
       << "                         what it changed: merged_spurs, junction_merges,\n"
       << "                         joined_chain_nodes, region_slices,\n"
@@ -73,18 +89,21 @@ void usage(std::ostream& out)
       << "  --polylines FILE       skeleton as polylines, one line '2 x1 y1 z1 x2 y2 z2' per edge\n"
       << "  --correspondence FILE  CSV 'vertex,node': the skeleton node of every input vertex\n"
       << "  --contracted FILE      contracted mesh as OFF, with the input's vertex order and faces\n"
-      << "  --svg FILE             picture: front, side and top views of the mesh with the skeleton\n"
+      << "  --svg FILE             picture: front, side and top views of the mesh with the skeleton (a\n"
+      << "                         mesh of more than " << mcs_tool::svg_max_triangles << " triangles is drawn simplified to about\n"
+      << "                         that many by vertex clustering, so that the file stays a few MB)\n"
       << "  --closed-mesh FILE     the closed mesh the skeleton was computed on (the input repaired, its\n"
       << "                         holes filled, or its wrap) as OFF\n"
       << "\n"
       << "Parameters:\n"
-      << "  --contraction-strength K  kappa in W_L^0 = kappa * area / mean face area (> 0, default 2e-3)\n"
-      << "  --attraction-weight W     W_H^0, the initial attraction weight (> 0, default 1)\n"
-      << "  --max-iterations N        maximum contraction iterations (>= 1, default 30); if the volume\n"
+      << "  --contraction-strength K  kappa in W_L^0 = kappa * area / mean face area (> 0, default "
+      << defaults.contraction_strength << ")\n"
+      << "  --attraction-weight W     W_H^0, the initial attraction weight (> 0, default " << defaults.attraction_weight << ")\n"
+      << "  --max-iterations N        maximum contraction iterations (>= 1, default " << defaults.max_iterations << "); if the volume\n"
       << "                            ratio has not reached 1e-6 by then, the result says\n"
       << "                            \"converged\": false and a warning is printed\n"
       << "  --proxy-vertices N        meshes above 2N vertices are contracted on a topology-preserving\n"
-      << "                            proxy of about N vertices (default 20000); 0: full resolution\n"
+      << "                            proxy of about N vertices (default " << defaults.proxy_vertex_count << "); 0: full resolution\n"
       << "  --uniform-proxy           a proxy that only keeps the input's sampling density (default:\n"
       << "                            parts thinner than 4 proxy edges, such as fingers, also finer)\n"
       << "  --full-resolution-contraction\n"
@@ -92,7 +111,7 @@ void usage(std::ostream& out)
       << "                            (the direct solve: the same skeleton within noise, several times\n"
       << "                            slower; the JSON's \"contraction\" says \"on_proxy\": false)\n"
       << "  --node-spacing S          length of a node's slice along its branch, in local radii\n"
-      << "                            (> 0, default 0.75; larger: sparser skeletons)\n"
+      << "                            (> 0, default " << defaults.node_spacing << "; larger: sparser skeletons)\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
       << "\n"
       << "Input route (see the user manual, \"Input routes\"):\n"
@@ -138,10 +157,12 @@ void usage(std::ostream& out)
       << "Other:\n"
       << "  --quiet                   no progress lines or repair notices (warnings and errors remain)\n"
       << "  --help                    this text\n"
+      << "  --version                 the program's version\n"
       << "\n"
       << "Progress: one line per contraction iteration on stderr.\n"
-      << "Exit status: 0 success; 1 an output file could not be written; 2 usage error (unknown option,\n"
-      << "bad value, an output equal to INPUT); 3 the input cannot be processed (missing, empty,\n"
+      << "Exit status: 0 success; 1 an output file could not be written after the work; 2 usage error\n"
+      << "(unknown option, bad value, an output equal to INPUT, two outputs on '-', an output whose folder\n"
+      << "does not exist or is not writable, or that is a folder); 3 the input cannot be processed (missing, empty,\n"
       << "garbage or truncated file, unknown extension, NaN/infinite coordinates, coordinates above\n"
       << "1e150 in magnitude or a mesh less than 1e-150 across, a flat input, with --wrap never an\n"
       << "open mesh without --fill-holes or an unrepairable surface, solver failure), with a one-line\n"
@@ -153,19 +174,25 @@ struct Usage_error
   std::string message;
 };
 
+// The output file name that means standard output.
+const char* const standard_output = "-";
+
 struct Options
 {
   std::string input = MCS_DEFAULT_MESH;
   std::string json, obj, polylines, correspondence, contracted, svg, closed_mesh;
-  double contraction_strength = 2e-3;
-  double node_spacing = 0.75;
-  double attraction_weight = 1.;
-  std::size_t proxy_vertices = 20000;
-  std::size_t max_iterations = 30;
-  bool uniform_proxy = false;
-  bool full_resolution_contraction = false;
-  bool skip_refinement = false, quiet = false, fill_holes = false, repair = true, help = false;
+  // The library's options, filled from the command line (the defaults are the library's).
+  Skeletonization_options skeletonization;
+  // The input route's, with fill_holes and repair.
   CGAL::Skeletonizable_mesh_options route;
+  bool skip_refinement = false, quiet = false, help = false, version = false;
+
+  // Every output option with its file name (empty when not asked for).
+  std::vector<std::pair<const char*, const std::string*> > outputs() const
+  {
+    return {{"--json", &json}, {"--obj", &obj}, {"--polylines", &polylines}, {"--correspondence", &correspondence},
+            {"--contracted", &contracted}, {"--svg", &svg}, {"--closed-mesh", &closed_mesh}};
+  }
 };
 
 double parse_fraction(const std::string& option, const std::string& value)
@@ -213,12 +240,13 @@ Options parse(int argc, char** argv)
       return true;
     };
     if(arg == "--help" || arg == "-h") o.help = flag();
+    else if(arg == "--version") o.version = flag();
     else if(arg == "--quiet" || arg == "-q") o.quiet = flag();
     else if(arg == "--skip-refinement") o.skip_refinement = flag();
-    else if(arg == "--uniform-proxy") o.uniform_proxy = flag();
-    else if(arg == "--full-resolution-contraction") o.full_resolution_contraction = flag();
-    else if(arg == "--fill-holes") o.fill_holes = flag();
-    else if(arg == "--no-repair") o.repair = !flag();
+    else if(arg == "--uniform-proxy") o.skeletonization.proxy_adapts_to_thickness = !flag();
+    else if(arg == "--full-resolution-contraction") o.skeletonization.contract_at_full_resolution = flag();
+    else if(arg == "--fill-holes") o.route.fill_holes = flag();
+    else if(arg == "--no-repair") o.route.repair = !flag();
     else if(arg == "--keep-outliers") o.route.remove_outliers = !flag();
     else if(arg == "--wrap")
     {
@@ -237,9 +265,9 @@ Options parse(int argc, char** argv)
     else if(arg == "--contracted") o.contracted = next();
     else if(arg == "--svg") o.svg = next();
     else if(arg == "--closed-mesh") o.closed_mesh = next();
-    else if(arg == "--contraction-strength") o.contraction_strength = parse_positive(arg, next());
-    else if(arg == "--attraction-weight") o.attraction_weight = parse_positive(arg, next());
-    else if(arg == "--node-spacing") o.node_spacing = parse_positive(arg, next());
+    else if(arg == "--contraction-strength") o.skeletonization.contraction_strength = parse_positive(arg, next());
+    else if(arg == "--attraction-weight") o.skeletonization.attraction_weight = parse_positive(arg, next());
+    else if(arg == "--node-spacing") o.skeletonization.node_spacing = parse_positive(arg, next());
     else if(arg == "--max-iterations")
     {
       const std::string v = next();
@@ -247,7 +275,7 @@ Options parse(int argc, char** argv)
       const long long n = std::strtoll(v.c_str(), &end, 10);
       if(v.empty() || *end != '\0' || n < 1 || n > 100000)
         throw Usage_error{"--max-iterations needs an integer in [1, 100000], got '" + v + "'"};
-      o.max_iterations = static_cast<std::size_t>(n);
+      o.skeletonization.max_iterations = static_cast<std::size_t>(n);
     }
     else if(arg == "--proxy-vertices")
     {
@@ -256,7 +284,7 @@ Options parse(int argc, char** argv)
       const long long n = std::strtoll(v.c_str(), &end, 10);
       if(v.empty() || *end != '\0' || (n != 0 && n < 100) || n > 100000000)
         throw Usage_error{"--proxy-vertices needs 0 or an integer in [100, 1e8], got '" + v + "'"};
-      o.proxy_vertices = static_cast<std::size_t>(n);
+      o.skeletonization.proxy_vertex_count = static_cast<std::size_t>(n);
     }
     else if(arg.size() > 1 && arg[0] == '-')
       throw Usage_error{"unknown option '" + arg + "'"};
@@ -268,9 +296,15 @@ Options parse(int argc, char** argv)
       have_input = true;
     }
   }
-  for(const std::string* out : {&o.json, &o.obj, &o.polylines, &o.correspondence, &o.contracted, &o.svg, &o.closed_mesh})
-    if(out != nullptr && !out->empty() && out->back() == '/')
-      throw Usage_error{"output '" + *out + "' is a folder"};
+  const char* on_standard_output = nullptr;
+  for(const auto& out : o.outputs())
+  {
+    if(*out.second != standard_output)
+      continue;
+    if(on_standard_output != nullptr)
+      throw Usage_error{std::string(on_standard_output) + " and " + out.first + " both write to standard output ('-')"};
+    on_standard_output = out.first;
+  }
   return o;
 }
 
@@ -347,13 +381,56 @@ extern "C" void on_signal(int sig)
   std::raise(sig);
 }
 
-bool write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, std::string& error)
+// The folder of an output and the temporary file beside it that the write goes to.
+std::filesystem::path folder_of(const std::string& path)
+{
+  const std::filesystem::path target(path);
+  return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+}
+
+std::string temporary_path(const std::string& path)
+{
+  const std::filesystem::path target(path);
+  return (folder_of(path) / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+}
+
+// Throws a Usage_error when the output `path` of `option` cannot be written: it is a folder, its
+// folder does not exist or is not writable. Called before the mesh is read, so that a mistyped
+// folder costs no computation. It creates and removes the temporary file that the write will use,
+// and touches nothing else: an existing output stays as it is until the work is done.
+void check_writable(const char* option, const std::string& path)
 {
   namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const std::string temporary =
-    (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+  const std::string name = std::string(option) + " " + path;
+  std::error_code ec;
+  if(path.back() == '/' || fs::is_directory(path, ec))
+    throw Usage_error{name + ": is a folder"};
+  const fs::path folder = folder_of(path);
+  if(!fs::exists(folder, ec))
+    throw Usage_error{name + ": the folder '" + folder.string() + "' does not exist"};
+  if(!fs::is_directory(folder, ec))
+    throw Usage_error{name + ": '" + folder.string() + "' is not a folder"};
+  const std::string temporary = temporary_path(path);
+  if(temporary.size() >= sizeof(temporary_name))
+    throw Usage_error{name + ": path too long"};
+  // Permissions alone do not say it (a read-only file system, access control lists): try.
+  std::snprintf(temporary_name, sizeof(temporary_name), "%s", temporary.c_str());
+  writing = 1;
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  const int open_error = errno;
+  if(fd >= 0)
+  {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+  }
+  writing = 0;
+  if(fd < 0 && open_error != EEXIST) // EEXIST: a leftover of a killed run, which the write replaces
+    throw Usage_error{name + ": cannot write in the folder '" + folder.string() + "' (" + std::strerror(open_error) + ")"};
+}
+
+bool write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, std::string& error)
+{
+  const std::string temporary = temporary_path(path);
   if(temporary.size() >= sizeof(temporary_name))
   {
     error = path + ": path too long";
@@ -381,6 +458,16 @@ bool write_atomically(const std::string& path, const std::function<void(std::ost
   }
   writing = 0;
   return ok;
+}
+
+// An output on '-'; not atomic, as a pipe cannot be.
+bool write_to_standard_output(const std::function<void(std::ostream&)>& write, std::string& error)
+{
+  write(std::cout);
+  std::cout.flush();
+  if(!std::cout)
+    error = "standard output: cannot write";
+  return static_cast<bool>(std::cout);
 }
 
 std::string json_string(const std::string& s)
@@ -413,6 +500,22 @@ std::string json_number(double x)
   return s.str();
 }
 
+// For the parameters, which a person reads: the shortest of 15 to 17 digits that reads back as x
+// (0.1, not 0.10000000000000001).
+std::string json_short_number(double x)
+{
+  if(!std::isfinite(x))
+    return "null";
+  char buffer[32];
+  for(int precision = 15; precision <= 17; ++precision)
+  {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, x);
+    if(std::strtod(buffer, nullptr) == x)
+      break;
+  }
+  return buffer;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -434,16 +537,84 @@ struct Result
   std::vector<std::size_t> node_of_input;                     // per input vertex
 };
 
+// Sets every option of `options` on `skeletonization`.
+void apply_options(Skeletonization& skeletonization, const Skeletonization_options& options)
+{
+  skeletonization.set_attraction_weight(options.attraction_weight);
+  skeletonization.set_contraction_strength(options.contraction_strength);
+  skeletonization.set_initial_contraction_weight(options.initial_contraction_weight);
+  skeletonization.set_contraction_weight_growth(options.contraction_weight_growth);
+  skeletonization.set_volume_ratio_threshold(options.volume_ratio_threshold);
+  skeletonization.set_max_iterations(options.max_iterations);
+  skeletonization.set_proxy_vertex_count(options.proxy_vertex_count);
+  skeletonization.set_proxy_adapts_to_thickness(options.proxy_adapts_to_thickness);
+  skeletonization.set_contract_at_full_resolution(options.contract_at_full_resolution);
+  skeletonization.set_shape_weight(options.shape_weight);
+  skeletonization.set_sampling_weight(options.sampling_weight);
+  skeletonization.set_junction_merge_ratio(options.junction_merge_ratio);
+  skeletonization.set_centre_at_boundary_loops(options.centre_at_boundary_loops);
+  skeletonization.set_split_edges_leaving_the_mesh(options.split_edges_leaving_the_mesh);
+  skeletonization.set_slice_long_regions(options.slice_long_regions);
+  skeletonization.set_node_spacing(options.node_spacing);
+  skeletonization.set_merge_small_terminal_nodes(options.merge_small_terminal_nodes);
+  skeletonization.set_centre_terminal_nodes(options.centre_terminal_nodes);
+  skeletonization.set_centre_nodes_on_medial_axis(options.centre_nodes_on_medial_axis);
+  skeletonization.set_merge_branches_inside_junction_balls(options.merge_branches_inside_junction_balls);
+  skeletonization.set_merge_flush_branches(options.merge_flush_branches);
+  skeletonization.set_merge_round_ends(options.merge_round_ends);
+  skeletonization.set_collapse_round_components(options.collapse_round_components);
+  skeletonization.set_parallel(options.parallel);
+}
+
+// The JSON's "parameters": every option the run used, by the library's names (every field of
+// Mesh_contraction_skeletonization_options and of Skeletonizable_mesh_options; a field added there
+// belongs here too, check_outputs.py lists them), in the units the command line takes.
+void write_parameters(std::ostream& out, const Options& o)
+{
+  const Skeletonization_options& s = o.skeletonization;
+  const auto boolean = [](bool b) { return b ? "true" : "false"; };
+  out << "  \"parameters\": {\n    \"skeletonization\": {"
+      << "\"attraction_weight\": " << json_short_number(s.attraction_weight)
+      << ", \"contraction_strength\": " << json_short_number(s.contraction_strength)
+      << ", \"initial_contraction_weight\": " << json_short_number(s.initial_contraction_weight)
+      << ", \"contraction_weight_growth\": " << json_short_number(s.contraction_weight_growth)
+      << ", \"volume_ratio_threshold\": " << json_short_number(s.volume_ratio_threshold)
+      << ", \"max_iterations\": " << s.max_iterations
+      << ",\n      \"proxy_vertex_count\": " << s.proxy_vertex_count
+      << ", \"proxy_adapts_to_thickness\": " << boolean(s.proxy_adapts_to_thickness)
+      << ", \"contract_at_full_resolution\": " << boolean(s.contract_at_full_resolution)
+      << ",\n      \"shape_weight\": " << json_short_number(s.shape_weight)
+      << ", \"sampling_weight\": " << json_short_number(s.sampling_weight)
+      << ",\n      \"junction_merge_ratio\": " << json_short_number(s.junction_merge_ratio)
+      << ", \"centre_at_boundary_loops\": " << boolean(s.centre_at_boundary_loops)
+      << ", \"split_edges_leaving_the_mesh\": " << boolean(s.split_edges_leaving_the_mesh)
+      << ", \"slice_long_regions\": " << boolean(s.slice_long_regions)
+      << ", \"node_spacing\": " << json_short_number(s.node_spacing)
+      << ",\n      \"merge_small_terminal_nodes\": " << boolean(s.merge_small_terminal_nodes)
+      << ", \"centre_terminal_nodes\": " << boolean(s.centre_terminal_nodes)
+      << ", \"centre_nodes_on_medial_axis\": " << boolean(s.centre_nodes_on_medial_axis)
+      << ",\n      \"merge_branches_inside_junction_balls\": " << boolean(s.merge_branches_inside_junction_balls)
+      << ", \"merge_flush_branches\": " << boolean(s.merge_flush_branches)
+      << ", \"merge_round_ends\": " << boolean(s.merge_round_ends)
+      << ", \"collapse_round_components\": " << boolean(s.collapse_round_components)
+      << ", \"parallel\": " << boolean(s.parallel) << "},\n";
+  const CGAL::Skeletonizable_mesh_options& r = o.route;
+  out << "    \"input\": {\"wrap\": \""
+      << (r.wrap == CGAL::Input_wrap_mode::ALWAYS ? "always" : r.wrap == CGAL::Input_wrap_mode::NEVER ? "never" : "auto")
+      << "\", \"relative_alpha\": " << json_short_number(r.relative_alpha)
+      << ", \"relative_offset\": " << json_short_number(r.relative_offset)
+      << ", \"remove_outliers\": " << boolean(r.remove_outliers) << ", \"fill_holes\": " << boolean(r.fill_holes)
+      << ", \"repair\": " << boolean(r.repair) << "},\n"
+      << "    \"skip_refinement\": " << boolean(o.skip_refinement) << "\n  },\n";
+}
+
 int run(const Options& o)
 {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::pair<const char*, const std::string*> > outputs = {
-    {"--json", &o.json}, {"--obj", &o.obj}, {"--polylines", &o.polylines},
-    {"--correspondence", &o.correspondence}, {"--contracted", &o.contracted}, {"--svg", &o.svg},
-    {"--closed-mesh", &o.closed_mesh}};
+  const std::vector<std::pair<const char*, const std::string*> > outputs = o.outputs();
   for(std::size_t i = 0; i < outputs.size(); ++i)
   {
-    if(outputs[i].second->empty())
+    if(outputs[i].second->empty() || *outputs[i].second == standard_output)
       continue;
     if(same_file(*outputs[i].second, o.input))
       throw Usage_error{std::string(outputs[i].first) + " " + *outputs[i].second + " is the input file; refusing to overwrite it"};
@@ -451,6 +622,9 @@ int run(const Options& o)
       if(!outputs[j].second->empty() && same_file(*outputs[i].second, *outputs[j].second))
         throw Usage_error{std::string(outputs[i].first) + " and " + outputs[j].first + " name the same file"};
   }
+  for(const auto& output : outputs)
+    if(!output.second->empty() && *output.second != standard_output)
+      check_writable(output.first, *output.second);
 
   // --- Read and repair.
   std::vector<Point> points;
@@ -459,10 +633,7 @@ int run(const Options& o)
   Report report;
   std::string cgal_output;
   read_input(o.input, points, polygons, cgal_output);
-  CGAL::Skeletonizable_mesh_options input_options = o.route;
-  input_options.fill_holes = o.fill_holes;
-  input_options.repair = o.repair;
-  const CGAL::Input_wrap_report route = CGAL::make_skeletonizable_mesh(points, polygons, mesh, report, o.input, input_options);
+  const CGAL::Input_wrap_report route = CGAL::make_skeletonizable_mesh(points, polygons, mesh, report, o.input, o.route);
   if(!o.quiet)
   {
     if(!cgal_output.empty())
@@ -473,13 +644,7 @@ int run(const Options& o)
 
   // --- The three steps.
   Skeletonization skeletonization(mesh);
-  skeletonization.set_contraction_strength(o.contraction_strength);
-  skeletonization.set_node_spacing(o.node_spacing);
-  skeletonization.set_attraction_weight(o.attraction_weight);
-  skeletonization.set_max_iterations(o.max_iterations);
-  skeletonization.set_proxy_vertex_count(o.proxy_vertices);
-  skeletonization.set_proxy_adapts_to_thickness(!o.uniform_proxy);
-  skeletonization.set_contract_at_full_resolution(o.full_resolution_contraction);
+  apply_options(skeletonization, o.skeletonization);
 
   Result r;
   auto step_start = std::chrono::steady_clock::now();
@@ -624,7 +789,9 @@ int run(const Options& o)
   r.total_seconds = seconds_since(start);
   if(!o.json.empty())
     writers.emplace_back(o.json, [&](std::ostream& out) {
-      out << "{\n  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
+      out << "{\n";
+      write_parameters(out, o);
+      out << "  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
           << ", \"faces\": " << report.number_of_input_faces << ", \"route\": \""
           << (route.route == CGAL::Input_route::WRAPPED         ? "wrapped"
               : route.route == CGAL::Input_route::SHELLS_UNITED ? "shells_united"
@@ -675,7 +842,7 @@ int run(const Options& o)
   for(const auto& w : writers)
   {
     std::string error;
-    if(!write_atomically(w.first, w.second, error))
+    if(!(w.first == standard_output ? write_to_standard_output(w.second, error) : write_atomically(w.first, w.second, error)))
     {
       std::cerr << program << ": error: " << error << "\n";
       status = EXIT_OUTPUT_FAILED;
@@ -708,6 +875,11 @@ int main(int argc, char** argv)
     if(options.help)
     {
       usage(std::cout);
+      return EXIT_OK;
+    }
+    if(options.version)
+    {
+      std::cout << program << " " << MCS_VERSION << "\n";
       return EXIT_OK;
     }
     return run(options);

@@ -9,6 +9,15 @@
 // drawn on top: edges, then one circle per node whose radius is the node's local thickness, with
 // terminals (degree 1), junctions (degree >= 3) and isolated nodes (degree 0) in their own colours.
 // Plain SVG 1.1, no scripts, no external resources.
+//
+// Every triangle is a polygon of about 95 bytes in each of the three views, so a large mesh would
+// give a picture of hundreds of MB (830k triangles: 236 MB). A mesh of more than
+// `svg_max_triangles` triangles is therefore drawn simplified by vertex clustering (Rossignac and
+// Borrel 1993): its vertices are snapped to a uniform grid, each occupied cell becomes one vertex at
+// the mean of its vertices, triangles whose corners fall into fewer than three cells and repeated
+// triangles are dropped. The cell is chosen so that at most `svg_max_triangles` remain; the result
+// covers the surface to within a cell (below 3 pixels at that size), so the silhouette stays as it
+// was, and it depends only on the mesh (no randomness). Smaller meshes are drawn as they are.
 
 #ifndef MCS_TOOLS_SVG_WRITER_H
 #define MCS_TOOLS_SVG_WRITER_H
@@ -16,14 +25,20 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <ostream>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
 namespace mcs_tool {
+
+/// The most triangles the picture draws (in each view): 3 x 15,000 polygons, about 4.5 MB.
+constexpr std::size_t svg_max_triangles = 15000;
 
 struct Svg_scene
 {
@@ -72,13 +87,117 @@ inline std::string escape(const std::string& s)
   return out;
 }
 
+struct Triangle_hash
+{
+  std::size_t operator()(const std::array<std::size_t, 3>& t) const
+  {
+    std::size_t h = t[0];
+    h = h * 1000003u ^ t[1];
+    return h * 1000003u ^ t[2];
+  }
+};
+
+// Vertex clustering of (points, triangles) on a grid of cell `cell`: the simplified triangles, in
+// the order of the triangles they come from, their corners indices into `cluster_points`.
+inline std::vector<std::array<std::size_t, 3> > cluster(const std::vector<std::array<double, 3> >& points,
+                                                         const std::vector<std::array<std::size_t, 3> >& triangles,
+                                                         const std::array<double, 3>& lo, double cell,
+                                                         std::vector<std::array<double, 3> >& cluster_points)
+{
+  std::unordered_map<std::uint64_t, std::size_t> cluster_of_cell;
+  std::vector<std::size_t> cluster_of_point(points.size());
+  std::vector<std::size_t> size;
+  cluster_points.clear();
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    std::uint64_t key = 0;
+    for(int k = 0; k < 3; ++k) // 21 bits per axis: the grid has at most 2^20 cells per side
+      key = key << 21 | static_cast<std::uint64_t>(std::floor((points[i][k] - lo[k]) / cell));
+    const auto inserted = cluster_of_cell.emplace(key, cluster_points.size());
+    if(inserted.second)
+    {
+      cluster_points.push_back({0., 0., 0.});
+      size.push_back(0);
+    }
+    const std::size_t c = inserted.first->second;
+    cluster_of_point[i] = c;
+    for(int k = 0; k < 3; ++k)
+      cluster_points[c][k] += points[i][k];
+    ++size[c];
+  }
+  for(std::size_t c = 0; c < cluster_points.size(); ++c)
+    for(int k = 0; k < 3; ++k)
+      cluster_points[c][k] /= static_cast<double>(size[c]);
+  std::vector<std::array<std::size_t, 3> > kept;
+  std::unordered_set<std::array<std::size_t, 3>, Triangle_hash> seen;
+  for(const auto& t : triangles)
+  {
+    const std::array<std::size_t, 3> c = {cluster_of_point[t[0]], cluster_of_point[t[1]], cluster_of_point[t[2]]};
+    if(c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
+      continue;
+    std::array<std::size_t, 3> sorted = c;
+    std::sort(sorted.begin(), sorted.end());
+    if(seen.insert(sorted).second)
+      kept.push_back(c);
+  }
+  return kept;
+}
+
+// `scene` with its mesh simplified to at most `max_triangles` triangles (see the file's comment).
+inline Svg_scene simplified(const Svg_scene& scene, std::size_t max_triangles)
+{
+  std::array<double, 3> lo, hi;
+  lo.fill(std::numeric_limits<double>::infinity());
+  hi.fill(-std::numeric_limits<double>::infinity());
+  for(const auto& p : scene.mesh_points)
+    for(int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  double area = 0.;
+  for(const auto& t : scene.triangles)
+  {
+    const auto& a = scene.mesh_points[t[0]];
+    const auto& b = scene.mesh_points[t[1]];
+    const auto& c = scene.mesh_points[t[2]];
+    const std::array<double, 3> u = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const std::array<double, 3> v = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    area += 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) + std::pow(u[2] * v[0] - u[0] * v[2], 2)
+                            + std::pow(u[0] * v[1] - u[1] * v[0], 2));
+  }
+  Svg_scene result = scene;
+  if(!(extent > 0.) || !std::isfinite(extent) || !std::isfinite(area))
+    return result;
+  // About two triangles per occupied cell, and area / cell^2 cells on the surface; then coarser
+  // until the budget holds (a few rounds; never finer than 2^-20 of the extent).
+  double cell = std::max(std::sqrt(2. * area / static_cast<double>(max_triangles)), extent / (1 << 20));
+  for(;;)
+  {
+    std::vector<std::array<double, 3> > points;
+    std::vector<std::array<std::size_t, 3> > triangles = cluster(scene.mesh_points, scene.triangles, lo, cell, points);
+    if(triangles.size() <= max_triangles || cell > extent)
+    {
+      result.mesh_points.swap(points);
+      result.triangles.swap(triangles);
+      return result;
+    }
+    cell *= 1.1 * std::sqrt(static_cast<double>(triangles.size()) / static_cast<double>(max_triangles));
+  }
+}
+
 } // namespace svg_detail
 
-/// Writes `scene` as an SVG document to `out`.
-inline void write_svg(std::ostream& out, const Svg_scene& scene)
+/// Writes `scene` as an SVG document to `out`; a mesh of more than `svg_max_triangles` triangles is
+/// drawn simplified (see the file's comment), with a note in the picture.
+inline void write_svg(std::ostream& out, const Svg_scene& input_scene)
 {
   using svg_detail::number;
   using svg_detail::project;
+  const bool simplify = input_scene.triangles.size() > svg_max_triangles;
+  const Svg_scene simplified_scene = simplify ? svg_detail::simplified(input_scene, svg_max_triangles) : Svg_scene();
+  const Svg_scene& scene = simplify ? simplified_scene : input_scene;
   const double panel = 360., margin = 20., header = 40., footer = 30.;
   const char* const view_names[3] = {"front (x right, y up)", "side (-z right, y up)", "top (x right, -z up)"};
 
@@ -93,7 +212,7 @@ inline void write_svg(std::ostream& out, const Svg_scene& scene)
       hi[i] = std::max(hi[i], p[i]);
     }
   };
-  for(const auto& p : scene.mesh_points)
+  for(const auto& p : input_scene.mesh_points) // the simplified mesh's frame is the mesh's
     extend(p);
   for(const auto& p : scene.node_points)
     extend(p);
@@ -131,6 +250,9 @@ inline void write_svg(std::ostream& out, const Svg_scene& scene)
     };
     out << "<g>\n<text x=\"" << number(view * panel + margin) << "\" y=\"" << number(header + panel + 18.)
         << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#444\">" << view_names[view] << "</text>\n";
+    if(simplify && view == 0)
+      out << "<text x=\"" << number(margin) << "\" y=\"36\" font-family=\"sans-serif\" font-size=\"10\" fill=\"#444\">mesh drawn simplified: "
+          << scene.triangles.size() << " of " << input_scene.triangles.size() << " triangles</text>\n";
 
     // Painter's algorithm: far triangles first.
     std::vector<std::pair<double, std::size_t> > order;

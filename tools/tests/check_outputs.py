@@ -3,12 +3,13 @@
 # Usage: check_outputs.py JSON INPUT_VERTICES [--components C] [--cycles L] [--converged true|false]
 #          [--csv FILE] [--obj FILE] [--polylines FILE] [--contracted FILE INPUT_FACES] [--svg FILE]
 #          [--same-node A B]... [--refined true|false] [--tunnels T] [--homotopic true|false]
+#          [--parameter GROUP.NAME VALUE]...  (e.g. --parameter skeletonization.node_spacing 2)
 import json
 import math
 import sys
 import xml.etree.ElementTree as ET
 
-TOP_KEYS = {"input", "contraction", "skeleton", "surgery", "refinement", "topology", "total_seconds"}
+TOP_KEYS = {"parameters", "input", "contraction", "skeleton", "surgery", "refinement", "topology", "total_seconds"}
 KEYS = {
     "input": {"path", "vertices", "faces", "route", "filled_holes"},
     "contraction": {"iterations", "volume_ratio", "converged", "on_proxy", "seconds"},
@@ -19,6 +20,19 @@ KEYS = {
     "topology": {"tunnels", "cycles", "homotopic"},
 }
 NODE_KEYS = {"id", "position", "vertices", "radius"}
+# parameters: every field of CGAL::Mesh_contraction_skeletonization_options and of
+# CGAL::Skeletonizable_mesh_options, by their names, and the tool's own skip_refinement
+PARAMETER_KEYS = {
+    "skeletonization": {
+        "attraction_weight", "contraction_strength", "initial_contraction_weight", "contraction_weight_growth",
+        "volume_ratio_threshold", "max_iterations", "proxy_vertex_count", "proxy_adapts_to_thickness",
+        "contract_at_full_resolution", "shape_weight", "sampling_weight", "junction_merge_ratio",
+        "centre_at_boundary_loops", "split_edges_leaving_the_mesh", "slice_long_regions", "node_spacing",
+        "merge_small_terminal_nodes", "centre_terminal_nodes", "centre_nodes_on_medial_axis",
+        "merge_branches_inside_junction_balls", "merge_flush_branches", "merge_round_ends",
+        "collapse_round_components", "parallel"},
+    "input": {"wrap", "relative_alpha", "relative_offset", "remove_outliers", "fill_holes", "repair"},
+}
 # input.wrap: present exactly when the input was wrapped
 WRAP_KEYS = {"reason", "alpha", "offset", "vertices", "faces", "removed_outliers", "dropped_components",
              "dropped_cavities", "largest_mapping_distance", "seconds"}
@@ -57,6 +71,14 @@ def main(argv):
     for k, keys in KEYS.items():
         if set(doc[k]) - {"wrap"} != keys:
             fail("keys of %s: %s" % (k, sorted(doc[k])))
+    parameters = doc["parameters"]
+    if set(parameters) != set(PARAMETER_KEYS) | {"skip_refinement"} or not isinstance(parameters["skip_refinement"], bool):
+        fail("parameters: %s" % sorted(parameters))
+    for k, keys in PARAMETER_KEYS.items():
+        if set(parameters[k]) != keys:
+            fail("keys of parameters.%s: %s" % (k, sorted(set(parameters[k]) ^ keys)))
+        if not all(isinstance(v, (bool, str)) or finite(v) for v in parameters[k].values()):
+            fail("parameters.%s: %s" % (k, parameters[k]))
     route = doc["input"]["route"]
     if route not in ("as_given", "holes_filled", "shells_united", "wrapped"):
         fail("input.route = %r" % route)
@@ -157,6 +179,19 @@ def main(argv):
             if len(nodes) != expected or counts["merged_branch_nodes"] < counts["merged_branches"]:
                 fail("%d nodes after the refinement, %d before, counts %s" % (len(nodes), before, counts))
             i += 2
+        elif o == "--parameter":
+            group, name = opts[i + 1].split(".") if "." in opts[i + 1] else (None, opts[i + 1])
+            value = parameters[group][name] if group else parameters[name]
+            expected = opts[i + 2]
+            if isinstance(value, bool):
+                ok = value == (expected == "true") and expected in ("true", "false")
+            elif isinstance(value, str):
+                ok = value == expected
+            else:
+                ok = math.isclose(value, float(expected), rel_tol=1e-12)
+            if not ok:
+                fail("parameters.%s = %r, expected %s" % (opts[i + 1], value, expected))
+            i += 3
         elif o == "--same-node":
             a, b = int(opts[i + 1]), int(opts[i + 2])
             if node_of[a] != node_of[b]:

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # Writes the small test meshes of the tool's tests (good and broken ones) into a folder, so that no
 # mesh file is committed and each test documents in code what is wrong with its input.
-# Usage: make_meshes.py FOLDER
+# Usage: make_meshes.py FOLDER [--large]
+#   --large: only the large meshes (a few MB, written by the cases that need them)
 import math
 import os
 import struct
@@ -94,6 +95,11 @@ def main():
     d = sys.argv[1]
     os.makedirs(d, exist_ok=True)
     p = lambda name: os.path.join(d, name)
+    if sys.argv[2:] == ["--large"]:
+        # 47,680 triangles: more than the SVG draws (svg_writer.h: svg_max_triangles)
+        lv, lf = ellipsoid(rings=150, segments=160)
+        off(p("ellipsoid_large.off"), lv, lf, fmt="%.9g")
+        return
 
     off(p("tetrahedron.off"), TETRA_V, TETRA_F)
     obj(p("tetrahedron.obj"), TETRA_V, TETRA_F)

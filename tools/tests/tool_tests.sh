@@ -33,10 +33,14 @@ help)
   run 0 --help
   for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --full-resolution-contraction --quiet \
                 --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair \
-                --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh; do
+                --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh --version; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
   grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
+  grep -q "FILE '-' is standard output" out.txt || fail "--help does not say what '-' means"
+  run 0 --version
+  grep -Eqx "skeletonize [0-9]+\.[0-9]+\.[0-9]+" out.txt || fail "--version printed '$(cat out.txt)'"
+  [ ! -s err.txt ] || fail "--version wrote on stderr: $(cat err.txt)"
   ;;
 usage_errors)
   run 2 --no-such-option; stderr_has "unknown option"; one_line
@@ -51,6 +55,9 @@ usage_errors)
   run 2 m/tetrahedron.off m/cube_quads.off; stderr_has "more than one input"
   run 2 m/tetrahedron.off --quiet=yes
   run 2 m/tetrahedron.off --json a.json --obj a.json; stderr_has "same file"
+  run 2 m/tetrahedron.off --json - --obj -; stderr_has "^skeletonize: --json and --obj both write to standard output"; one_line
+  run 2 m/tetrahedron.off --svg - --closed-mesh=-; stderr_has "--svg and --closed-mesh both write to standard output"
+  run 2 --version=1; stderr_has "takes no value"
   ;;
 missing_empty_garbage)
   for f in m/does_not_exist.off m/empty.off m/garbage.off m/garbage_text.off m/truncated.off m/bad_index.off m/no_faces.off; do
@@ -124,6 +131,56 @@ cube_quads)
 octahedron)
   run 0 m/octahedron.off --json o.json --svg o.svg
   check o.json 6 --components 1 --cycles 0 --svg o.svg
+  grep -q "simplified" o.svg && fail "the SVG of an octahedron says it is simplified"
+  # '-' is standard output: the JSON alone there, parseable; progress and summary on stderr; no
+  # file named '-'
+  run 0 m/octahedron.off --json - --obj o.obj
+  check out.txt 6 --components 1 --cycles 0 --obj o.obj
+  stderr_has "contraction iteration 1"
+  stderr_has "^skeletonize: m/octahedron.off: [0-9]+ nodes, [0-9]+ edges"
+  [ ! -e ./- ] || fail "a file named '-' was written"
+  for opt in --obj --polylines --correspondence --contracted --svg --closed-mesh; do
+    run 0 m/octahedron.off --quiet --json o.json $opt -
+    [ -s out.txt ] || fail "$opt -: nothing on standard output"
+    [ ! -e ./- ] || fail "$opt -: a file named '-' was written"
+  done
+  run 0 m/octahedron.off --quiet --svg -
+  check o.json 6 --svg out.txt
+  run 0 m/octahedron.off --quiet --correspondence -
+  cmp -s out.txt <("$TOOL" m/octahedron.off --quiet --correspondence o.csv 2>/dev/null; cat o.csv) \
+    || fail "--correspondence - differs from the file"
+  if [ -w /dev/full ]; then # standard output that cannot be written: status 1
+    "$TOOL" m/octahedron.off --quiet --json - >/dev/full 2>err.txt; status=$?
+    [ $status -eq 1 ] || fail "--json - on a full device: exit $status"
+    stderr_has "standard output: cannot write"
+  fi
+  # The JSON's parameters: every option as given, the others at their defaults.
+  run 0 m/octahedron.off --json p.json --contraction-strength 0.004 --attraction-weight 2 --max-iterations 20 \
+    --proxy-vertices 0 --uniform-proxy --node-spacing 1.5 --skip-refinement --fill-holes --no-repair
+  check p.json 6 --parameter skeletonization.contraction_strength 0.004 --parameter skeletonization.attraction_weight 2 \
+    --parameter skeletonization.max_iterations 20 --parameter skeletonization.proxy_vertex_count 0 \
+    --parameter skeletonization.proxy_adapts_to_thickness false --parameter skeletonization.node_spacing 1.5 \
+    --parameter skeletonization.contract_at_full_resolution false --parameter skeletonization.volume_ratio_threshold 1e-6 \
+    --parameter skip_refinement true --parameter input.fill_holes true --parameter input.repair false \
+    --parameter input.wrap auto --parameter input.relative_alpha 0 --parameter input.remove_outliers true
+  check o.json 6 --parameter skeletonization.contraction_strength 2e-3 --parameter skeletonization.node_spacing 0.75 \
+    --parameter skeletonization.max_iterations 30 --parameter skeletonization.proxy_vertex_count 20000 \
+    --parameter skeletonization.proxy_adapts_to_thickness true --parameter skip_refinement false \
+    --parameter input.repair true
+  run 0 m/octahedron.off --json w.json --wrap always --wrap-alpha 0.05 --wrap-offset 0.002 --keep-outliers \
+    --full-resolution-contraction
+  check w.json 6 --parameter input.wrap always --parameter input.relative_alpha 0.05 \
+    --parameter input.relative_offset 0.002 --parameter input.remove_outliers false \
+    --parameter skeletonization.contract_at_full_resolution true
+  # A large mesh is drawn simplified: the picture stays a few MB (47,680 triangles: 13.6 MB before).
+  "$PY" "$HERE/make_meshes.py" m --large || exit 1
+  run 0 m/ellipsoid_large.off --quiet --proxy-vertices 1000 --skip-refinement --json l.json --svg l.svg
+  check l.json "$(vertices_of m/ellipsoid_large.off)" --components 1 --svg l.svg
+  size=$(stat -c %s l.svg)
+  [ "$size" -lt 5000000 ] || fail "the SVG of a mesh of 47,680 triangles has $size bytes"
+  polygons=$(grep -c "<polygon" l.svg)
+  [ "$polygons" -le 45000 ] || fail "the SVG draws $polygons polygons (3 views of at most 15000)"
+  grep -q "mesh drawn simplified: [0-9]* of 47680 triangles" l.svg || fail "the SVG does not say it is simplified"
   ;;
 hole)
   # --wrap never: an open mesh is an error unless --fill-holes; the default fills the holes itself.
@@ -378,16 +435,32 @@ cad_part_tunnels)
   ;;
 atomic_outputs)
   # Outputs replace existing files in one step; no temporary file is left behind, also when a
-  # write fails; an unwritable output is status 1, and the other outputs are still written.
+  # write fails.
   echo old > o.json
   run 0 m/tetrahedron.off --json o.json --obj o.obj
   check o.json 4
+  # An output that cannot be written is a usage error found before the mesh is read: no output is
+  # written, existing ones stay as they are.
   mkdir ro && chmod 555 ro
   if [ "$(id -u)" != 0 ]; then
-    run 1 m/tetrahedron.off --json ro/x.json --obj o2.obj; stderr_has "ro/x.json: cannot write"
-    [ -f o2.obj ] || fail "the writable output was not written"
+    run 2 m/tetrahedron.off --json ro/x.json --obj o2.obj
+    stderr_has "^skeletonize: --json ro/x.json: cannot write in the folder 'ro' \(Permission denied\)"; one_line
+    [ ! -e o2.obj ] || fail "an output was written although another one cannot be"
   fi
-  run 1 m/tetrahedron.off --json no_such_dir/x.json; stderr_has "no_such_dir/x.json"
+  run 2 m/tetrahedron.off --obj o.obj --json no_such_dir/x.json
+  stderr_has "^skeletonize: --json no_such_dir/x.json: the folder 'no_such_dir' does not exist \(see --help\)$"; one_line
+  [ "$(head -c 1 o.obj)" = "#" ] && [ "$(cat o.json | head -c 1)" = "{" ] || fail "an existing output changed"
+  mkdir folder
+  run 2 m/tetrahedron.off --svg folder; stderr_has "^skeletonize: --svg folder: is a folder"; one_line
+  run 2 m/tetrahedron.off --svg folder/; stderr_has "is a folder"
+  run 2 m/tetrahedron.off --contracted o.json/x.off; stderr_has "--contracted o.json/x.off: 'o.json' is not a folder"
+  # The mesh is not read: a missing input, or a large one, still reports the output problem at once.
+  run 2 m/does_not_exist.off --json no_such_dir/x.json; stderr_has "the folder 'no_such_dir' does not exist"; one_line
+  start=$(date +%s%N)
+  run 2 "$MESHES/elephant.off" --closed-mesh no_such_dir/x.off
+  elapsed=$(( ($(date +%s%N) - start) / 1000000 ))
+  ! grep -q "contraction iteration" err.txt || fail "the contraction ran before the output check"
+  [ "$elapsed" -lt 2000 ] || fail "the output check took $elapsed ms"
   chmod 755 ro
   leftovers=$(find . -name '.*.tmp-*' | wc -l)
   [ "$leftovers" -eq 0 ] || fail "temporary files left: $(find . -name '.*.tmp-*')"
