@@ -4,6 +4,7 @@ add_executable(skeletonize skeletonize.cpp)
 target_link_libraries(skeletonize PRIVATE CGAL::Mesh_contraction_skeletonization)
 # With no INPUT the tool runs on CGAL's elephant, unpacked into the build folder at configure time.
 target_compile_definitions(skeletonize PRIVATE MCS_DEFAULT_MESH="${MCS_MESH_DIR}/elephant.off")
+target_compile_definitions(skeletonize PRIVATE MCS_VERSION="${PROJECT_VERSION}")
 
 if(MCS_BUILD_TESTS)
   find_program(MCS_BASH bash REQUIRED)
@@ -13,7 +14,7 @@ if(MCS_BUILD_TESTS)
   else()
     # Each case generates its input files in its own folder under the build tree at test time.
     set(MCS_TOOL_TEST_CASES
-      help usage_errors missing_empty_garbage unknown_extension non_finite output_is_input
+      help usage_errors missing_empty_garbage unknown_extension non_finite output_is_input progress
       tetrahedron cube_quads octahedron hole wrap duplicates unreferenced non_manifold orientation
       zero_area no_repair skip_refinement uniform_proxy full_resolution_contraction node_spacing not_converged scale components round_sphere default_mesh cad_part_tunnels
       atomic_outputs fuzz_regressions)
