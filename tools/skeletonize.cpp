@@ -310,7 +310,7 @@ Options parse(int argc, char** argv)
 
 // CGAL's PLY reader writes its complaints about a header to std::cerr, whatever it is asked (the OBJ
 // and STL readers only when asked to be verbose), and then fails; our reader then throws its own
-// error. Without this the user got two lines for one problem, the first without the program's name.
+// error: the user gets one line for one problem, with the program's name.
 // While it lives, std::cerr goes into `text`; the tool is single-threaded, so swapping the global
 // stream is safe here (the library's reader cannot do it for its callers).
 struct Stderr_capture

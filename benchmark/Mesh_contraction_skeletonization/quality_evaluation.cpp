@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Quality evaluation (issue "Embedding refinement ... Quality, measured"): runs our mesh-contraction
+// Quality evaluation: runs our mesh-contraction
 // pipeline and CGAL's Mean_curvature_flow_skeletonization (defaults) on the same meshes in the same
 // process and prints Markdown tables of
 //   - time, nodes, terminals, junctions, cycles, components (and the mesh genus to compare with);
@@ -45,16 +45,16 @@
 //   --unrefined            evaluate our skeleton as the surgery leaves it, before the embedding
 //                          refinement (to see which step a difference comes from)
 //   --proxy-vertex-count N our proxy size (meshes above 2N vertices are contracted on a proxy of N);
-//                          0: no proxy, the direct solve on the input mesh (issue 5's comparison)
+//                          0: no proxy, the direct solve on the input mesh
 //   --uniform-proxy        a proxy without the thin-part stage (default: thin parts kept finer)
 //   --full-resolution-contraction
 //                          where the surgery runs on a proxy, the contraction still runs on the
-//                          input mesh (the direct solve with the proxy's surgery: issue 5's
+//                          input mesh (the direct solve with the proxy's surgery: the
 //                          comparison of the fast contraction with the direct one)
 //   --perturb S            evaluate each mesh with Gaussian noise of S mean edge lengths along its
 //                          vertex normals (seed N + 100) instead of the mesh itself: copies of a
 //                          mesh under invisible noise (S = 0.02) tell how much a figure varies by
-//                          chance, the yardstick of "the same figures within noise" (issue 5)
+//                          chance, the yardstick of "the same figures within noise"
 //   --skeleton-dir DIR     write every skeleton compared (ours and MCF, input and transformed runs,
 //                          the latter mapped back to the input's frame) as an OBJ polyline file
 //                          DIR/MESH_METHOD[_TRANSFORMATION].obj, to look at where two differ

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Scaling benchmark (issue "Speed: linear-time contraction"): the whole pipeline (read, contract,
+// Scaling benchmark: the whole pipeline (read, contract,
 // surgery, refine, write) of our skeletonization and of CGAL's Mean_curvature_flow_skeletonization
 // (defaults) on a series of Loop-subdivided meshes, each run in its own child process so that the
 // peak memory (getrusage's ru_maxrss, read by the parent through wait4) belongs to that run alone.
