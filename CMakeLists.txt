@@ -4,19 +4,30 @@ project(Mesh_contraction_skeletonization VERSION 0.1.0 LANGUAGES CXX)
 # Header-only CGAL package: curve skeletons by mesh contraction (Au et al., SIGGRAPH 2008).
 # Users can add_subdirectory() this folder or find_package(Mesh_contraction_skeletonization) after
 # `cmake --install`; both give the interface target CGAL::Mesh_contraction_skeletonization.
+#
+# As a subproject (add_subdirectory), only that target is defined by default: the tests, examples,
+# benchmarks, the tool, the docs and CGAL's data set are off, the build type is the parent's, and
+# every other target is named mcs_... so that it cannot clash with the parent's.
+
+# PROJECT_IS_TOP_LEVEL needs CMake 3.21; this test gives the same answer on older ones.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MCS_TOP_LEVEL ON)
+else()
+  set(MCS_TOP_LEVEL OFF)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(MCS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MCS_BUILD_TESTS "Build the tests" ON)
-option(MCS_BUILD_EXAMPLES "Build the examples" ON)
-option(MCS_BUILD_TOOLS "Build the command-line tool" ON)
-option(MCS_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(MCS_BUILD_DOC "Add the 'doc' target (Doxygen, warnings are errors)" ON)
-option(MCS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MCS_BUILD_TESTS "Build the tests" ${MCS_TOP_LEVEL})
+option(MCS_BUILD_EXAMPLES "Build the examples" ${MCS_TOP_LEVEL})
+option(MCS_BUILD_TOOLS "Build the command-line tool" ${MCS_TOP_LEVEL})
+option(MCS_BUILD_BENCHMARKS "Build the benchmarks" ${MCS_TOP_LEVEL})
+option(MCS_BUILD_DOC "Add the 'mcs_doc' target (Doxygen, warnings are errors)" ${MCS_TOP_LEVEL})
+option(MCS_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -24,35 +35,51 @@ find_package(Boost REQUIRED)
 # the refinement's search tree is built on a second thread while the contraction runs
 find_package(Threads REQUIRED)
 
-add_library(Mesh_contraction_skeletonization INTERFACE)
-add_library(CGAL::Mesh_contraction_skeletonization ALIAS Mesh_contraction_skeletonization)
-target_include_directories(Mesh_contraction_skeletonization INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+# The real target has a prefixed name; users see the alias, and the export names it the same way.
+add_library(mcs_mesh_contraction_skeletonization INTERFACE)
+add_library(CGAL::Mesh_contraction_skeletonization ALIAS mcs_mesh_contraction_skeletonization)
+set_target_properties(mcs_mesh_contraction_skeletonization PROPERTIES EXPORT_NAME Mesh_contraction_skeletonization)
+target_include_directories(mcs_mesh_contraction_skeletonization INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(Mesh_contraction_skeletonization INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
-target_compile_features(Mesh_contraction_skeletonization INTERFACE cxx_std_17)
+target_link_libraries(mcs_mesh_contraction_skeletonization INTERFACE CGAL::CGAL Eigen3::Eigen Threads::Threads)
+target_compile_features(mcs_mesh_contraction_skeletonization INTERFACE cxx_std_17)
 
+# What the tool, the tests, the fuzz targets and the benchmarks share but the library does not ship
+# (the mesh reader, the allocator switch). Not installed.
+add_library(mcs_tool_support INTERFACE)
+target_include_directories(mcs_tool_support INTERFACE ${PROJECT_SOURCE_DIR}/tools/include)
+target_link_libraries(mcs_tool_support INTERFACE CGAL::Mesh_contraction_skeletonization)
+
+# Directory options: they reach the targets of this folder and its subfolders only, never the
+# parent's (nor the interface target, so a parent linking it is not instrumented).
 if(MCS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Everything we build lands in build/bin.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Everything we build lands in bin/ of our build folder (build/bin at top level).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# CGAL's data set (Debian package libcgal-demo) is unpacked into the build folder, never into git.
+include(GNUInstallDirs)
+
+# CGAL's data set (Debian package libcgal-demo) is unpacked into the build folder, never into git,
+# and only for the tests and the benchmarks (the tool and the examples only name its elephant as
+# their default input).
 set(MCS_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH "CGAL's data.tar.gz")
-set(MCS_DATA_DIR "${CMAKE_BINARY_DIR}/data" CACHE PATH "Where CGAL's data set is unpacked")
-if(EXISTS "${MCS_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${MCS_DATA_DIR}/meshes/elephant.off")
-  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}")
-  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf "${MCS_CGAL_DATA_ARCHIVE}"
-                  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}" RESULT_VARIABLE MCS_UNTAR)
-  if(NOT MCS_UNTAR EQUAL 0)
-    message(WARNING "could not unpack ${MCS_CGAL_DATA_ARCHIVE}")
+set(MCS_DATA_DIR "${PROJECT_BINARY_DIR}/data" CACHE PATH "Where CGAL's data set is unpacked")
+if(MCS_BUILD_TESTS OR MCS_BUILD_BENCHMARKS)
+  if(EXISTS "${MCS_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${MCS_DATA_DIR}/meshes/elephant.off")
+    file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf "${MCS_CGAL_DATA_ARCHIVE}"
+                    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" RESULT_VARIABLE MCS_UNTAR)
+    if(NOT MCS_UNTAR EQUAL 0)
+      message(WARNING "could not unpack ${MCS_CGAL_DATA_ARCHIVE}")
+    endif()
   endif()
-endif()
-if(NOT EXISTS "${MCS_DATA_DIR}/meshes/elephant.off")
-  message(WARNING "CGAL's data set is missing (install libcgal-demo): tests on real meshes will fail")
+  if(NOT EXISTS "${MCS_DATA_DIR}/meshes/elephant.off")
+    message(WARNING "CGAL's data set is missing (install libcgal-demo): tests on real meshes will fail")
+  endif()
 endif()
 set(MCS_MESH_DIR "${MCS_DATA_DIR}/meshes")
 
@@ -75,11 +102,11 @@ if(MCS_BUILD_DOC)
   add_subdirectory(doc)
 endif()
 
-# Installation and package configuration for find_package().
-include(GNUInstallDirs)
+# Installation and package configuration for find_package(); the tool installs itself into bin/
+# (tools/CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS Mesh_contraction_skeletonization EXPORT Mesh_contraction_skeletonizationTargets)
+install(TARGETS mcs_mesh_contraction_skeletonization EXPORT Mesh_contraction_skeletonizationTargets)
 install(EXPORT Mesh_contraction_skeletonizationTargets NAMESPACE CGAL::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Mesh_contraction_skeletonization)
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/Mesh_contraction_skeletonizationConfig.cmake.in" [=[

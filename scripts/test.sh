@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
 scripts/build.sh
-cmake --build build --target doc
+cmake --build build --target mcs_doc
 (cd build && ctest --output-on-failure -j 2)
 tools/tests/run_sanitizers.sh
 tools/tests/run_fuzz.sh

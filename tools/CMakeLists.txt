@@ -1,9 +1,14 @@
 # The command-line tool `skeletonize` (one translation unit) and its tests.
 
-add_executable(skeletonize skeletonize.cpp)
-target_link_libraries(skeletonize PRIVATE CGAL::Mesh_contraction_skeletonization)
-# With no INPUT the tool runs on CGAL's elephant, unpacked into the build folder at configure time.
-target_compile_definitions(skeletonize PRIVATE MCS_DEFAULT_MESH="${MCS_MESH_DIR}/elephant.off")
+# The target is mcs_skeletonize (prefixed, as all our targets); the program is still `skeletonize`.
+add_executable(mcs_skeletonize skeletonize.cpp)
+set_target_properties(mcs_skeletonize PROPERTIES OUTPUT_NAME skeletonize)
+target_link_libraries(mcs_skeletonize PRIVATE mcs_tool_support)
+# With no INPUT the tool runs on CGAL's elephant, unpacked into the build folder at configure time
+# when the tests or the benchmarks are built.
+target_compile_definitions(mcs_skeletonize PRIVATE MCS_DEFAULT_MESH="${MCS_MESH_DIR}/elephant.off"
+                                                   MCS_VERSION="${PROJECT_VERSION}")
+install(TARGETS mcs_skeletonize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(MCS_BUILD_TESTS)
   find_program(MCS_BASH bash REQUIRED)
@@ -20,9 +25,13 @@ if(MCS_BUILD_TESTS)
     foreach(case IN LISTS MCS_TOOL_TEST_CASES)
       add_test(NAME tool_${case}
                COMMAND ${MCS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tool_tests.sh ${case}
-                       $<TARGET_FILE:skeletonize> ${CMAKE_CURRENT_BINARY_DIR}/test_work/${case}
+                       $<TARGET_FILE:mcs_skeletonize> ${CMAKE_CURRENT_BINARY_DIR}/test_work/${case}
                        ${MCS_PYTHON3} ${MCS_MESH_DIR})
       set_tests_properties(tool_${case} PROPERTIES TIMEOUT 300 LABELS tool)
+    endforeach()
+    # `ctest -L quick`: the options, a repaired input, the wrap, the default mesh and the outputs.
+    foreach(case help usage_errors tetrahedron hole wrap default_mesh atomic_outputs)
+      set_tests_properties(tool_${case} PROPERTIES LABELS "tool;quick")
     endforeach()
   endif()
 endif()

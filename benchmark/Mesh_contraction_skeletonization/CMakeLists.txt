@@ -10,10 +10,10 @@ if(NOT TARGET CGAL::Eigen3_support)
 endif()
 
 add_executable(mcs_quality_evaluation quality_evaluation.cpp)
-target_link_libraries(mcs_quality_evaluation PRIVATE CGAL::Mesh_contraction_skeletonization CGAL::Eigen3_support)
+target_link_libraries(mcs_quality_evaluation PRIVATE mcs_tool_support CGAL::Eigen3_support)
 
 add_executable(mcs_scaling_benchmark scaling_benchmark.cpp)
-target_link_libraries(mcs_scaling_benchmark PRIVATE CGAL::Mesh_contraction_skeletonization CGAL::Eigen3_support)
+target_link_libraries(mcs_scaling_benchmark PRIVATE mcs_tool_support CGAL::Eigen3_support)
 
 # Keeps the quality program working: it must run on the elephant, exit 0 and print its tables.
 if(MCS_BUILD_TESTS)
@@ -22,6 +22,7 @@ if(MCS_BUILD_TESTS)
                    -DPROGRAM=$<TARGET_FILE:mcs_quality_evaluation>
                    -DMESH=${MCS_MESH_DIR}/elephant.off
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/quality_smoke_test.cmake)
+  set_tests_properties(benchmark_quality_evaluation_smoke PROPERTIES LABELS quick)
   # Keeps the scaling curve's script working on the report it is drawn from (it fails when it finds
   # no row with numbers).
   find_program(MCS_PYTHON3 python3)

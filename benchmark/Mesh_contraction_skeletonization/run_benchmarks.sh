@@ -71,7 +71,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 # the topology survey runs the command-line tool: make sure the folder builds it
 cmake "$build" -DMCS_BUILD_TOOLS=ON -DMCS_BUILD_BENCHMARKS=ON > /dev/null
-cmake --build "$build" --target mcs_quality_evaluation mcs_scaling_benchmark skeletonize -j "$(nproc)"
+cmake --build "$build" --target mcs_quality_evaluation mcs_scaling_benchmark mcs_skeletonize -j "$(nproc)"
 
 cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt" | head -n 1; }
 mesh_dir="$(cache_value MCS_DATA_DIR)/meshes"

@@ -11,12 +11,14 @@ set(MCS_EXAMPLES
 
 set(MCS_EXAMPLE_MESH "${MCS_MESH_DIR}/elephant.off")
 
+# Target mcs_<example>, program <example>.
 foreach(example IN LISTS MCS_EXAMPLES)
-  add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE CGAL::Mesh_contraction_skeletonization)
-  target_compile_definitions(${example} PRIVATE MCS_DEFAULT_MESH="${MCS_EXAMPLE_MESH}")
+  add_executable(mcs_${example} ${example}.cpp)
+  set_target_properties(mcs_${example} PROPERTIES OUTPUT_NAME ${example})
+  target_link_libraries(mcs_${example} PRIVATE CGAL::Mesh_contraction_skeletonization)
+  target_compile_definitions(mcs_${example} PRIVATE MCS_DEFAULT_MESH="${MCS_EXAMPLE_MESH}")
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${example} PRIVATE -Wall -Wextra)
+    target_compile_options(mcs_${example} PRIVATE -Wall -Wextra)
   endif()
 endforeach()
 
@@ -27,17 +29,22 @@ endif()
 # Outputs that the examples write go to the build folder, never next to the sources.
 set(MCS_EXAMPLE_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}")
 add_test(NAME example_simple_skeleton
-         COMMAND simple_skeleton_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_polylines.txt")
-add_test(NAME example_step_by_step COMMAND step_by_step_example "${MCS_EXAMPLE_MESH}")
-add_test(NAME example_polyhedron COMMAND polyhedron_example "${MCS_EXAMPLE_MESH}")
+         COMMAND mcs_simple_skeleton_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_polylines.txt")
+add_test(NAME example_step_by_step COMMAND mcs_step_by_step_example "${MCS_EXAMPLE_MESH}")
+add_test(NAME example_polyhedron COMMAND mcs_polyhedron_example "${MCS_EXAMPLE_MESH}")
 add_test(NAME example_correspondence
-         COMMAND correspondence_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_correspondence.csv")
-add_test(NAME example_branch_thickness COMMAND branch_thickness_example "${MCS_EXAMPLE_MESH}")
-add_test(NAME example_any_input_open COMMAND any_input_example "${MCS_MESH_DIR}/elephant-with-holes.off")
-add_test(NAME example_any_input_cloud COMMAND any_input_example "${MCS_DATA_DIR}/points_3/kitten.xyz")
+         COMMAND mcs_correspondence_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_correspondence.csv")
+add_test(NAME example_branch_thickness COMMAND mcs_branch_thickness_example "${MCS_EXAMPLE_MESH}")
+add_test(NAME example_any_input_open COMMAND mcs_any_input_example "${MCS_MESH_DIR}/elephant-with-holes.off")
+add_test(NAME example_any_input_cloud COMMAND mcs_any_input_example "${MCS_DATA_DIR}/points_3/kitten.xyz")
 set_tests_properties(example_any_input_open PROPERTIES PASS_REGULAR_EXPRESSION "holes filled")
 set_tests_properties(example_any_input_cloud PROPERTIES PASS_REGULAR_EXPRESSION "wrapped \\(a point set\\)")
 
 # The step-by-step example must report a converged contraction (the iteration limit is not an error
 # for the library, but on the elephant it would mean a regression).
 set_tests_properties(example_step_by_step PROPERTIES FAIL_REGULAR_EXPRESSION "NOT converged")
+
+# All examples are in `ctest -L quick` (a fraction of a second each).
+set_tests_properties(example_simple_skeleton example_step_by_step example_polyhedron
+  example_correspondence example_branch_thickness example_any_input_open example_any_input_cloud
+  PROPERTIES LABELS quick)

@@ -8,35 +8,41 @@ find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 
 option(MCS_FUZZ "Build the fuzz targets in test/Mesh_contraction_skeletonization/fuzz" OFF)
 
-# mcs_add_boost_test(<name> SOURCES <files...> SUITES <suites...>)
-# Builds <name> from SOURCES against the package and Boost.Test (shared library), and adds one CTest
-# test <name>.<suite> per suite (all of <name> if SUITES is empty).
+# mcs_add_boost_test(<name> SOURCES <files...> SUITES <suites...> [QUICK <suites...>])
+# Builds the target mcs_<name> (program <name>) from SOURCES against the package, the tool's support
+# headers and Boost.Test (shared library), and adds one CTest test <name>.<suite> per suite (all of
+# <name> if SUITES is empty). The QUICK suites also get the label `quick` (`ctest -L quick`).
 function(mcs_add_boost_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;SUITES" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PRIVATE CGAL::Mesh_contraction_skeletonization Boost::unit_test_framework)
-  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK "MCS_MESH_DIR=\"${MCS_MESH_DIR}\"")
+  cmake_parse_arguments(ARG "" "" "SOURCES;SUITES;QUICK" ${ARGN})
+  add_executable(mcs_${name} ${ARG_SOURCES})
+  set_target_properties(mcs_${name} PROPERTIES OUTPUT_NAME ${name})
+  target_include_directories(mcs_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(mcs_${name} PRIVATE mcs_tool_support Boost::unit_test_framework)
+  target_compile_definitions(mcs_${name} PRIVATE BOOST_TEST_DYN_LINK "MCS_MESH_DIR=\"${MCS_MESH_DIR}\"")
   if(ARG_SUITES)
     foreach(suite IN LISTS ARG_SUITES)
-      add_test(NAME ${name}.${suite} COMMAND ${name} --run_test=${suite} --report_level=short)
+      add_test(NAME ${name}.${suite} COMMAND mcs_${name} --run_test=${suite} --report_level=short)
+    endforeach()
+    foreach(suite IN LISTS ARG_QUICK)
+      set_tests_properties(${name}.${suite} PROPERTIES LABELS quick)
     endforeach()
   else()
-    add_test(NAME ${name} COMMAND ${name} --report_level=short)
+    add_test(NAME ${name} COMMAND mcs_${name} --report_level=short)
   endif()
 endfunction()
 
 # Section 4: the Laplacian, convergence, invariance, resolution, degeneracies, mesh types, API.
 mcs_add_boost_test(test_contraction
   SOURCES test_contraction.cpp
-  SUITES laplacian convergence invariance resolution degenerate mesh_types api)
+  SUITES laplacian convergence invariance resolution degenerate mesh_types api
+  QUICK laplacian convergence invariance resolution degenerate mesh_types api)
 
 # OpenMesh (Debian's libopenmesh-dev, installed by scripts/install_dependencies.sh): the mesh_types
 # suite then also checks that an OpenMesh TriMesh gives the Surface_mesh result.
 find_package(OpenMesh CONFIG QUIET)
 if(TARGET OpenMeshCore)
-  target_compile_definitions(test_contraction PRIVATE MCS_TEST_OPENMESH)
-  target_link_libraries(test_contraction PRIVATE OpenMeshCore)
+  target_compile_definitions(mcs_test_contraction PRIVATE MCS_TEST_OPENMESH)
+  target_link_libraries(mcs_test_contraction PRIVATE OpenMeshCore)
   message(STATUS "OpenMesh found: test_contraction checks OpenMesh meshes too")
 else()
   message(STATUS "OpenMesh not found (apt-get install libopenmesh-dev): OpenMesh is not tested")
@@ -48,9 +54,9 @@ endif()
 find_path(MCS_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(MCS_CHOLMOD_LIBRARY cholmod)
 if(MCS_CHOLMOD_INCLUDE_DIR AND MCS_CHOLMOD_LIBRARY)
-  target_compile_definitions(test_contraction PRIVATE MCS_TEST_CHOLMOD)
-  target_include_directories(test_contraction PRIVATE ${MCS_CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(test_contraction PRIVATE ${MCS_CHOLMOD_LIBRARY})
+  target_compile_definitions(mcs_test_contraction PRIVATE MCS_TEST_CHOLMOD)
+  target_include_directories(mcs_test_contraction PRIVATE ${MCS_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(mcs_test_contraction PRIVATE ${MCS_CHOLMOD_LIBRARY})
   message(STATUS "CHOLMOD found: test_contraction checks it as a solver model")
 else()
   message(STATUS "CHOLMOD not found (apt-get install libsuitesparse-dev): CHOLMOD is not tested")
@@ -59,13 +65,26 @@ endif()
 # Sections 5 and 6: the skeleton's topology, mapping, determinism, refinement and radii.
 mcs_add_boost_test(test_skeleton
   SOURCES test_skeleton.cpp
-  SUITES real_meshes generated invariance refinement api)
+  SUITES real_meshes generated invariance refinement api
+  QUICK real_meshes api)
 
 # Any input: holes filled, the alpha wrap of broken meshes and shells, point sets.
 mcs_add_boost_test(test_input_routes
   SOURCES test_input_routes.cpp
-  SUITES corpus shapes point_sets)
+  SUITES corpus shapes point_sets
+  QUICK shapes point_sets)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MCS_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# A small user project built against the package both ways: find_package() after `cmake --install`,
+# and add_subdirectory() in a parent with its own `doc` target (consumer/consumer_project_test.cmake;
+# two translation units, about four minutes).
+add_test(NAME consumer_project
+         COMMAND ${CMAKE_COMMAND} -DMCS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer_project_test.cmake)
+# The longest test: a high COST makes `ctest -j` start it first, beside the others.
+set_tests_properties(consumer_project PROPERTIES TIMEOUT 1800 LABELS consumer COST 600)

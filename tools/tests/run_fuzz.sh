@@ -23,9 +23,14 @@ SEED=${FUZZ_SEED:-1}
 REGRESSIONS=$ROOT/test/Mesh_contraction_skeletonization/fuzz/regressions
 
 command -v clang++ >/dev/null || { echo "run_fuzz.sh: clang++ is required (apt-get install clang)"; exit 1; }
+# The fuzz targets sit in the tests' folder (MCS_BUILD_TESTS=ON); CGAL's data set, which they do
+# not read, is the one build/ already unpacked, if any, rather than a second copy.
+DATA=()
+[ -f "$ROOT/build/data/meshes/elephant.off" ] && DATA=(-DMCS_DATA_DIR="$ROOT/build/data")
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_CXX_COMPILER=clang++ -DMCS_FUZZ=ON -DMCS_BUILD_TESTS=ON \
-      -DMCS_BUILD_TOOLS=OFF -DMCS_BUILD_EXAMPLES=OFF -DMCS_BUILD_BENCHMARKS=OFF -DMCS_BUILD_DOC=OFF >/dev/null
-cmake --build "$BUILD" --target fuzz_skeletonization fuzz_mesh_formats -j "${FUZZ_JOBS:-2}"
+      -DMCS_BUILD_TOOLS=OFF -DMCS_BUILD_EXAMPLES=OFF -DMCS_BUILD_BENCHMARKS=OFF -DMCS_BUILD_DOC=OFF \
+      "${DATA[@]}" >/dev/null
+cmake --build "$BUILD" --target mcs_fuzz_skeletonization mcs_fuzz_mesh_formats -j "${FUZZ_JOBS:-2}"
 fuzzer_path() {
   local path
   path=$(find "$BUILD" -type f -name "$1" -perm -u+x | head -n 1)

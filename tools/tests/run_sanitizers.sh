@@ -1,12 +1,22 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer and UndefinedBehaviorSanitizer (issue 6): configures
-# build-asan with -DMCS_SANITIZE=ON, builds everything the tests need, runs ctest. Any sanitizer
-# report fails the test that triggered it (-fno-sanitize-recover=all, halt_on_error).
+# build-asan with -DMCS_SANITIZE=ON, builds the tool and the unit tests, runs their ctest. Any
+# sanitizer report fails the test that triggered it (-fno-sanitize-recover=all, halt_on_error).
+#
+# Left out here, because they add build time but no library code that the unit tests and the tool's
+# tests do not already run under the sanitizers: the benchmarks, the examples (six translation units;
+# the unit tests call the same functions, on the elephant too; the main build compiles and runs
+# them), the documentation, and the consumer_project test (it builds projects of its own, without
+# the sanitizers).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 BUILD=${ASAN_BUILD_DIR:-$ROOT/build-asan}
 JOBS=${SANITIZER_JOBS:-2}
-cmake -S "$ROOT" -B "$BUILD" -DMCS_SANITIZE=ON -DMCS_BUILD_BENCHMARKS=OFF -DMCS_BUILD_DOC=OFF >/dev/null
+# CGAL's data set: the one that build/ (scripts/build.sh) already unpacked, if any.
+DATA=()
+[ -f "$ROOT/build/data/meshes/elephant.off" ] && DATA=(-DMCS_DATA_DIR="$ROOT/build/data")
+cmake -S "$ROOT" -B "$BUILD" -DMCS_SANITIZE=ON -DMCS_BUILD_BENCHMARKS=OFF -DMCS_BUILD_EXAMPLES=OFF \
+      -DMCS_BUILD_DOC=OFF "${DATA[@]}" >/dev/null
 cmake --build "$BUILD" -j "$JOBS"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=0:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
@@ -16,4 +26,4 @@ if ! ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=1" "$BUILD/bin/skeletonize" --help
   export ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0"
 fi
 cd "$BUILD"
-ctest --output-on-failure -j "$JOBS" --timeout 900
+ctest --output-on-failure -j "$JOBS" --timeout 900 -E '^consumer_project$'
