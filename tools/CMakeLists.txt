@@ -29,8 +29,9 @@ if(MCS_BUILD_TESTS)
                        ${MCS_PYTHON3} ${MCS_MESH_DIR})
       set_tests_properties(tool_${case} PROPERTIES TIMEOUT 300 LABELS tool)
     endforeach()
-    # `ctest -L quick`: the options, a repaired input, the wrap, the default mesh and the outputs.
-    foreach(case help usage_errors tetrahedron hole wrap default_mesh atomic_outputs)
+    # `ctest -L quick`: the options, a small and a repaired input, the default mesh and the outputs
+    # (the wrap is in test_input_routes's quick suites).
+    foreach(case help usage_errors tetrahedron hole default_mesh atomic_outputs)
       set_tests_properties(tool_${case} PROPERTIES LABELS "tool;quick")
     endforeach()
   endif()
