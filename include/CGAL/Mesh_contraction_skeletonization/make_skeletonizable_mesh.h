@@ -6,7 +6,7 @@
 // The contraction needs a closed 2-manifold (paper, Section 7, "Limitations"; Section 9 names
 // non-manifold meshes, surfaces with boundaries and point sets as future work). Real files are
 // rarely that. This header picks, for each input, the cheapest route that gives one:
-// 1. as given: `repair_triangle_mesh()` (IO/read_triangle_mesh.h) makes a closed 2-manifold out of
+// 1. as given: `repair_triangle_mesh()` (repair_triangle_mesh.h) makes a closed 2-manifold out of
 //    it with safe repairs, and its shells are apart;
 // 2. holes filled: the same with every boundary loop closed, where that is all it lacks;
 // 3. shells united: where the shells of that mesh cross or nest, they become one surface by PMP's
@@ -21,8 +21,8 @@
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_MAKE_SKELETONIZABLE_MESH_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_MAKE_SKELETONIZABLE_MESH_H
 
-#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_error.h>
+#include <CGAL/Mesh_contraction_skeletonization/repair_triangle_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/box_diagonal.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/input_validation.h>
 
