@@ -2,6 +2,7 @@
 
 add_executable(skeletonize skeletonize.cpp)
 target_link_libraries(skeletonize PRIVATE CGAL::Mesh_contraction_skeletonization)
+target_include_directories(skeletonize PRIVATE ${PROJECT_SOURCE_DIR}/tools/include)
 # With no INPUT the tool runs on CGAL's elephant, unpacked into the build folder at configure time.
 target_compile_definitions(skeletonize PRIVATE MCS_DEFAULT_MESH="${MCS_MESH_DIR}/elephant.off")
 

@@ -10,10 +10,10 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
-#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
-#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 
+#include "mcs/memory_reuse.h"
+#include "mcs/read_triangle_mesh.h"
 #include "svg_writer.h"
 
 #include <boost/graph/adjacency_list.hpp>

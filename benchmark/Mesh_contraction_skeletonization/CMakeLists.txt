@@ -14,6 +14,7 @@ target_link_libraries(mcs_quality_evaluation PRIVATE CGAL::Mesh_contraction_skel
 
 add_executable(mcs_scaling_benchmark scaling_benchmark.cpp)
 target_link_libraries(mcs_scaling_benchmark PRIVATE CGAL::Mesh_contraction_skeletonization CGAL::Eigen3_support)
+target_include_directories(mcs_scaling_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tools/include)
 
 # Keeps the quality program working: it must run on the elephant, exit 0 and print its tables.
 if(MCS_BUILD_TESTS)

@@ -29,13 +29,14 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
-#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
-#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 #include <CGAL/Mean_curvature_flow_skeletonization.h>
 
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/OFF.h>
+
+#include "mcs/memory_reuse.h"
+#include "mcs/read_triangle_mesh.h"
 
 #include <algorithm>
 #include <chrono>

@@ -22,11 +22,11 @@
 
 #include "mcs_test_compare.h"
 #include "mcs_test_shapes.h"
+#include "mcs/memory_reuse.h"
+#include "mcs/read_triangle_mesh.h"
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/cotangent_laplacian.h>
-#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
-#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/generators.h>
 

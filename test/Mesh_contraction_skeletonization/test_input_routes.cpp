@@ -15,6 +15,7 @@
 #include "mcs_test_compare.h"
 #include "mcs_test_implicit_shapes.h"
 #include "mcs_test_shapes.h"
+#include "mcs/read_triangle_mesh.h"
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>

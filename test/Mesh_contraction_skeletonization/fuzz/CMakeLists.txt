@@ -13,6 +13,7 @@ endif()
 foreach(target fuzz_skeletonization fuzz_mesh_formats)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE CGAL::Mesh_contraction_skeletonization)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tools/include)
   # -O1 keeps the build and the runs fast while the sanitizers stay precise.
   target_compile_options(${target} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=all -fno-omit-frame-pointer)

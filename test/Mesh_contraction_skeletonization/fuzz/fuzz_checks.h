@@ -15,7 +15,8 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Mesh_contraction_skeletonization.h>
-#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
+
+#include "mcs/read_triangle_mesh.h"
 
 #include <cmath>
 #include <cstddef>

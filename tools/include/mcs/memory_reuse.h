@@ -1,10 +1,12 @@
 // Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// An opt-in, process-wide allocator setting for programs that skeletonize large meshes.
+// An opt-in, process-wide allocator setting for programs that skeletonize large meshes. Part of the
+// command-line tool (the benchmarks and tests use it too), not of the library: it changes the whole
+// process, which a library must not do behind its user's back.
 
-#ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_MEMORY_REUSE_H
-#define CGAL_MESH_CONTRACTION_SKELETONIZATION_MEMORY_REUSE_H
+#ifndef MCS_TOOLS_MEMORY_REUSE_H
+#define MCS_TOOLS_MEMORY_REUSE_H
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -19,8 +21,6 @@
 
 namespace CGAL {
 
-/// \ingroup PkgMeshContractionSkeletonizationRef
-///
 /// Asks the C library's allocator to keep freed memory for the next allocations instead of handing
 /// it back to the system. Call it once, at the start of a program, before other threads run; it
 /// changes the allocator for the whole process, which is why the library never calls it itself (the
@@ -52,8 +52,6 @@ inline bool keep_freed_memory_for_reuse()
 #endif
 }
 
-/// \ingroup PkgMeshContractionSkeletonizationRef
-///
 /// Runs the program again, from its start, with glibc's allocator asking the kernel for transparent
 /// huge pages (the tunable `glibc.malloc.hugetlb=1`, glibc 2.35 and later) when the system gives
 /// them only to programs that ask (`/sys/kernel/mm/transparent_hugepage/enabled` reads
@@ -103,4 +101,4 @@ inline bool rerun_with_transparent_huge_pages(char** argv)
 
 } // namespace CGAL
 
-#endif // CGAL_MESH_CONTRACTION_SKELETONIZATION_MEMORY_REUSE_H
+#endif // MCS_TOOLS_MEMORY_REUSE_H
