@@ -6,6 +6,8 @@
 // Usage: any_input_example [file]   (default: CGAL's elephant.off)
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/IO/read_points.h>
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -14,6 +16,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -29,7 +32,14 @@ int main(int argc, char* argv[])
   {
     std::vector<Point> points;                     // the file's vertices or points, in its order
     std::vector<std::vector<std::size_t> > faces;  // empty for a point cloud
-    CGAL::read_polygon_soup_for_skeletonization(input, points, faces);
+    // CGAL's readers: a point cloud (.xyz) as points, anything else (OFF, OBJ, PLY, STL ...) as a soup
+    const bool cloud = input.size() > 4 && input.compare(input.size() - 4, 4, ".xyz") == 0;
+    if(!(cloud ? CGAL::IO::read_points(input, std::back_inserter(points))
+               : CGAL::IO::read_polygon_soup(input, points, faces)))
+    {
+      std::cerr << input << ": cannot read the file\n";
+      return EXIT_FAILURE;
+    }
 
     Mesh mesh;                               // the closed mesh the skeleton is computed on
     CGAL::Triangle_mesh_repair_report maps;  // file vertex -> mesh vertex
