@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The diagonal of a bounding box, without overflow or underflow: the input checks measure meshes
-// at any finite scale (IO/read_triangle_mesh.h, internal/input_validation.h).
+// at any finite scale (repair_triangle_mesh.h, internal/input_validation.h).
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_BOX_DIAGONAL_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_BOX_DIAGONAL_H
