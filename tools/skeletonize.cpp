@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // skeletonize: the command-line face of the package. Reads a mesh (OFF, OBJ, PLY, STL), repairs it
-// (IO/read_triangle_mesh.h), runs the three steps of Au et al. 2008 (contraction, surgery,
+// (mcs/read_triangle_mesh.h, then repair_triangle_mesh.h), runs the three steps of Au et al. 2008 (contraction, surgery,
 // refinement) and writes the results. Every vertex index it writes is a 0-based position in the
 // INPUT FILE's vertex order, whatever the repair did. See usage() for the options and exit codes.
 
@@ -11,10 +11,10 @@
 
 // (the class's header includes it once it moves onto the options struct)
 #include <CGAL/Mesh_contraction_skeletonization.h>
-#include <CGAL/Mesh_contraction_skeletonization/IO/read_triangle_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
-#include <CGAL/Mesh_contraction_skeletonization/memory_reuse.h>
 
+#include "mcs/memory_reuse.h"
+#include "mcs/read_triangle_mesh.h"
 #include "progress_reporter.h"
 #include "svg_writer.h"
 
