@@ -3,8 +3,9 @@
 //
 // Progress of a whole run of the command-line tool on stderr, from reading the input to writing the
 // outputs: on a terminal one status line that rewrites itself ("skeletonize:  42% surgery"), else
-// plain lines that a log keeps (the tool's stages, the proxy, every contraction iteration, the
-// surgery by quarters, every refinement stage); nothing with --quiet. The library's steps report through the visitor hooks.
+// plain lines that a log keeps (the proxy, every contraction iteration, the surgery by quarters,
+// every refinement stage; not the tool's own stages, so that a bad input still gets its one-line
+// error and nothing else); nothing with --quiet. The library's steps report through the visitor hooks.
 
 #ifndef MCS_TOOLS_PROGRESS_REPORTER_H
 #define MCS_TOOLS_PROGRESS_REPORTER_H
@@ -38,7 +39,7 @@ public:
   void tool_stage(const std::string& what, double percent)
   {
     percent_ = percent;
-    show(what, false);
+    show(what, true);
   }
 
   void start_step(CGAL::Mesh_contraction_step step)

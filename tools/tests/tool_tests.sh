@@ -294,14 +294,15 @@ skip_refinement)
   check r.json "$(vertices_of m/ellipsoid.off)" --components 1 --cycles 0 --refined true --unrefined s.json
   ;;
 progress)
-  # Progress covers the whole run. In a log (stderr not a terminal): one plain line per stage of
-  # the tool, per contraction iteration, per quarter of the surgery and per refinement stage.
+  # In a log (stderr not a terminal): one plain line per contraction iteration, per quarter of the
+  # surgery and per refinement stage (the tool's own stages only on a terminal: a bad input gets
+  # its one-line error and nothing else).
   run 0 m/ellipsoid.off --json p.json
-  for line in "reading m/ellipsoid.off" "making a closed 2-manifold" "checking the mesh" \
-              "contraction iteration 1, volume ratio" "surgery 25% of the faces collapsed" \
-              "surgery 100% of the faces collapsed" "refinement stage 1 of [0-9]+: " "writing the outputs"; do
+  for line in "contraction iteration 1, volume ratio" "surgery 25% of the faces collapsed" \
+              "surgery 100% of the faces collapsed" "refinement stage 1 of [0-9]+: "; do
     stderr_has "^skeletonize: $line"
   done
+  ! grep -q "reading m/ellipsoid.off" err.txt || fail "a tool stage in a log"
   ! grep -q $'\r' err.txt || fail "terminal control characters in a log"
   n=$(grep -c "refinement stage" err.txt)
   stderr_has "refinement stage $n of $n: radii"
@@ -310,6 +311,10 @@ progress)
   if command -v script >/dev/null; then
     script -qec "'$TOOL' m/ellipsoid.off --json t.json" /dev/null >tty.txt </dev/null || fail "the run on a terminal failed"
     grep -Eq $'\r\033\\[Kskeletonize: +[0-9]+% surgery' tty.txt || fail "no status line with a percentage on a terminal: $(od -c tty.txt | head)"
+    for stage in "reading m/ellipsoid.off" "checking the mesh" "contraction iteration 1" "refinement stage 1 of" \
+                 "writing the outputs"; do
+      grep -Eq "skeletonize: +[0-9]+% $stage" tty.txt || fail "no status '$stage' on a terminal"
+    done
     grep -Eq "skeletonize: m/ellipsoid.off: [0-9]+ nodes" tty.txt || fail "no summary after the status line"
   fi
   # --quiet: nothing.
