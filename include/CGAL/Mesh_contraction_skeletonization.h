@@ -381,8 +381,7 @@ public:
     const Mesh_contraction_internal::Positions& positions =
       proxy_from_full_contraction ? proxy_positions : contraction_->positions();
     Mesh_contraction_internal::Connectivity_surgery surgery(proxy_ ? proxy_->mesh.faces : mesh_.faces, positions,
-                                                            Mesh_contraction_internal::Surgery_parameters{
-                                                              options_.shape_weight, options_.sampling_weight});
+                                                            Mesh_contraction_internal::Surgery_parameters(options_));
     surgery_ = surgery.run([&visitor](double fraction) { visitor.surgery_progress(fraction); });
     unrefined_ = Mesh_contraction_internal::skeleton_from_surgery(surgery_, positions);
     if(proxy_)
@@ -571,15 +570,8 @@ private:
       visitor.end_step(Mesh_contraction_step::PROXY);
     }
     statistics_.proxy_vertices = proxy_ ? proxy_->input_of_proxy.size() : 0;
-    Mesh_contraction_internal::Contraction_parameters parameters;
-    parameters.attraction_weight = options_.attraction_weight;
-    parameters.contraction_strength = options_.contraction_strength;
-    parameters.initial_contraction_weight = options_.initial_contraction_weight;
-    parameters.contraction_weight_growth = options_.contraction_weight_growth;
-    parameters.volume_ratio_threshold = options_.volume_ratio_threshold;
-    parameters.max_iterations = options_.max_iterations;
     contraction_ = std::make_unique<Mesh_contraction_internal::Geometry_contraction<Solver_traits> >(
-      contracts_on_proxy() ? proxy_->mesh : mesh_, parameters);
+      contracts_on_proxy() ? proxy_->mesh : mesh_, Mesh_contraction_internal::Contraction_parameters(options_));
     if(contracts_on_proxy())
       prolongate_contracted_positions();
   }

@@ -700,7 +700,7 @@ BOOST_AUTO_TEST_CASE(visitor_stops_early)
 BOOST_AUTO_TEST_CASE(iteration_limit)
 {
   Skeletonization s(cached_mesh("elephant.off"));
-  mcs_test::change_options(s, [&](auto& o) { o.max_iterations = 3; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.max_iterations = 3; });
   BOOST_TEST(s.contract_until_convergence() == 3u);
   BOOST_TEST(s.iterations() == 3u);
   BOOST_TEST(!s.is_converged());
@@ -713,13 +713,13 @@ BOOST_AUTO_TEST_CASE(changing_initial_weights_resets)
   Skeletonization s(mesh);
   s.contract_until_convergence();
   BOOST_TEST(s.iterations() > 0u);
-  mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = 4e-3; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.contraction_strength = 4e-3; });
   BOOST_TEST(s.iterations() == 0u);
   for(Vertex v : mesh.vertices())
     BOOST_TEST_REQUIRE(s.contracted_point(v) == mesh.point(v));
-  mcs_test::change_options(s, [&](auto& o) { o.initial_contraction_weight = 7.; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.initial_contraction_weight = 7.; });
   BOOST_TEST(s.initial_contraction_weight() == 7.);
-  mcs_test::change_options(s, [&](auto& o) { o.initial_contraction_weight = 0.; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.initial_contraction_weight = 0.; });
   BOOST_TEST(s.initial_contraction_weight() == Skeletonization(mesh).initial_contraction_weight() * 2.,
              boost::test_tools::tolerance(1e-12)); // kappa doubled from 2e-3 to 4e-3
 }
@@ -749,22 +749,22 @@ BOOST_AUTO_TEST_CASE(invalid_parameters_throw)
   Skeletonization s(cached_mesh("eight.off"));
   for(double bad : {0., -1., nan, inf})
   {
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.attraction_weight = bad; }); }, E::INVALID_PARAMETER, "attraction_weight " + std::to_string(bad));
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = bad; }); }, E::INVALID_PARAMETER, "contraction_strength " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.attraction_weight = bad; }); }, E::INVALID_PARAMETER, "attraction_weight " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.contraction_strength = bad; }); }, E::INVALID_PARAMETER, "contraction_strength " + std::to_string(bad));
   }
   for(double bad : {1., 0.5, -2., nan})
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.contraction_weight_growth = bad; }); }, E::INVALID_PARAMETER, "contraction_weight_growth " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.contraction_weight_growth = bad; }); }, E::INVALID_PARAMETER, "contraction_weight_growth " + std::to_string(bad));
   for(double bad : {0., 1., -1e-6, 2., nan})
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.volume_ratio_threshold = bad; }); }, E::INVALID_PARAMETER, "volume_ratio_threshold " + std::to_string(bad));
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.volume_ratio_threshold = bad; }); }, E::INVALID_PARAMETER, "volume_ratio_threshold " + std::to_string(bad));
   for(double bad : {-1., nan})
   {
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.initial_contraction_weight = bad; }); }, E::INVALID_PARAMETER, "initial_contraction_weight");
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.shape_weight = bad; }); }, E::INVALID_PARAMETER, "shape_weight");
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.sampling_weight = bad; }); }, E::INVALID_PARAMETER, "sampling_weight");
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.initial_contraction_weight = bad; }); }, E::INVALID_PARAMETER, "initial_contraction_weight");
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.shape_weight = bad; }); }, E::INVALID_PARAMETER, "shape_weight");
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.sampling_weight = bad; }); }, E::INVALID_PARAMETER, "sampling_weight");
   }
   for(double bad : {-0.1, 1.5, nan})
-    expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.junction_merge_ratio = bad; }); }, E::INVALID_PARAMETER, "junction_merge_ratio");
-  expect_error([&] { mcs_test::change_options(s, [&](auto& o) { o.max_iterations = 0; }); }, E::INVALID_PARAMETER, "max_iterations 0");
+    expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.junction_merge_ratio = bad; }); }, E::INVALID_PARAMETER, "junction_merge_ratio");
+  expect_error([&] { mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.max_iterations = 0; }); }, E::INVALID_PARAMETER, "max_iterations 0");
 
   // the parameters are unchanged by the refused calls
   BOOST_TEST(s.options().attraction_weight == 1.);
@@ -890,7 +890,7 @@ BOOST_AUTO_TEST_CASE(solver_concept_call_order)
     different += s.contracted_point(v) != reference.contracted_point(v);
   BOOST_TEST(different == 0u);
 
-  mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = 4e-3; }); // a restart: the pattern is analysed again
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.contraction_strength = 4e-3; }); // a restart: the pattern is analysed again
   s.contract_geometry();
   BOOST_TEST(solver_log.analyses == 2u);
 }

@@ -348,12 +348,12 @@ BOOST_DATA_TEST_CASE(junction_merging_keeps_regions_whole, bdata::make(all_meshe
   BOOST_TEST(num_vertices(p.refined) + s.statistics().junction_merges + spurs + s.statistics().joined_chain_nodes
                  == num_vertices(p.unrefined) + splits + slices,
              name);
-  mcs_test::change_options(s, [&](auto& o) { o.split_edges_leaving_the_mesh = false; });
-  mcs_test::change_options(s, [&](auto& o) { o.slice_long_regions = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.split_edges_leaving_the_mesh = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.slice_long_regions = false; });
   Skeleton merged_only;
   s.refine_embedding(merged_only);
-  mcs_test::change_options(s, [&](auto& o) { o.split_edges_leaving_the_mesh = true; });
-  mcs_test::change_options(s, [&](auto& o) { o.slice_long_regions = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.split_edges_leaving_the_mesh = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.slice_long_regions = true; });
   std::map<Vertex, std::size_t> unrefined_node;
   for(std::size_t k = 0; k < num_vertices(p.unrefined); ++k)
     for(Vertex v : p.unrefined[k].vertices)
@@ -493,7 +493,7 @@ BOOST_AUTO_TEST_CASE(vessel_tree_has_a_node_at_every_bifurcation_and_end)
   for(const std::size_t proxy : {std::size_t(0), std::size_t(4000)})
   {
     Skeletonization s(mesh);
-    mcs_test::change_options(s, [&](auto& o) { o.proxy_vertex_count = proxy; });
+    mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.proxy_vertex_count = proxy; });
     BOOST_TEST(s.uses_proxy() == (proxy > 0));
     Skeleton skeleton;
     s(skeleton);
@@ -834,14 +834,14 @@ BOOST_AUTO_TEST_CASE(a_sphere_shrinks_to_its_centre_and_a_capsule_keeps_its_ends
   BOOST_TEST(p->refined[0].vertices.size() == num_vertices(sphere));
   BOOST_TEST(std::abs(p->refined[0].radius - R) <= 0.02 * R);
   Skeletonization& s = *p->skeletonization;
-  mcs_test::change_options(s, [&](auto& o) { o.collapse_round_components = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.collapse_round_components = false; });
   Skeleton round_ends_only;
   s.refine_embedding(round_ends_only);
-  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.merge_round_ends = false; });
   Skeleton without;
   s.refine_embedding(without);
-  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = true; });
-  mcs_test::change_options(s, [&](auto& o) { o.collapse_round_components = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.merge_round_ends = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.collapse_round_components = true; });
   BOOST_TEST(farthest_from_centre(round_ends_only) <= 0.15 * R, num_vertices(round_ends_only) << " nodes");
   BOOST_TEST(farthest_from_centre(without) > 0.5 * R, "without the rules: " << num_vertices(without) << " nodes");
   for(unsigned seed : {1u, 2u, 3u})
@@ -1738,10 +1738,10 @@ BOOST_DATA_TEST_CASE(medial_centring_centres_the_skeleton, bdata::make(all_meshe
   std::size_t outside = 0, outside_without = 0;
   const double with = centredness_per_vertex(p.refined, *p.mesh, oracle, outside);
   const std::size_t moved = s.statistics().medially_centred_nodes;
-  mcs_test::change_options(s, [&](auto& o) { o.centre_nodes_on_medial_axis = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.centre_nodes_on_medial_axis = false; });
   Skeleton without;
   s.refine_embedding(without);
-  mcs_test::change_options(s, [&](auto& o) { o.centre_nodes_on_medial_axis = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.centre_nodes_on_medial_axis = true; });
   BOOST_TEST(s.statistics().medially_centred_nodes == 0u);
   const double without_centring = centredness_per_vertex(without, *p.mesh, oracle, outside_without);
   BOOST_TEST_MESSAGE(name << ": centredness per vertex " << without_centring << " without, " << with << " with ("
@@ -1891,7 +1891,7 @@ BOOST_AUTO_TEST_CASE(regular_node_is_centred_at_its_boundary_loops)
   const Pipeline& p = pipeline("elephant.off");
   BOOST_TEST(p.skeletonization->options().centre_at_boundary_loops);
   Skeletonization s(*p.mesh);
-  mcs_test::change_options(s, [&](auto& o) { o.centre_at_boundary_loops = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.centre_at_boundary_loops = false; });
   Skeleton by_equation_9;
   s(by_equation_9);
   BOOST_TEST(identical(by_equation_9, p.refined) != "");
@@ -1960,9 +1960,9 @@ BOOST_AUTO_TEST_CASE(unrefined_skeleton_is_kept)
   BOOST_TEST(identical(again, p.unrefined) == "");
 
   Skeletonization s(*p.mesh);
-  mcs_test::change_options(s, [&](auto& o) { o.junction_merge_ratio = 0.; });
-  mcs_test::change_options(s, [&](auto& o) { o.split_edges_leaving_the_mesh = false; });
-  mcs_test::change_options(s, [&](auto& o) { o.slice_long_regions = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.junction_merge_ratio = 0.; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.split_edges_leaving_the_mesh = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.slice_long_regions = false; });
   Skeleton unrefined, refined;
   s.connectivity_surgery(unrefined);
   s.refine_embedding(refined);
@@ -2034,14 +2034,14 @@ BOOST_DATA_TEST_CASE(terminal_centring_makes_terminals_deeper, bdata::make(std::
   const double with_centring = mean_terminal_depth(p.refined, oracle, outside);
   // without centring other terminals could stay inside their junction's ball: compare the same nodes
   BOOST_TEST_REQUIRE(s.statistics().merged_branches == 0u, name << ": the comparison needs a skeleton without branch merges");
-  mcs_test::change_options(s, [&](auto& o) { o.centre_terminal_nodes = false; });
-  mcs_test::change_options(s, [&](auto& o) { o.merge_branches_inside_junction_balls = false; });
-  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.centre_terminal_nodes = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.merge_branches_inside_junction_balls = false; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.merge_round_ends = false; });
   Skeleton without;
   s.refine_embedding(without);
-  mcs_test::change_options(s, [&](auto& o) { o.centre_terminal_nodes = true; });
-  mcs_test::change_options(s, [&](auto& o) { o.merge_branches_inside_junction_balls = true; });
-  mcs_test::change_options(s, [&](auto& o) { o.merge_round_ends = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.centre_terminal_nodes = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.merge_branches_inside_junction_balls = true; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.merge_round_ends = true; });
   BOOST_TEST(s.statistics().centred_terminal_nodes == 0u);
   const double without_centring = mean_terminal_depth(without, oracle, outside_before);
   BOOST_TEST(with_centring > without_centring, name << ": terminal depth / radius " << without_centring << " without, " << with_centring << " with");
@@ -2080,10 +2080,10 @@ BOOST_AUTO_TEST_CASE(named_parameters_match_setters)
     CGAL::parameters::contraction_strength(3e-3, CGAL::parameters::sampling_weight(0.2, CGAL::parameters::junction_merge_ratio(0.5)))
       .number_of_iterations(20));
   Skeletonization s(mesh);
-  mcs_test::change_options(s, [&](auto& o) { o.contraction_strength = 3e-3; });
-  mcs_test::change_options(s, [&](auto& o) { o.sampling_weight = 0.2; });
-  mcs_test::change_options(s, [&](auto& o) { o.junction_merge_ratio = 0.5; });
-  mcs_test::change_options(s, [&](auto& o) { o.max_iterations = 20; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.contraction_strength = 3e-3; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.sampling_weight = 0.2; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.junction_merge_ratio = 0.5; });
+  mcs_test::change_options(s, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.max_iterations = 20; });
   Skeleton from_setters;
   s(from_setters);
   BOOST_TEST(identical(from_function, from_setters) == "");
@@ -2105,7 +2105,8 @@ BOOST_DATA_TEST_CASE(proxy_keeps_topology_and_mapping,
 {
   const Pipeline& direct = pipeline(name);
   Skeletonization skeletonization(*direct.mesh);
-  mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3); });
+  const std::size_t proxy_size = std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3);
+  mcs_test::change_options(skeletonization, [proxy_size](CGAL::Mesh_contraction_skeletonization_options& o) { o.proxy_vertex_count = proxy_size; });
   BOOST_TEST(skeletonization.uses_proxy());
   Skeleton skeleton;
   skeletonization(skeleton);
@@ -2136,8 +2137,9 @@ BOOST_DATA_TEST_CASE(full_resolution_contraction_under_a_proxy_surgery,
 {
   const Pipeline& direct = pipeline(name);
   Skeletonization skeletonization(*direct.mesh);
-  mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3); });
-  mcs_test::change_options(skeletonization, [&](auto& o) { o.contract_at_full_resolution = true; });
+  const std::size_t proxy_size = std::max<std::size_t>(100, direct.mesh->number_of_vertices() / 3);
+  mcs_test::change_options(skeletonization, [proxy_size](CGAL::Mesh_contraction_skeletonization_options& o) { o.proxy_vertex_count = proxy_size; });
+  mcs_test::change_options(skeletonization, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.contract_at_full_resolution = true; });
   BOOST_TEST(skeletonization.uses_proxy());
   BOOST_TEST(skeletonization.options().contract_at_full_resolution);
   skeletonization.contract_until_convergence();
@@ -2202,8 +2204,9 @@ BOOST_DATA_TEST_CASE(thickness_aware_proxy_keeps_thin_branches, bdata::make(std:
   for(bool adapt : {false, true})
   {
     Skeletonization skeletonization(*direct.mesh);
-    mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = direct.mesh->number_of_vertices() / 4; });
-    mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_adapts_to_thickness = adapt; });
+    const std::size_t proxy_size = direct.mesh->number_of_vertices() / 4;
+    mcs_test::change_options(skeletonization, [proxy_size](CGAL::Mesh_contraction_skeletonization_options& o) { o.proxy_vertex_count = proxy_size; });
+    mcs_test::change_options(skeletonization, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.proxy_adapts_to_thickness = adapt; });
     BOOST_TEST(skeletonization.uses_proxy());
     Skeleton skeleton;
     skeletonization(skeleton);
@@ -2250,7 +2253,7 @@ BOOST_AUTO_TEST_CASE(proxy_of_a_long_tube_has_no_slivers)
   BOOST_TEST(*std::max_element(valence.begin(), valence.end()) <= 20u);
 
   Skeletonization skeletonization(mesh);
-  mcs_test::change_options(skeletonization, [&](auto& o) { o.proxy_vertex_count = 5000; });
+  mcs_test::change_options(skeletonization, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.proxy_vertex_count = 5000; });
   BOOST_TEST(skeletonization.uses_proxy());
   Skeleton skeleton;
   skeletonization(skeleton);
@@ -2309,7 +2312,7 @@ BOOST_AUTO_TEST_CASE(same_result_with_one_or_two_threads)
   const Pipeline& two = pipeline("elephant.off");
   BOOST_TEST(two.skeletonization->options().parallel);
   Skeletonization sequential(*two.mesh);
-  mcs_test::change_options(sequential, [&](auto& o) { o.parallel = false; });
+  mcs_test::change_options(sequential, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.parallel = false; });
   Skeleton skeleton;
   sequential(skeleton);
   BOOST_TEST(identical(two.refined, skeleton) == "");

@@ -71,7 +71,7 @@ inline void repair_and_skeletonize(const std::vector<Point>& points, const Polyg
   try
   {
     Skeletonization skeletonization(mesh);
-    mcs_test::change_options(skeletonization, [&](auto& o) { o.max_iterations = 8; });
+    mcs_test::change_options(skeletonization, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.max_iterations = 8; });
     Skeletonization::Skeleton skeleton;
     skeletonization(skeleton);
     std::vector<int> count(mesh.number_of_vertices(), 0);

@@ -33,6 +33,7 @@
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CONNECTIVITY_SURGERY_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_CONNECTIVITY_SURGERY_H
 
+#include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_options.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Collapsible_complex.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Tunnel_cocycles.h>
@@ -52,8 +53,11 @@ namespace Mesh_contraction_internal {
 /// Weights of the surgery cost (8). Paper: w_a = 1, w_b = 0.1.
 struct Surgery_parameters
 {
-  double shape_weight = 1.;    // w_a
-  double sampling_weight = 0.1; // w_b
+  explicit Surgery_parameters(const Mesh_contraction_skeletonization_options& options = {})
+    : shape_weight(options.shape_weight), sampling_weight(options.sampling_weight)
+  {}
+  double shape_weight;    // w_a
+  double sampling_weight; // w_b
 };
 
 /// What the surgery produces, in canonical vertex indices.

@@ -18,6 +18,7 @@
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_GEOMETRY_CONTRACTION_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_INTERNAL_GEOMETRY_CONTRACTION_H
 
+#include <CGAL/Mesh_contraction_skeletonization/Mesh_contraction_skeletonization_options.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/Indexed_mesh.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/cotangent_laplacian.h>
 
@@ -32,21 +33,23 @@
 namespace CGAL {
 namespace Mesh_contraction_internal {
 
-/// The contraction's parameters, with the paper's defaults where the paper gives one.
+/// The contraction's parameters: the user's options of Step 1 (documented, with their defaults, in
+/// Mesh_contraction_skeletonization_options) and two internal bounds.
 struct Contraction_parameters
 {
-  /// W_H^0, the initial attraction weight of every vertex (dimensionless). Paper: 1.
-  double attraction_weight = 1.;
-  /// kappa in W_L^0 = kappa * (surface area / mean face area); see `initial_contraction_weight()`.
-  double contraction_strength = 2e-3;
-  /// If positive, used as W_L^0 as is, instead of the value derived from `contraction_strength`.
-  double initial_contraction_weight = 0.;
-  /// s_L, the factor applied to W_L after each iteration. Paper: 2.
-  double contraction_weight_growth = 2.;
-  /// epsilon_vol: contraction stops when volume / original volume falls below it. Paper: 1e-6.
-  double volume_ratio_threshold = 1e-6;
-  /// Hard limit on the number of iterations (the paper gives none).
-  std::size_t max_iterations = 30;
+  explicit Contraction_parameters(const Mesh_contraction_skeletonization_options& options = {})
+    : attraction_weight(options.attraction_weight), contraction_strength(options.contraction_strength),
+      initial_contraction_weight(options.initial_contraction_weight),
+      contraction_weight_growth(options.contraction_weight_growth),
+      volume_ratio_threshold(options.volume_ratio_threshold), max_iterations(options.max_iterations)
+  {}
+
+  double attraction_weight;          // W_H^0
+  double contraction_strength;       // kappa in W_L^0 = kappa * (surface area / mean face area)
+  double initial_contraction_weight; // if positive, W_L^0 as is
+  double contraction_weight_growth;  // s_L
+  double volume_ratio_threshold;     // epsilon_vol
+  std::size_t max_iterations;
   /// The plateau guard stops when the best volume ratio is below plateau_factor * epsilon_vol and two
   /// iterations did not improve it (see Geometry_contraction::step()).
   double plateau_factor = 100.;
