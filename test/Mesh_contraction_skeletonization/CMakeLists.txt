@@ -62,11 +62,12 @@ else()
   message(STATUS "CHOLMOD not found (apt-get install libsuitesparse-dev): CHOLMOD is not tested")
 endif()
 
-# Sections 5 and 6: the skeleton's topology, mapping, determinism, refinement and radii.
+# Sections 5 and 6: the skeleton's topology, mapping, determinism, refinement and radii; Sections 7
+# and 8.2: its branches, pruning, root and bone skeleton (suite structure).
 mcs_add_boost_test(test_skeleton
   SOURCES test_skeleton.cpp
-  SUITES real_meshes generated invariance refinement api
-  QUICK real_meshes api)
+  SUITES real_meshes generated invariance refinement api structure
+  QUICK real_meshes api structure)
 
 # Any input: holes filled, the alpha wrap of broken meshes and shells, point sets.
 mcs_add_boost_test(test_input_routes

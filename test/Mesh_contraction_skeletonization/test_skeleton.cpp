@@ -21,6 +21,7 @@
 #include <CGAL/Mesh_contraction_skeletonization/internal/embedding_refinement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/node_placement.h>
 #include <CGAL/Mesh_contraction_skeletonization/internal/region_slicing.h>
+#include <CGAL/Mesh_contraction_skeletonization/skeleton_structure.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Side_of_triangle_mesh.h>
@@ -2326,6 +2327,501 @@ BOOST_AUTO_TEST_CASE(surgery_contracts_first)
   s.connectivity_surgery(skeleton);
   BOOST_TEST(s.is_converged());
   BOOST_TEST(identical(skeleton, p.unrefined) == "");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// =====================================================================================================
+// The skeleton's structure (paper, Sections 7, 8.1 and 8.2; issue 47): branches, the volume hierarchy
+// and pruning, the root, the bone skeleton.
+BOOST_AUTO_TEST_SUITE(structure)
+
+namespace {
+
+const std::size_t removed_node = (std::numeric_limits<std::size_t>::max)();
+
+/// A hand-made skeleton: node k at points[k] with radius radii[k] and input vertex k.
+Skeleton graph_of(const std::vector<Point>& points, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                  const std::vector<double>& radii)
+{
+  Skeleton g;
+  for(std::size_t k = 0; k < points.size(); ++k)
+  {
+    const Node n = add_vertex(g);
+    g[n].point = points[k];
+    g[n].radius = radii[k];
+    g[n].vertices = {Vertex(static_cast<Mesh::size_type>(k))};
+  }
+  for(const auto& e : edges)
+    add_edge(e.first, e.second, g);
+  return g;
+}
+
+/// Whether the nodes hold each of the vertices 0, ..., count - 1 exactly once ("" if so).
+std::string hand_made_partition(const Skeleton& g, std::size_t count)
+{
+  std::vector<int> seen(count, 0);
+  for(std::size_t k = 0; k < num_vertices(g); ++k)
+    for(Vertex v : g[k].vertices)
+    {
+      if(std::size_t(v.idx()) >= count)
+        return "unknown vertex " + std::to_string(v.idx());
+      ++seen[v.idx()];
+    }
+  for(std::size_t i = 0; i < count; ++i)
+    if(seen[i] != 1)
+      return "vertex " + std::to_string(i) + " is in " + std::to_string(seen[i]) + " nodes";
+  return "";
+}
+
+/// A star by hand: centre 0 (radius 1) and arms of `arm_nodes[a]` nodes of radius `arm_radii[a]`,
+/// spaced by 1 along the direction of angle 2 pi a / k in the xy plane.
+Skeleton hand_made_star(const std::vector<std::size_t>& arm_nodes, const std::vector<double>& arm_radii)
+{
+  std::vector<Point> points{Point(0, 0, 0)};
+  std::vector<double> radii{1.};
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(std::size_t a = 0; a < arm_nodes.size(); ++a)
+  {
+    const double t = 2. * pi * double(a) / double(arm_nodes.size());
+    std::size_t previous = 0;
+    for(std::size_t i = 1; i <= arm_nodes[a]; ++i)
+    {
+      points.emplace_back(double(i) * std::cos(t), double(i) * std::sin(t), 0.);
+      radii.push_back(arm_radii[a]);
+      edges.emplace_back(previous, points.size() - 1);
+      previous = points.size() - 1;
+    }
+  }
+  return graph_of(points, edges, radii);
+}
+
+std::size_t terminal_count(const Skeleton& g)
+{
+  std::size_t t = 0;
+  for(std::size_t k = 0; k < num_vertices(g); ++k)
+    t += (out_degree(k, g) == 1) ? 1 : 0;
+  return t;
+}
+
+/// Checks a bone skeleton: joints in breadth-first order (parent before child), every parent chain
+/// reaches the root, every node of the root's component maps to a joint ("" if all holds).
+template <class Bones>
+std::string check_bones(const Bones& bones, const Skeleton& g)
+{
+  if(bones.joints.empty() || bones.root != 0 || bones.joints[0].parent != -1)
+    return "no root joint 0 without parent";
+  for(std::size_t j = 1; j < bones.joints.size(); ++j)
+  {
+    if(!(bones.joints[j].parent >= 0 && std::size_t(bones.joints[j].parent) < j))
+      return "joint " + std::to_string(j) + " has parent " + std::to_string(bones.joints[j].parent);
+    std::size_t steps = 0, k = j;
+    while(bones.joints[k].parent != -1 && steps <= bones.joints.size())
+    {
+      k = std::size_t(bones.joints[k].parent);
+      ++steps;
+    }
+    if(k != bones.root)
+      return "the parent chain of joint " + std::to_string(j) + " does not reach the root";
+  }
+  for(std::size_t j = 0; j < bones.joints.size(); ++j)
+    if(bones.joint_of_node[bones.joints[j].node] != j)
+      return "the node of joint " + std::to_string(j) + " maps to another joint";
+  for(std::size_t k = 0; k < num_vertices(g); ++k)
+    if(bones.joint_of_node[k] == removed_node)
+      return "node " + std::to_string(k) + " has no joint";
+  return "";
+}
+
+double distance_between(const Point& a, const Point& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+
+/// An L-shaped tube (radius 0.3): from (-2.5, 0, 0) to the origin, then to (0, 2.5, 0), round at the bend.
+Mesh make_bent_tube()
+{
+  const Point a(-2.5, 0., 0.), b(0., 0., 0.), c(0., 2.5, 0.);
+  const auto f = [a, b, c](const Point& p) {
+    return smooth_min(distance_to_segment(p, a, b), distance_to_segment(p, b, c), 0.05) - 0.3;
+  };
+  return mesh_implicit(f, b, 3., 0.07, 0.007);
+}
+
+const Pipeline& bent_tube_pipeline()
+{
+  static std::unique_ptr<Pipeline> p = run_pipeline(make_bent_tube());
+  return *p;
+}
+
+/// The terminal node nearest `q`.
+std::size_t terminal_nearest(const Skeleton& g, const Point& q)
+{
+  std::size_t best = num_vertices(g);
+  for(std::size_t k = 0; k < num_vertices(g); ++k)
+    if(out_degree(k, g) == 1 && (best == num_vertices(g) || CGAL::squared_distance(g[k].point, q) < CGAL::squared_distance(g[best].point, q)))
+      best = k;
+  return best;
+}
+
+} // namespace
+
+// Branches by hand: a star, a cycle without junction, an isolated node, a loop at a junction.
+BOOST_AUTO_TEST_CASE(branches_of_hand_made_graphs)
+{
+  const Skeleton star = hand_made_star({1, 2, 3}, {0.1, 0.2, 0.3});
+  const std::vector<CGAL::Skeleton_branch> b = CGAL::skeleton_branches(star);
+  BOOST_TEST_REQUIRE(b.size() == 3u);
+  for(std::size_t a = 0; a < 3; ++a)
+  {
+    BOOST_TEST(b[a].nodes.front() == 0u); // from the junction
+    BOOST_TEST(b[a].nodes.size() == a + 2);
+    BOOST_TEST(!b[a].is_cycle);
+    BOOST_TEST(b[a].length == double(a + 1), boost::test_tools::tolerance(1e-12));
+    const double r = 0.1 * double(a + 1);
+    BOOST_TEST(b[a].volume == double(a + 1) * r * r * r, boost::test_tools::tolerance(1e-12)); // the junction is no branch's
+    BOOST_TEST(b[a].vertex_count == a + 1);
+  }
+
+  // a square cycle and an isolated node
+  const Skeleton ring = graph_of({Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(5, 5, 5)},
+                                 {{0, 1}, {1, 2}, {2, 3}, {3, 0}}, {1., 1., 1., 1., 2.});
+  const std::vector<CGAL::Skeleton_branch> rb = CGAL::skeleton_branches(ring);
+  BOOST_TEST_REQUIRE(rb.size() == 2u);
+  BOOST_TEST(rb[0].nodes == std::vector<std::size_t>{4}); // isolated nodes first (degree != 2)
+  BOOST_TEST(rb[0].volume == 8.);
+  BOOST_TEST(rb[0].length == 0.);
+  BOOST_TEST(rb[1].is_cycle);
+  BOOST_TEST(rb[1].nodes.size() == 5u);
+  BOOST_TEST(rb[1].nodes.front() == 0u);
+  BOOST_TEST(rb[1].nodes.back() == 0u);
+  BOOST_TEST(rb[1].length == 4., boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(rb[1].volume == 4.);
+  BOOST_TEST(rb[1].vertex_count == 4u);
+
+  // a loop at junction 0 (0-1-2-0) and an arm 0-3-4
+  const Skeleton lollipop = graph_of({Point(0, 0, 0), Point(1, 1, 0), Point(1, -1, 0), Point(-1, 0, 0), Point(-2, 0, 0)},
+                                     {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {3, 4}}, {1., .5, .5, .1, .1});
+  const std::vector<CGAL::Skeleton_branch> lb = CGAL::skeleton_branches(lollipop);
+  BOOST_TEST_REQUIRE(lb.size() == 2u);
+  std::size_t cycles = 0;
+  for(const auto& x : lb)
+    if(x.is_cycle)
+    {
+      ++cycles;
+      BOOST_TEST(x.nodes.front() == 0u);
+      BOOST_TEST(x.nodes.back() == 0u);
+      BOOST_TEST(x.volume == 0.25, boost::test_tools::tolerance(1e-12)); // not the junction's 1
+    }
+  BOOST_TEST(cycles == 1u);
+}
+
+// The hierarchy of Section 7 on a hand-made star with arms of different volumes: the smallest goes
+// first, each removal keeps every vertex in one node, and the last arm pair stays as one path.
+BOOST_AUTO_TEST_CASE(pruning_removes_the_smallest_terminal_branch_first)
+{
+  const Skeleton star = hand_made_star({3, 2, 4, 1}, {0.3, 0.2, 0.25, 0.1}); // volumes .081 .016 .0625 .001
+  const std::size_t count = num_vertices(star);
+  double total = 0.;
+  for(std::size_t k = 0; k < count; ++k)
+    total += std::pow(star[k].radius, 3);
+
+  // level between the two smallest arms: only the smallest goes
+  Skeleton one = star;
+  CGAL::Skeleton_pruning_level level;
+  level.volume_fraction = 0.01 / total;
+  const CGAL::Skeleton_pruning_result r1 = CGAL::prune_skeleton(one, level);
+  BOOST_TEST_REQUIRE(r1.removed.size() == 1u);
+  BOOST_TEST(r1.removed[0].nodes == (std::vector<std::size_t>{10, 0}));
+  BOOST_TEST(r1.removed[0].junction == 0u);
+  BOOST_TEST(r1.total_volume == total, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(num_vertices(one) == count - 1);
+  BOOST_TEST(terminal_count(one) == 3u);
+  BOOST_TEST(hand_made_partition(one, count) == "");
+  BOOST_TEST(r1.new_index[10] == removed_node);
+  BOOST_TEST(one[r1.new_index[0]].vertices.size() == 2u);
+
+  // the whole hierarchy: arms by volume; once two arms are left the junction is a regular node of
+  // one path, which is kept
+  Skeleton all = star;
+  level = CGAL::Skeleton_pruning_level();
+  level.max_branches = 1;
+  const CGAL::Skeleton_pruning_result r = CGAL::prune_skeleton(all, level);
+  BOOST_TEST_REQUIRE(r.removed.size() == 2u);
+  BOOST_TEST(r.removed[0].volume == 0.001, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(r.removed[1].volume == 0.016, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(r.removed[1].vertex_count == 2u);
+  BOOST_TEST(CGAL::skeleton_branches(all).size() == 1u);
+  BOOST_TEST(terminal_count(all) == 2u);
+  BOOST_TEST(hand_made_partition(all, count) == "");
+
+  // a branch count: keep three branches
+  Skeleton three = star;
+  level.max_branches = 3;
+  BOOST_TEST(CGAL::prune_skeleton(three, level).removed.size() == 1u);
+  BOOST_TEST(CGAL::skeleton_branches(three).size() == 3u);
+
+  // nothing by default
+  Skeleton untouched = star;
+  BOOST_TEST(CGAL::prune_skeleton(untouched, CGAL::Skeleton_pruning_level()).removed.empty());
+  BOOST_TEST(identical(untouched, star) == "");
+}
+
+// No branch on a cycle is removed, even at the largest level: the cycles and components stay.
+BOOST_AUTO_TEST_CASE(pruning_keeps_cycles_and_components)
+{
+  // a loop at junction 0 with two arms, one of them long; a separate path; an isolated node
+  const Skeleton g = graph_of({Point(0, 0, 0), Point(1, 1, 0), Point(1, -1, 0), Point(-1, 0, 0), Point(-2, 0, 0),
+                               Point(0, 1, 0), Point(9, 0, 0), Point(9, 1, 0), Point(20, 0, 0)},
+                              {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {3, 4}, {0, 5}, {6, 7}}, {1., .1, .1, .2, .2, .3, .1, .1, .1});
+  Skeleton pruned = g;
+  CGAL::Skeleton_pruning_level level;
+  level.volume_fraction = 0.999;
+  level.max_branches = 0;
+  const CGAL::Skeleton_pruning_result r = CGAL::prune_skeleton(pruned, level);
+  BOOST_TEST(r.removed.size() == 2u); // both arms, never the loop
+  BOOST_TEST(CGAL::number_of_independent_cycles(pruned) == CGAL::number_of_independent_cycles(g));
+  BOOST_TEST(invariants(pruned).components == invariants(g).components);
+  BOOST_TEST(hand_made_partition(pruned, num_vertices(g)) == "");
+  const std::vector<CGAL::Skeleton_branch> b = CGAL::skeleton_branches(pruned);
+  BOOST_TEST(b.size() == 3u); // the isolated node, the path, the loop (a cycle now: its junction has degree 2)
+  BOOST_TEST(std::count_if(b.begin(), b.end(), [](const CGAL::Skeleton_branch& x) { return x.is_cycle; }) == 1);
+}
+
+// A k-armed star (generated, contracted, refined): k arms at a small level, the smallest lost first
+// as the level grows (each level's removals extend the previous one's), every vertex in one node.
+BOOST_DATA_TEST_CASE(star_pruning_sequence, bdata::make(std::vector<std::size_t>{3, 5}), k)
+{
+  const Pipeline& p = pipeline("gen:star" + std::to_string(k));
+  BOOST_TEST_REQUIRE(terminal_count(p.refined) == k);
+  std::vector<CGAL::Skeleton_removed_branch> previous;
+  std::size_t previous_terminals = k;
+  for(double fraction : {0., 0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 0.9})
+  {
+    Skeleton s = p.refined;
+    CGAL::Skeleton_pruning_level level;
+    level.volume_fraction = fraction;
+    const CGAL::Skeleton_pruning_result r = CGAL::prune_skeleton(s, level);
+    BOOST_TEST(check_partition(s, *p.mesh) == "", "level " << fraction);
+    BOOST_TEST(invariants(s).cycles == 0);
+    BOOST_TEST(invariants(s).components == 1u);
+    if(fraction <= 0.005)
+      BOOST_TEST(terminal_count(s) == k, "level " << fraction << ": " << invariants(s).str());
+    BOOST_TEST(terminal_count(s) <= previous_terminals);
+    BOOST_TEST(terminal_count(s) >= 2u);
+    previous_terminals = terminal_count(s);
+    BOOST_TEST_REQUIRE(r.removed.size() >= previous.size());
+    for(std::size_t i = 0; i < previous.size(); ++i)
+      BOOST_TEST(r.removed[i].nodes == previous[i].nodes, "level " << fraction << ": removal " << i << " changed");
+    for(std::size_t i = 1; i < r.removed.size(); ++i)
+      BOOST_TEST(r.removed[i - 1].volume <= r.removed[i].volume);
+    BOOST_TEST_MESSAGE("star " << k << ", level " << fraction << ": " << r.removed.size() << " removed, "
+                                << CGAL::skeleton_branches(s).size() << " branches, " << terminal_count(s) << " terminals");
+    previous = r.removed;
+  }
+}
+
+// Section 8.2: the root of a star, by the contraction paths' volumes, is at its centre (the ball of
+// radius 1 at the origin); a user's root that is not a node is refused.
+BOOST_DATA_TEST_CASE(root_of_a_star_is_its_centre, bdata::make(std::vector<std::size_t>{3, 5}), k)
+{
+  const Pipeline& p = pipeline("gen:star" + std::to_string(k));
+  const auto volumes = CGAL::contraction_path_volumes(*p.mesh, *p.skeletonization);
+  BOOST_TEST(volumes.size() == p.mesh->number_of_vertices());
+  double sum = 0.;
+  for(const auto& v : volumes)
+  {
+    BOOST_TEST(v.second >= 0.);
+    sum += v.second;
+  }
+  // the paths fill the volume roughly: the star's volume is about 4/3 pi + k * pi 0.25^2 * 1.5
+  const double expected = 4. / 3. * pi + double(k) * pi * 0.0625 * 1.5;
+  BOOST_TEST(sum > 0.3 * expected, "summed path volumes " << sum << " vs the star's " << expected);
+  BOOST_TEST(sum < 3. * expected, "summed path volumes " << sum << " vs the star's " << expected);
+  const std::size_t root = CGAL::skeleton_root(p.refined, volumes);
+  BOOST_TEST(distance_between(p.refined[root].point, Point(0, 0, 0)) < 0.6, "root at " << p.refined[root].point);
+  const auto bones = CGAL::bone_skeleton(p.refined, root);
+  BOOST_TEST(check_bones(bones, p.refined) == "");
+  std::size_t leaves = 0;
+  for(std::size_t j = 0; j < bones.joints.size(); ++j)
+    leaves += std::none_of(bones.joints.begin(), bones.joints.end(),
+                           [j](const CGAL::Bone_skeleton_joint<Point>& x) { return x.parent == std::ptrdiff_t(j); }) ? 1 : 0;
+  BOOST_TEST(leaves == k);
+}
+
+// A straight capsule rooted at an end is one bone; rooted at the largest region it is at most two
+// collinear bones (the root is always a joint). (The regions of a uniform tube have about the same
+// volume: the root of Section 8.2 may be anywhere along it, here near an end.)
+BOOST_AUTO_TEST_CASE(bone_skeleton_of_a_capsule_is_one_bone)
+{
+  const Pipeline& p = pipeline("gen:capsule");
+  const std::size_t end = terminal_nearest(p.refined, Point(0, 0, -0.5 * capsule_length()));
+  const auto bones = CGAL::bone_skeleton(p.refined, end);
+  BOOST_TEST(check_bones(bones, p.refined) == "");
+  BOOST_TEST(bones.joints.size() == 2u, bones.joints.size() << " joints from " << num_vertices(p.refined) << " nodes");
+  const auto mapped = CGAL::bone_of_each_vertex(p.refined, bones);
+  BOOST_TEST(mapped.size() == p.mesh->number_of_vertices());
+  const std::size_t root = CGAL::skeleton_root(p.refined, CGAL::contraction_path_volumes(*p.mesh, *p.skeletonization));
+  BOOST_TEST_MESSAGE("capsule: root node " << root << " at " << p.refined[root].point);
+  const auto from_middle = CGAL::bone_skeleton(p.refined, root);
+  BOOST_TEST(check_bones(from_middle, p.refined) == "");
+  BOOST_TEST(from_middle.joints.size() <= 3u);
+}
+
+// A bent tube gets a joint at the bend: by hand (an L of nodes 0.25 apart, with a little zigzag
+// that the threshold removes) and generated (an L-shaped tube through the whole pipeline).
+BOOST_AUTO_TEST_CASE(bent_tube_gets_a_joint_at_the_bend)
+{
+  std::vector<Point> points;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(int i = -10; i <= 10; ++i)
+  {
+    const double wiggle = (i % 2 == 0) ? 0. : 0.02;
+    points.push_back(i <= 0 ? Point(0.25 * i, wiggle, 0.) : Point(wiggle, 0.25 * i, 0.));
+    if(points.size() > 1)
+      edges.emplace_back(points.size() - 2, points.size() - 1);
+  }
+  const Skeleton l = graph_of(points, edges, std::vector<double>(points.size(), 0.3));
+  const auto bones = CGAL::bone_skeleton(l, 0);
+  BOOST_TEST(check_bones(bones, l) == "");
+  BOOST_TEST_REQUIRE(bones.joints.size() == 3u);
+  BOOST_TEST(bones.joints[1].node == 10u); // the corner
+  BOOST_TEST(bones.joints[2].node == 20u);
+  BOOST_TEST(bones.joints[2].parent == 1);
+  // every node before the corner is on the corner's bone, every node after it on the end's
+  for(std::size_t k = 1; k <= 10; ++k)
+    BOOST_TEST(bones.joint_of_node[k] == 1u);
+  for(std::size_t k = 11; k <= 20; ++k)
+    BOOST_TEST(bones.joint_of_node[k] == 2u);
+  BOOST_TEST(bones.joint_of_node[0] == 0u);
+  // a threshold of 0 keeps every node; one above the corner's 90 degrees makes one bone
+  BOOST_TEST(CGAL::bone_skeleton(l, 0, 0.).joints.size() == points.size());
+  BOOST_TEST(CGAL::bone_skeleton(l, 0, 91.).joints.size() == 2u);
+
+  // the generated tube can have a spur at the outside of the bend (the mesher's output depends on
+  // what ran before in the process; seen: 2 nodes, 3.4% of the volume, against 40% and 50% for the
+  // two arms): the pruning removes it
+  const Pipeline& p = bent_tube_pipeline();
+  Skeleton s = p.refined;
+  CGAL::Skeleton_pruning_level level;
+  level.volume_fraction = 0.1;
+  const CGAL::Skeleton_pruning_result pruning = CGAL::prune_skeleton(s, level);
+  for(const auto& r : pruning.removed)
+    BOOST_TEST_MESSAGE("bent tube: removed a branch of " << r.nodes.size() - 1 << " nodes, volume "
+                                                         << r.volume / pruning.total_volume << " of the total");
+  for(const auto& b : CGAL::skeleton_branches(p.refined))
+    BOOST_TEST_MESSAGE("bent tube: branch " << b.nodes.size() << " nodes from " << p.refined[b.nodes.front()].point << " to "
+                       << p.refined[b.nodes.back()].point << ", volume " << b.volume / pruning.total_volume << ", length " << b.length);
+  BOOST_TEST_REQUIRE(terminal_count(s) == 2u, invariants(p.refined).str());
+  const std::size_t end = terminal_nearest(s, Point(-2.5, 0, 0));
+  const auto tube = CGAL::bone_skeleton(s, end);
+  BOOST_TEST(check_bones(tube, s) == "");
+  BOOST_TEST(tube.joints.size() >= 3u);
+  BOOST_TEST(tube.joints.size() <= 5u);
+  double nearest_to_bend = std::numeric_limits<double>::infinity();
+  for(std::size_t j = 1; j + 1 < tube.joints.size(); ++j)
+  {
+    const double d = distance_between(tube.joints[j].position, Point(0, 0, 0));
+    nearest_to_bend = (std::min)(nearest_to_bend, d);
+    BOOST_TEST(d < 1., "inner joint " << j << " at " << tube.joints[j].position);
+  }
+  BOOST_TEST(nearest_to_bend < 0.6);
+  BOOST_TEST(CGAL::bone_of_each_vertex(s, tube).size() == p.mesh->number_of_vertices());
+  BOOST_TEST_MESSAGE("bent tube: " << num_vertices(s) << " nodes, " << tube.joints.size() << " joints");
+}
+
+// A cycle is cut where the search fronts meet: a hexagonal ring rooted at node 0 loses an edge
+// next to the node opposite the root (3-4 of 0-1-2-3-4-5-0), and the result is a tree.
+BOOST_AUTO_TEST_CASE(bone_skeleton_cuts_a_cycle)
+{
+  std::vector<Point> points;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(std::size_t i = 0; i < 6; ++i)
+  {
+    points.emplace_back(std::cos(pi * double(i) / 3.), std::sin(pi * double(i) / 3.), 0.);
+    edges.emplace_back(i, (i + 1) % 6);
+  }
+  const Skeleton ring = graph_of(points, edges, std::vector<double>(6, 0.1));
+  const auto bones = CGAL::bone_skeleton(ring, 0, 0.);
+  BOOST_TEST(check_bones(bones, ring) == "");
+  BOOST_TEST_REQUIRE(bones.joints.size() == 6u);
+  // the BFS tree: 0 -> 1 -> 2 and 0 -> 5 -> 4 -> 3 (or 0 -> 1 -> 2 -> 3): edge 2-3 or 3-4 is cut
+  std::size_t bones_at_3 = 0;
+  for(const auto& j : bones.joints)
+    if(j.parent >= 0 && (j.node == 3 || bones.joints[std::size_t(j.parent)].node == 3))
+      ++bones_at_3;
+  BOOST_TEST(bones_at_3 == 1u); // node 3 (opposite the root) is a leaf
+  // on the elephant (3 cycles), the bone skeleton is a tree over every node, every vertex on a bone
+  const Pipeline& p = pipeline("elephant.off");
+  Skeleton s = p.refined;
+  CGAL::Skeleton_pruning_level level;
+  level.volume_fraction = 0.01;
+  CGAL::prune_skeleton(s, level);
+  const std::size_t root = CGAL::skeleton_root(s, CGAL::contraction_path_volumes(*p.mesh, *p.skeletonization));
+  const auto elephant = CGAL::bone_skeleton(s, root);
+  BOOST_TEST(check_bones(elephant, s) == "");
+  BOOST_TEST(elephant.joints.size() <= num_vertices(s));
+  BOOST_TEST(CGAL::bone_of_each_vertex(s, elephant).size() == p.mesh->number_of_vertices());
+  BOOST_TEST_MESSAGE("elephant: " << num_vertices(s) << " nodes at level 0.01, " << elephant.joints.size()
+                                  << " joints, root at " << s[root].point);
+}
+
+// CGAL's elephant at every level: each vertex in one node, cycles (3) and components (1) kept, the
+// removed volumes in increasing order.
+BOOST_AUTO_TEST_CASE(elephant_pruning_keeps_the_mapping_and_the_cycles)
+{
+  const Pipeline& p = pipeline("elephant.off");
+  const std::size_t cycles = CGAL::number_of_independent_cycles(p.refined);
+  BOOST_TEST(cycles == 3u);
+  std::size_t previous_nodes = num_vertices(p.refined) + 1;
+  for(double fraction : {0., 0.001, 0.01, 0.05, 0.2, 0.5, 0.99})
+    for(std::size_t max_branches : {(std::numeric_limits<std::size_t>::max)(), std::size_t(1)})
+    {
+      Skeleton s = p.refined;
+      CGAL::Skeleton_pruning_level level;
+      level.volume_fraction = fraction;
+      level.max_branches = max_branches;
+      const CGAL::Skeleton_pruning_result r = CGAL::prune_skeleton(s, level);
+      BOOST_TEST(check_partition(s, *p.mesh) == "", "level " << fraction << ", " << max_branches);
+      BOOST_TEST(CGAL::number_of_independent_cycles(s) == cycles);
+      BOOST_TEST(invariants(s).components == 1u);
+      for(std::size_t i = 1; i < r.removed.size(); ++i)
+        BOOST_TEST(r.removed[i - 1].volume <= r.removed[i].volume);
+      std::size_t kept = 0;
+      for(std::size_t k = 0; k < r.new_index.size(); ++k)
+        kept += r.new_index[k] != removed_node ? 1 : 0;
+      BOOST_TEST(kept == num_vertices(s));
+      if(max_branches != 1)
+      {
+        BOOST_TEST(num_vertices(s) <= previous_nodes);
+        previous_nodes = num_vertices(s);
+      }
+      else // the whole hierarchy: only the cycles' branches and what joins them are left
+        for(const CGAL::Skeleton_branch& b : CGAL::skeleton_branches(s))
+          BOOST_TEST(!(out_degree(b.nodes.front(), s) == 1 || out_degree(b.nodes.back(), s) == 1));
+      BOOST_TEST_MESSAGE("elephant, level " << fraction << ", max " << max_branches << ": " << r.removed.size()
+                                            << " removed, " << CGAL::skeleton_branches(s).size() << " branches");
+    }
+}
+
+// Bad values are usage errors with a message.
+BOOST_AUTO_TEST_CASE(bad_values_throw)
+{
+  const Skeleton star = hand_made_star({2, 2, 2}, {0.1, 0.1, 0.1});
+  const auto kind_is_invalid = [](const CGAL::Mesh_contraction_skeletonization_error& e) {
+    return e.kind() == CGAL::Mesh_contraction_skeletonization_error::INVALID_PARAMETER && std::string(e.what()).size() > 20;
+  };
+  for(double fraction : {-0.1, 1., 2., std::numeric_limits<double>::quiet_NaN()})
+  {
+    Skeleton s = star;
+    CGAL::Skeleton_pruning_level level;
+    level.volume_fraction = fraction;
+    BOOST_CHECK_EXCEPTION(CGAL::prune_skeleton(s, level), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  }
+  BOOST_CHECK_EXCEPTION(CGAL::bone_skeleton(star, num_vertices(star)), CGAL::Mesh_contraction_skeletonization_error,
+                        kind_is_invalid);
+  for(double angle : {-1., 180., 400., std::numeric_limits<double>::quiet_NaN()})
+    BOOST_CHECK_EXCEPTION(CGAL::bone_skeleton(star, 0, angle), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  BOOST_CHECK_EXCEPTION(CGAL::skeleton_root(Skeleton(), [](Vertex) { return 1.; }), CGAL::Mesh_contraction_skeletonization_error,
+                        kind_is_invalid);
+  BOOST_CHECK_NO_THROW(CGAL::bone_skeleton(star, 0, 0.));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

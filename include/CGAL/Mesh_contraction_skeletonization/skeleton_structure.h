@@ -523,6 +523,10 @@ struct Bone_skeleton
 ///   straight line) is below `angle_degrees` is removed and its parent and child joined, smallest
 ///   angle first (ties: smallest index), recomputing the angles of its neighbours, until no such
 ///   node is left. The root is always a joint (a capsule rooted in its middle keeps two bones).
+///   One addition to the paper: a node closer than its `radius` to a neighbour that ends the tree (a
+///   leaf, or a root with one child) has a bend of 0, because a terminal node sits at the end of its
+///   limb, inside the same ball as its neighbour, and the direction of that short bone is noise
+///   (on a generated L-shaped tube, a bone of 0.02 at the end bent 30 degrees and made a joint).
 ///
 /// \tparam Skeleton as for `skeleton_branches()`.
 /// \param root the root node: `skeleton_root()`, or one the user picks
@@ -571,7 +575,13 @@ bone_skeleton(const Skeleton& skeleton, std::size_t root, double angle_degrees =
   // === Down-sampling by the bend angle
   const double pi = 3.14159265358979323846;
   const auto removable = [&](std::size_t k) { return k != root && reached[k] && children[k].size() == 1; };
+  const auto tree_degree = [&](std::size_t k) { return children[k].size() + (parent[k] == none ? 0 : 1); };
   const auto bend = [&](std::size_t k) {
+    // a bone to an end of the tree shorter than the node's radius bends nothing: the terminal node
+    // sits at its limb's end, inside the same ball, and the short bone's direction is noise
+    for(std::size_t m : {parent[k], children[k].front()})
+      if(tree_degree(m) == 1 && I::distance(xyz[k], xyz[m]) < skeleton[k].radius)
+        return 0.;
     const std::array<double, 3>&p = xyz[parent[k]], &q = xyz[k], &c = xyz[children[k].front()];
     const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, w[3] = {c[0] - q[0], c[1] - q[1], c[2] - q[2]};
     const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), lw = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
