@@ -2637,6 +2637,19 @@ BOOST_DATA_TEST_CASE(root_of_a_star_is_its_centre, bdata::make(std::vector<std::
   BOOST_TEST(sum < 3. * expected, "summed path volumes " << sum << " vs the star's " << expected);
   const std::size_t root = CGAL::skeleton_root(p.refined, volumes);
   BOOST_TEST(distance_between(p.refined[root].point, Point(0, 0, 0)) < 0.6, "root at " << p.refined[root].point);
+  // each arm's share of the path volumes is a few percent of the star's, and the branches' shares
+  // add up to at most the whole (the junctions belong to no branch)
+  double branches_sum = 0.;
+  for(const CGAL::Skeleton_branch& b : CGAL::skeleton_branches(p.refined, volumes))
+  {
+    branches_sum += b.path_volume;
+    if(out_degree(b.nodes.front(), p.refined) == 1 || out_degree(b.nodes.back(), p.refined) == 1)
+    {
+      BOOST_TEST(b.path_volume > 0.005 * sum);
+      BOOST_TEST(b.path_volume < 0.5 * sum);
+    }
+  }
+  BOOST_TEST(branches_sum <= sum * (1. + 1e-12));
   const auto bones = CGAL::bone_skeleton(p.refined, root);
   BOOST_TEST(check_bones(bones, p.refined) == "");
   std::size_t leaves = 0;

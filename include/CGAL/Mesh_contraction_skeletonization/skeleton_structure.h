@@ -201,6 +201,12 @@ struct Skeleton_branch
   double volume = 0.;
   /// Number of input vertices in the regions of the branch's own nodes (as for `volume`).
   std::size_t vertex_count = 0;
+  /// The contraction-path volume of Section 8.2 (the sum of the vertex volumes over the regions of
+  /// the branch's own nodes), when `skeleton_branches()` is given vertex volumes (such as
+  /// `contraction_path_volumes()`), else 0. It measures the branch's part of the shape better than
+  /// `volume` where nodes are sparse, but it needs the mesh and the contraction: the root uses it,
+  /// the hierarchy and the pruning use `volume`, as the paper does.
+  double path_volume = 0.;
 };
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
@@ -213,9 +219,11 @@ struct Skeleton_branch
 /// \tparam Skeleton a `boost::adjacency_list<vecS, vecS, undirectedS, Node>` whose `Node` has `point`
 ///         (x(), y(), z() convertible with `CGAL::to_double()`), `vertices` (a `std::vector`) and
 ///         `radius` (`double`): `Mesh_contraction_skeletonization::Skeleton`.
+/// \tparam VertexVolume as for `skeleton_root()`: the volume of each input vertex, summed into
+///         `Skeleton_branch::path_volume`.
 /// \pre `skeleton` has no self-loop (those are ignored).
-template <class Skeleton>
-std::vector<Skeleton_branch> skeleton_branches(const Skeleton& skeleton)
+template <class Skeleton, class VertexVolume>
+std::vector<Skeleton_branch> skeleton_branches(const Skeleton& skeleton, const VertexVolume& vertex_volume)
 {
   namespace I = Mesh_contraction_internal;
   const I::Chain_graph g = I::chain_graph(skeleton);
@@ -240,10 +248,21 @@ std::vector<Skeleton_branch> skeleton_branches(const Skeleton& skeleton)
       const double r = skeleton[k].radius;
       b.volume += r * r * r;
       b.vertex_count += skeleton[k].vertices.size();
+      for(const auto& x : skeleton[k].vertices)
+        b.path_volume += I::vertex_volume_of(vertex_volume, x);
     }
     result.push_back(std::move(b));
   }
   return result;
+}
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
+/// Same as above without vertex volumes (`Skeleton_branch::path_volume` is 0).
+template <class Skeleton>
+std::vector<Skeleton_branch> skeleton_branches(const Skeleton& skeleton)
+{
+  return skeleton_branches(skeleton, [](const auto&) { return 0.; });
 }
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
