@@ -548,6 +548,7 @@ struct Bone_skeleton
 ///   (on a generated L-shaped tube, a bone of 0.02 at the end bent 30 degrees and made a joint).
 ///
 /// \tparam Skeleton as for `skeleton_branches()`.
+/// \param skeleton the skeleton (pruned or not)
 /// \param root the root node: `skeleton_root()`, or one the user picks
 /// \param angle_degrees the bend threshold, in [0, 180); 0 keeps every node
 /// \throws Mesh_contraction_skeletonization_error (`INVALID_PARAMETER`) if `root` is not a node or
