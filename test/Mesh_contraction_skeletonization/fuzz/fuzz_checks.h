@@ -70,8 +70,9 @@ inline void repair_and_skeletonize(const std::vector<Point>& points, const Polyg
 
   try
   {
-    Skeletonization skeletonization(mesh);
-    mcs_test::change_options(skeletonization, [&](CGAL::Mesh_contraction_skeletonization_options& o) { o.max_iterations = 8; });
+    Skeletonization::Options options;
+    options.max_iterations = 8;
+    Skeletonization skeletonization(mesh, options);
     Skeletonization::Skeleton skeleton;
     skeletonization(skeleton);
     std::vector<int> count(mesh.number_of_vertices(), 0);
