@@ -529,9 +529,7 @@ struct Result
   bool contraction_on_proxy = false, surgery_on_proxy = false;
   double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
   // what the refinement changed, in its order (all 0 with --skip-refinement)
-  std::size_t merged_spurs = 0, junction_merges = 0, joined_chain_nodes = 0, region_slices = 0, nodes_moved_inside = 0,
-              medially_centred = 0, centred_terminals = 0, merged_branches = 0, merged_branch_nodes = 0,
-              edge_splits = 0;
+  CGAL::Mesh_contraction_skeletonization_statistics statistics; // the refinement's counts: 0 when skipped
   std::size_t tunnels = 0, cycles = 0;
   std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
   std::vector<std::size_t> node_of_input;                     // per input vertex
@@ -647,17 +645,8 @@ int run(const Options& o)
     step_start = std::chrono::steady_clock::now();
     skeletonization.refine_embedding(skeleton, progress);
     r.refinement_seconds = seconds_since(step_start);
-    r.merged_spurs = skeletonization.statistics().merged_terminal_nodes;
-    r.junction_merges = skeletonization.statistics().junction_merges;
-    r.joined_chain_nodes = skeletonization.statistics().joined_chain_nodes;
-    r.region_slices = skeletonization.statistics().region_slices;
-    r.nodes_moved_inside = skeletonization.statistics().nodes_moved_inside;
-    r.medially_centred = skeletonization.statistics().medially_centred_nodes;
-    r.centred_terminals = skeletonization.statistics().centred_terminal_nodes;
-    r.merged_branches = skeletonization.statistics().merged_branches;
-    r.merged_branch_nodes = skeletonization.statistics().merged_branch_nodes;
-    r.edge_splits = skeletonization.statistics().edge_splits;
   }
+  r.statistics = skeletonization.statistics();
 
   // --- Topology: the surgery can close a tunnel (see the user manual); never let that pass silently.
   r.tunnels = skeletonization.number_of_tunnels();
@@ -802,11 +791,12 @@ int run(const Options& o)
       out << "]\n  },\n  \"surgery\": {\"on_proxy\": " << (r.surgery_on_proxy ? "true" : "false")
           << ", \"seconds\": " << json_number(r.surgery_seconds) << "},\n"
           << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
-          << ", \"merged_spurs\": " << r.merged_spurs << ", \"junction_merges\": " << r.junction_merges
-          << ", \"joined_chain_nodes\": " << r.joined_chain_nodes << ", \"region_slices\": " << r.region_slices << ", \"nodes_moved_inside\": " << r.nodes_moved_inside
-          << ", \"medially_centred\": " << r.medially_centred << ", \"centred_terminals\": " << r.centred_terminals
-          << ", \"merged_branches\": " << r.merged_branches
-          << ", \"merged_branch_nodes\": " << r.merged_branch_nodes << ", \"edge_splits\": " << r.edge_splits
+          << ", \"merged_spurs\": " << r.statistics.merged_terminal_nodes << ", \"junction_merges\": " << r.statistics.junction_merges
+          << ", \"joined_chain_nodes\": " << r.statistics.joined_chain_nodes << ", \"region_slices\": " << r.statistics.region_slices
+          << ", \"nodes_moved_inside\": " << r.statistics.nodes_moved_inside
+          << ", \"medially_centred\": " << r.statistics.medially_centred_nodes << ", \"centred_terminals\": " << r.statistics.centred_terminal_nodes
+          << ", \"merged_branches\": " << r.statistics.merged_branches
+          << ", \"merged_branch_nodes\": " << r.statistics.merged_branch_nodes << ", \"edge_splits\": " << r.statistics.edge_splits
           << "},\n"
           << "  \"topology\": {\"tunnels\": " << r.tunnels << ", \"cycles\": " << r.cycles
           << ", \"homotopic\": " << (r.cycles == r.tunnels ? "true" : "false") << "},\n"
