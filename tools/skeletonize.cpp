@@ -12,6 +12,7 @@
 // (the class's header includes it once it moves onto the options struct)
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/skeleton_structure.h>
 
 #include "mcs/memory_reuse.h"
 #include "mcs/read_triangle_mesh.h"
@@ -33,6 +34,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <fcntl.h>
@@ -84,7 +86,12 @@ void usage(std::ostream& out)
       << "                         nodes_moved_inside, medially_centred, centred_terminals,\n"
       << "                         merged_branches and their merged_branch_nodes, edge_splits; all 0\n"
       << "                         with --skip-refinement),\n"
-      << "                         topology (tunnels = genus, skeleton cycles, homotopic), total_seconds\n"
+      << "                         topology (tunnels = genus, skeleton cycles, homotopic), total_seconds;\n"
+      << "                         skeleton.branches (id, nodes, length, volume = sum of r^3,\n"
+      << "                         path_volume, is_cycle), skeleton.root, pruning (applied,\n"
+      << "                         volume_fraction, max_branches, removed_branches, removed_nodes,\n"
+      << "                         total_volume), bone_skeleton (root, angle_degrees, joints with id,\n"
+      << "                         node, position, parent: null at the root), structure_seconds\n"
       << "  --obj FILE             skeleton as OBJ 'v' and 'l' lines\n"
       << "  --polylines FILE       skeleton as polylines, one line '2 x1 y1 z1 x2 y2 z2' per edge\n"
       << "  --correspondence FILE  CSV 'vertex,node': the skeleton node of every input vertex\n"
@@ -113,6 +120,23 @@ void usage(std::ostream& out)
       << "  --node-spacing S          length of a node's slice along its branch, in local radii\n"
       << "                            (> 0, default " << defaults.node_spacing << "; larger: sparser skeletons)\n"
       << "  --skip-refinement         stop after the connectivity surgery (no embedding refinement)\n"
+      << "\n"
+      << "Structure (paper, Sections 7 and 8.2; see the user manual, \"The Skeleton's Structure\"):\n"
+      << "  The skeleton's branches, its root and its bone skeleton are in every --json. The bone skeleton\n"
+      << "  is made of the skeleton pruned at the level in effect (the default level unless one is given),\n"
+      << "  whether or not the written skeleton is pruned.\n"
+      << "  --prune                   write the skeleton pruned at the default level: terminal branches\n"
+      << "                            whose volume (sum of r^3) is below " << CGAL::default_skeleton_pruning_level().volume_fraction << " of the skeleton's\n"
+      << "                            are removed, smallest first, and their vertices go to the junction\n"
+      << "  --prune-level F           the same at the level F (0 <= F < 1; 0 removes nothing)\n"
+      << "  --prune-branches N        remove the smallest terminal branches until at most N branches are\n"
+      << "                            left (N >= 1; cycles and a component's last branch always stay);\n"
+      << "                            with --prune-level, both apply\n"
+      << "  --root NODE               the bone skeleton's root, a node of the written skeleton (default:\n"
+      << "                            the node whose region sweeps the largest volume as it contracts)\n"
+      << "  --bone-angle A            a node with two neighbours is a joint where its bend is at least A\n"
+      << "                            degrees (0 <= A < 180, default 20)\n"
+      << "  --svg-bones               draw the bone skeleton in the --svg picture\n"
       << "\n"
       << "Input route (see the user manual, \"Input routes\"):\n"
       << "  --wrap auto|always|never  auto (default): a closed 2-manifold (after the repairs below) is used\n"
@@ -186,6 +210,13 @@ struct Options
   // The input route's, with fill_holes and repair.
   CGAL::Skeletonizable_mesh_options route;
   bool skip_refinement = false, quiet = false, help = false, version = false;
+  // The structure (skeleton_structure.h): the pruning level in effect always prunes the skeleton the
+  // bones are made of; `prune` also prunes the skeleton that is written.
+  bool prune = false, svg_bones = false;
+  CGAL::Skeleton_pruning_level pruning = CGAL::default_skeleton_pruning_level();
+  bool root_given = false;
+  std::size_t root = 0; // a node of the written skeleton
+  double bone_angle = 20.;
 
   // Every output option with its file name (empty when not asked for).
   std::vector<std::pair<const char*, const std::string*> > outputs() const
@@ -204,6 +235,27 @@ double parse_fraction(const std::string& option, const std::string& value)
   return d;
 }
 
+// A non-negative integer of at most `largest`.
+std::size_t parse_count(const std::string& option, const std::string& value, long long smallest, long long largest)
+{
+  char* end = nullptr;
+  const long long n = std::strtoll(value.c_str(), &end, 10);
+  if(value.empty() || *end != '\0' || n < smallest || n > largest)
+    throw Usage_error{option + " needs an integer in [" + std::to_string(smallest) + ", " + std::to_string(largest) + "], got '"
+                      + value + "'"};
+  return static_cast<std::size_t>(n);
+}
+
+// A number in [low, high).
+double parse_in_range(const std::string& option, const std::string& value, double low, double high, const std::string& what)
+{
+  char* end = nullptr;
+  const double d = std::strtod(value.c_str(), &end);
+  if(value.empty() || *end != '\0' || !(d >= low) || !(d < high))
+    throw Usage_error{option + " needs " + what + ", got '" + value + "'"};
+  return d;
+}
+
 double parse_positive(const std::string& option, const std::string& value)
 {
   char* end = nullptr;
@@ -216,7 +268,7 @@ double parse_positive(const std::string& option, const std::string& value)
 Options parse(int argc, char** argv)
 {
   Options o;
-  bool have_input = false;
+  bool have_input = false, level_given = false, branches_given = false;
   for(int i = 1; i < argc; ++i)
   {
     std::string arg = argv[i], value;
@@ -265,6 +317,24 @@ Options parse(int argc, char** argv)
     else if(arg == "--contracted") o.contracted = next();
     else if(arg == "--svg") o.svg = next();
     else if(arg == "--closed-mesh") o.closed_mesh = next();
+    else if(arg == "--svg-bones") o.svg_bones = flag();
+    else if(arg == "--prune") o.prune = flag();
+    else if(arg == "--prune-level")
+    {
+      o.pruning.volume_fraction = parse_in_range(arg, next(), 0., 1., "a fraction of the skeleton's volume, 0 <= F < 1");
+      o.prune = level_given = true;
+    }
+    else if(arg == "--prune-branches")
+    {
+      o.pruning.max_branches = parse_count(arg, next(), 1, 100000000);
+      o.prune = branches_given = true;
+    }
+    else if(arg == "--root")
+    {
+      o.root = parse_count(arg, next(), 0, 1000000000);
+      o.root_given = true;
+    }
+    else if(arg == "--bone-angle") o.bone_angle = parse_in_range(arg, next(), 0., 180., "an angle in degrees, 0 <= A < 180");
     else if(arg == "--contraction-strength") o.skeletonization.contraction_strength = parse_positive(arg, next());
     else if(arg == "--attraction-weight") o.skeletonization.attraction_weight = parse_positive(arg, next());
     else if(arg == "--node-spacing") o.skeletonization.node_spacing = parse_positive(arg, next());
@@ -296,6 +366,9 @@ Options parse(int argc, char** argv)
       have_input = true;
     }
   }
+  // A branch count alone asks for that many branches, whatever their volume.
+  if(branches_given && !level_given)
+    o.pruning.volume_fraction = 0.;
   const char* on_standard_output = nullptr;
   for(const auto& out : o.outputs())
   {
@@ -658,6 +731,38 @@ int run(const Options& o)
               << " tunnel(s) (its genus): the skeleton is not homotopic to the shape (known to happen on "
                  "CAD parts with holes through thin walls; see the user manual, \"Step 2: Connectivity Surgery\")\n";
 
+  // --- The structure (paper, Sections 7 and 8.2): the skeleton pruned at the level in effect, its
+  // root and bone skeleton; the written skeleton is the pruned one with --prune*, else the full one.
+  step_start = std::chrono::steady_clock::now();
+  const auto path_volumes = CGAL::contraction_path_volumes(mesh, skeletonization);
+  Skeleton pruned = skeleton;
+  const CGAL::Skeleton_pruning_result pruning = CGAL::prune_skeleton(pruned, o.pruning);
+  const std::size_t none = (std::numeric_limits<std::size_t>::max)();
+  std::vector<std::size_t> written_of_pruned(boost::num_vertices(pruned)); // node ids in the written skeleton
+  for(std::size_t k = 0; k < pruning.new_index.size(); ++k)
+    if(pruning.new_index[k] != none)
+      written_of_pruned[pruning.new_index[k]] = o.prune ? pruning.new_index[k] : k;
+  if(o.prune)
+    skeleton = pruned;
+  std::size_t pruned_root;
+  if(o.root_given)
+  {
+    if(o.root >= boost::num_vertices(skeleton))
+      throw Usage_error{"--root " + std::to_string(o.root) + " is not a node: the skeleton has "
+                        + std::to_string(boost::num_vertices(skeleton)) + " nodes (0 to "
+                        + std::to_string(boost::num_vertices(skeleton) - 1) + ")"};
+    pruned_root = o.prune ? o.root : pruning.new_index[o.root];
+    if(pruned_root == none)
+      throw Usage_error{"--root " + std::to_string(o.root) + " lies on a branch that the pruning level removes, "
+                        "so the bone skeleton has no joint there; pick a node that --prune keeps"};
+  }
+  else
+    pruned_root = CGAL::skeleton_root(pruned, path_volumes);
+  const std::size_t root = written_of_pruned[pruned_root];
+  const auto bones = CGAL::bone_skeleton(pruned, pruned_root, o.bone_angle);
+  const std::vector<CGAL::Skeleton_branch> branches = CGAL::skeleton_branches(skeleton, path_volumes);
+  const double structure_seconds = seconds_since(step_start);
+
   // --- Map the skeleton back to the input file's vertices (an unreferenced one to the nearest node).
   const std::size_t number_of_nodes = boost::num_vertices(skeleton);
   const std::vector<std::size_t> node_of_input = CGAL::nodes_of_input_vertices(skeleton, report, points);
@@ -676,6 +781,14 @@ int run(const Options& o)
     edges.emplace_back(a, b);
   }
   std::sort(edges.begin(), edges.end());
+  // each input vertex's joint: the bone it moves with
+  std::vector<std::size_t> joint_of_input(points.size(), none);
+  {
+    const std::vector<std::size_t> pruned_node_of_input = o.prune ? node_of_input : CGAL::nodes_of_input_vertices(pruned, report, points);
+    for(std::size_t i = 0; i < points.size(); ++i)
+      if(pruned_node_of_input[i] < bones.joint_of_node.size())
+        joint_of_input[i] = bones.joint_of_node[pruned_node_of_input[i]];
+  }
 
   // --- Write.
   progress.tool_stage("writing the outputs", 97.);
@@ -745,8 +858,22 @@ int run(const Options& o)
         scene.node_radii.push_back(skeleton[k].radius);
       }
       scene.edges = edges;
+      std::map<std::pair<std::size_t, std::size_t>, std::size_t> branch_of_edge;
+      for(std::size_t b = 0; b < branches.size(); ++b)
+        for(std::size_t i = 0; i + 1 < branches[b].nodes.size(); ++i)
+          branch_of_edge[std::minmax(branches[b].nodes[i], branches[b].nodes[i + 1])] = b;
+      for(const auto& e : edges)
+        scene.edge_branch.push_back(branch_of_edge[e]);
+      scene.root = root;
+      if(o.svg_bones)
+        for(const auto& joint : bones.joints)
+        {
+          scene.joint_points.push_back({joint.position.x(), joint.position.y(), joint.position.z()});
+          scene.joint_parents.push_back(joint.parent);
+        }
       scene.title = std::filesystem::path(o.input).filename().string() + ": " + std::to_string(number_of_nodes)
-                    + " nodes, " + std::to_string(edges.size()) + " edges";
+                    + " nodes, " + std::to_string(edges.size()) + " edges, " + std::to_string(branches.size())
+                    + " branches" + (o.svg_bones ? ", " + std::to_string(bones.joints.size()) + " joints" : std::string());
       mcs_tool::write_svg(out, scene);
     });
 
@@ -788,7 +915,36 @@ int run(const Options& o)
       out << "\n    ],\n    \"edges\": [";
       for(std::size_t j = 0; j < edges.size(); ++j)
         out << (j ? ", " : "") << '[' << edges[j].first << ", " << edges[j].second << ']';
-      out << "]\n  },\n  \"surgery\": {\"on_proxy\": " << (r.surgery_on_proxy ? "true" : "false")
+      out << "],\n    \"branches\": [";
+      for(std::size_t b = 0; b < branches.size(); ++b)
+      {
+        out << (b ? ",\n" : "\n") << "      {\"id\": " << b << ", \"nodes\": [";
+        for(std::size_t i = 0; i < branches[b].nodes.size(); ++i)
+          out << (i ? ", " : "") << branches[b].nodes[i];
+        out << "], \"length\": " << json_number(branches[b].length) << ", \"volume\": " << json_number(branches[b].volume)
+            << ", \"path_volume\": " << json_number(branches[b].path_volume)
+            << ", \"is_cycle\": " << (branches[b].is_cycle ? "true" : "false") << "}";
+      }
+      out << "\n    ],\n    \"root\": " << root << "\n  },\n";
+      std::size_t removed_nodes = 0;
+      for(const auto& removed : pruning.removed)
+        removed_nodes += removed.nodes.size() - 1;
+      out << "  \"pruning\": {\"applied\": " << (o.prune ? "true" : "false")
+          << ", \"volume_fraction\": " << json_short_number(o.pruning.volume_fraction) << ", \"max_branches\": "
+          << (o.pruning.max_branches == none ? std::string("null") : std::to_string(o.pruning.max_branches))
+          << ", \"removed_branches\": " << pruning.removed.size() << ", \"removed_nodes\": " << removed_nodes
+          << ", \"total_volume\": " << json_number(pruning.total_volume) << "},\n";
+      out << "  \"bone_skeleton\": {\"root\": " << bones.root << ", \"angle_degrees\": " << json_short_number(o.bone_angle)
+          << ", \"joints\": [";
+      for(std::size_t j = 0; j < bones.joints.size(); ++j)
+      {
+        const auto& joint = bones.joints[j];
+        out << (j ? ",\n" : "\n") << "      {\"id\": " << j << ", \"node\": " << written_of_pruned[joint.node]
+            << ", \"position\": [" << json_number(joint.position.x()) << ", " << json_number(joint.position.y()) << ", "
+            << json_number(joint.position.z()) << "], \"parent\": "
+            << (joint.parent < 0 ? std::string("null") : std::to_string(joint.parent)) << "}";
+      }
+      out << "\n    ]},\n  \"surgery\": {\"on_proxy\": " << (r.surgery_on_proxy ? "true" : "false")
           << ", \"seconds\": " << json_number(r.surgery_seconds) << "},\n"
           << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
           << ", \"merged_spurs\": " << r.statistics.merged_terminal_nodes << ", \"junction_merges\": " << r.statistics.junction_merges
@@ -800,6 +956,7 @@ int run(const Options& o)
           << "},\n"
           << "  \"topology\": {\"tunnels\": " << r.tunnels << ", \"cycles\": " << r.cycles
           << ", \"homotopic\": " << (r.cycles == r.tunnels ? "true" : "false") << "},\n"
+          << "  \"structure_seconds\": " << json_number(structure_seconds) << ",\n"
           << "  \"total_seconds\": " << json_number(seconds_since(start)) << "\n}\n";
     });
 

@@ -6,8 +6,10 @@
 // Three orthographic views side by side (front: looking down -z; side: looking down -x; top: looking
 // down -y). In each view the triangles are painted back to front (painter's algorithm on the mean
 // depth of each triangle), shaded by |n . view| so that either orientation looks lit; the skeleton is
-// drawn on top: edges, then one circle per node whose radius is the node's local thickness, with
-// terminals (degree 1), junctions (degree >= 3) and isolated nodes (degree 0) in their own colours.
+// drawn on top: edges, coloured by branch, then one circle per node whose radius is the node's local
+// thickness, with terminals (degree 1), junctions (degree >= 3) and isolated nodes (degree 0) in their
+// own colours, the root as a ring, and, when given, the bone skeleton as wide translucent bones with
+// a square at each joint.
 // Plain SVG 1.1, no scripts, no external resources.
 //
 // Every triangle is a polygon of about 95 bytes in each of the three views, so a large mesh would
@@ -25,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -47,6 +50,10 @@ struct Svg_scene
   std::vector<std::array<double, 3> > node_points;
   std::vector<double> node_radii;
   std::vector<std::pair<std::size_t, std::size_t> > edges;
+  std::vector<std::size_t> edge_branch; // per edge, its branch (colours cycle); empty: all dark
+  std::size_t root = std::numeric_limits<std::size_t>::max(); // a node, or none
+  std::vector<std::array<double, 3> > joint_points; // the bone skeleton, if drawn
+  std::vector<std::ptrdiff_t> joint_parents;        // -1 at the root
   std::string title;
 };
 
@@ -289,12 +296,19 @@ inline void write_svg(std::ostream& out, const Svg_scene& input_scene)
       out << "\" fill=\"" << colour << "\" stroke=\"" << colour << "\"/>\n";
     }
     out << "</g>\n<g stroke=\"#202020\" stroke-width=\"1.5\" stroke-linecap=\"round\">\n";
-    for(const auto& e : scene.edges)
+    // dark, saturated colours that stay apart from the node markers' red, blue and green
+    static const char* const branch_colours[8] = {"#202020", "#9467bd", "#8c564b", "#e377c2",
+                                                  "#7f7f7f", "#bcbd22", "#17becf", "#ff7f0e"};
+    for(std::size_t j = 0; j < scene.edges.size(); ++j)
     {
+      const auto& e = scene.edges[j];
       const std::array<double, 3> s = screen(scene.node_points[e.first]);
       const std::array<double, 3> t = screen(scene.node_points[e.second]);
       out << "<line x1=\"" << number(s[0]) << "\" y1=\"" << number(s[1]) << "\" x2=\"" << number(t[0])
-          << "\" y2=\"" << number(t[1]) << "\"/>\n";
+          << "\" y2=\"" << number(t[1]) << "\"";
+      if(j < scene.edge_branch.size())
+        out << " stroke=\"" << branch_colours[scene.edge_branch[j] % 8] << "\"";
+      out << "/>\n";
     }
     out << "</g>\n<g stroke-width=\"0.8\">\n";
     for(std::size_t k = 0; k < scene.node_points.size(); ++k)
@@ -308,11 +322,45 @@ inline void write_svg(std::ostream& out, const Svg_scene& input_scene)
           << "<circle cx=\"" << number(s[0]) << "\" cy=\"" << number(s[1]) << "\" r=\""
           << (degree[k] == 2 ? "1.5" : "3.5") << "\" fill=\"" << colour << "\" stroke=\"none\"/>\n";
     }
-    out << "</g>\n</g>\n";
+    out << "</g>\n";
+    if(scene.root < scene.node_points.size())
+    {
+      const std::array<double, 3> s = screen(scene.node_points[scene.root]);
+      out << "<circle cx=\"" << number(s[0]) << "\" cy=\"" << number(s[1])
+          << "\" r=\"7\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/>\n";
+    }
+    if(!scene.joint_points.empty())
+    {
+      out << "<g stroke=\"#ff7f0e\" stroke-opacity=\"0.6\" stroke-width=\"5\" stroke-linecap=\"round\">\n";
+      for(std::size_t j = 0; j < scene.joint_points.size(); ++j)
+        if(j < scene.joint_parents.size() && scene.joint_parents[j] >= 0)
+        {
+          const std::array<double, 3> s = screen(scene.joint_points[static_cast<std::size_t>(scene.joint_parents[j])]);
+          const std::array<double, 3> t = screen(scene.joint_points[j]);
+          out << "<line x1=\"" << number(s[0]) << "\" y1=\"" << number(s[1]) << "\" x2=\"" << number(t[0])
+              << "\" y2=\"" << number(t[1]) << "\"/>\n";
+        }
+      out << "</g>\n<g fill=\"#ff7f0e\" stroke=\"#000000\" stroke-width=\"0.8\">\n";
+      for(const auto& p : scene.joint_points)
+      {
+        const std::array<double, 3> s = screen(p);
+        out << "<rect x=\"" << number(s[0] - 3.5) << "\" y=\"" << number(s[1] - 3.5) << "\" width=\"7\" height=\"7\"/>\n";
+      }
+      out << "</g>\n";
+    }
+    out << "</g>\n";
   }
 
   // Legend.
   const double ly = 24.;
+  if(scene.root < scene.node_points.size())
+    out << "<circle cx=\"" << number(width - 380.) << "\" cy=\"" << number(ly - 4.)
+        << "\" r=\"5\" fill=\"none\" stroke=\"#000000\" stroke-width=\"2\"/><text x=\"" << number(width - 372.) << "\" y=\""
+        << number(ly) << "\" font-family=\"sans-serif\" font-size=\"11\">root</text>\n";
+  if(!scene.joint_points.empty())
+    out << "<rect x=\"" << number(width - 450.) << "\" y=\"" << number(ly - 8.5)
+        << "\" width=\"7\" height=\"7\" fill=\"#ff7f0e\" stroke=\"#000000\" stroke-width=\"0.8\"/><text x=\""
+        << number(width - 440.) << "\" y=\"" << number(ly) << "\" font-family=\"sans-serif\" font-size=\"11\">joint</text>\n";
   const char* const labels[4] = {"terminal", "junction", "regular", "isolated"};
   const char* const colours[4] = {"#d62728", "#1f5fd6", "#2ca02c", "#8e44ad"};
   for(int i = 0; i < 4; ++i)

@@ -284,6 +284,19 @@ struct Skeleton_pruning_level
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
 ///
+/// The pruning level that removes what is noise and keeps the limbs: terminal branches whose volume
+/// is below 1% of the skeleton's total volume (`Skeleton_pruning_level::volume_fraction = 0.01`, no
+/// branch limit). How it was chosen: the manual's section on the skeleton's structure and the
+/// "Structure" section of the benchmark report (RESULTS.md).
+inline Skeleton_pruning_level default_skeleton_pruning_level()
+{
+  Skeleton_pruning_level level;
+  level.volume_fraction = 0.01;
+  return level;
+}
+
+/// \ingroup PkgMeshContractionSkeletonizationRef
+///
 /// One branch removed by `prune_skeleton()`, with indices of the skeleton *before* pruning.
 struct Skeleton_removed_branch
 {
