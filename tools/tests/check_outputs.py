@@ -4,16 +4,22 @@
 #          [--csv FILE] [--obj FILE] [--polylines FILE] [--contracted FILE INPUT_FACES] [--svg FILE]
 #          [--same-node A B]... [--refined true|false] [--tunnels T] [--homotopic true|false]
 #          [--parameter GROUP.NAME VALUE]...  (e.g. --parameter skeletonization.node_spacing 2)
+#          [--branches N] [--joints N] [--removed-branches N] [--root NODE] [--swc FILE] [--bvh FILE]
+# Every run: the structure (skeleton.branches, skeleton.root, pruning, bone_skeleton) is consistent
+# with the skeleton's nodes and edges.
 import json
 import math
 import sys
 import xml.etree.ElementTree as ET
 
-TOP_KEYS = {"parameters", "input", "contraction", "skeleton", "surgery", "refinement", "topology", "total_seconds"}
+TOP_KEYS = {"parameters", "input", "contraction", "skeleton", "pruning", "bone_skeleton", "surgery", "refinement", "topology",
+            "structure_seconds", "total_seconds"}
 KEYS = {
     "input": {"path", "vertices", "faces", "route", "filled_holes"},
     "contraction": {"iterations", "volume_ratio", "converged", "on_proxy", "seconds"},
-    "skeleton": {"nodes", "edges"},
+    "skeleton": {"nodes", "edges", "branches", "root"},
+    "pruning": {"applied", "volume_fraction", "max_branches", "removed_branches", "removed_nodes", "total_volume"},
+    "bone_skeleton": {"root", "angle_degrees", "joints"},
     "surgery": {"on_proxy", "seconds"},
     "refinement": {"seconds", "merged_spurs", "junction_merges", "joined_chain_nodes", "region_slices", "nodes_moved_inside",
                    "medially_centred", "centred_terminals", "merged_branches", "merged_branch_nodes", "edge_splits"},
@@ -60,6 +66,110 @@ def components_and_cycles(n, edges):
         parent[find(a)] = find(b)
     c = len({find(i) for i in range(n)})
     return c, len(edges) - n + c
+
+
+def check_structure(doc, nodes, edges):
+    """Branches partition the edges into chains between nodes of degree != 2; the root is a node; the
+    bone skeleton is a tree of distinct nodes, parents first, at the nodes' positions."""
+    s, n = doc["skeleton"], len(nodes)
+    degree = [0] * n
+    for a, b in edges:
+        degree[a] += 1
+        degree[b] += 1
+    edge_set = {tuple(sorted(e)) for e in edges}
+    covered = []
+    for k, branch in enumerate(s["branches"]):
+        if set(branch) != {"id", "nodes", "length", "volume", "path_volume", "is_cycle"} or branch["id"] != k:
+            fail("branch %d: %s" % (k, sorted(branch)))
+        chain = branch["nodes"]
+        if not chain or not all(isinstance(x, int) and 0 <= x < n for x in chain):
+            fail("branch %d nodes %s" % (k, chain))
+        # r^3 in the input's unit overflows for radii above 1e102 (the JSON says null), and so does the total
+        volume_ok = (finite(branch["volume"]) and branch["volume"] >= 0) or (branch["volume"] is None and doc["pruning"]["total_volume"] is None)
+        if not volume_ok or not all(finite(branch[x]) and branch[x] >= 0 for x in ("length", "path_volume")):
+            fail("branch %d numbers %s" % (k, branch))
+        for a, b in zip(chain, chain[1:]):
+            if tuple(sorted((a, b))) not in edge_set:
+                fail("branch %d: %d-%d is no edge" % (k, a, b))
+            covered.append(tuple(sorted((a, b))))
+        if any(degree[x] != 2 for x in chain[1:-1]):
+            fail("branch %d passes a node of degree != 2: %s" % (k, chain))
+        if len(chain) > 1 and not branch["is_cycle"] and (degree[chain[0]] == 2 or degree[chain[-1]] == 2):
+            fail("branch %d ends at a node of degree 2: %s" % (k, chain))
+    if sorted(covered) != sorted(edge_set):
+        fail("the branches cover %d edges, the skeleton has %d (each edge must be in one branch)" % (len(covered), len(edge_set)))
+    if not isinstance(s["root"], int) or not 0 <= s["root"] < n:
+        fail("skeleton.root %r" % s["root"])
+    p = doc["pruning"]
+    if not isinstance(p["applied"], bool) or not 0 <= p["volume_fraction"] < 1 or p["removed_nodes"] < p["removed_branches"]:
+        fail("pruning %s" % p)
+    if p["max_branches"] is not None and p["max_branches"] < 1:
+        fail("pruning.max_branches %r" % p["max_branches"])
+    b = doc["bone_skeleton"]
+    joints = b["joints"]
+    if b["root"] != 0 or not joints or joints[0]["parent"] is not None or joints[0]["node"] != s["root"]:
+        fail("bone_skeleton root %s, first joint %s, skeleton.root %s" % (b["root"], joints[:1], s["root"]))
+    seen_nodes = set()
+    for j, joint in enumerate(joints):
+        if set(joint) != {"id", "node", "position", "parent"} or joint["id"] != j:
+            fail("joint %d: %s" % (j, joint))
+        if j > 0 and not (isinstance(joint["parent"], int) and 0 <= joint["parent"] < j):
+            fail("joint %d has parent %r (parents come first)" % (j, joint["parent"]))
+        if not 0 <= joint["node"] < n or joint["node"] in seen_nodes:
+            fail("joint %d at node %r" % (j, joint["node"]))
+        seen_nodes.add(joint["node"])
+        if any(abs(x - y) > 1e-9 * (1 + abs(y)) for x, y in zip(joint["position"], nodes[joint["node"]]["position"])):
+            fail("joint %d is not at its node's position" % j)
+    return joints
+
+
+def read_swc(path):
+    rows = []
+    for line in open(path):
+        if line.strip() and not line.startswith("#"):
+            t = line.split()
+            if len(t) != 7:
+                fail("swc: line %r has %d fields" % (line, len(t)))
+            rows.append((int(t[0]), int(t[1]), float(t[2]), float(t[3]), float(t[4]), float(t[5]), int(t[6])))
+    cycle_edges = [l.split()[3:5] for l in open(path) if l.startswith("# cycle edge")]
+    return rows, cycle_edges
+
+
+def read_bvh_joints(path):
+    """(name, absolute offset) per JOINT/ROOT and the frame count; offsets summed along the hierarchy."""
+    tokens = open(path).read().split()
+    if tokens[0] != "HIERARCHY":
+        fail("bvh: starts with %r" % tokens[0])
+    joints, stack, i, pending = [], [], 1, None
+    while tokens[i] != "MOTION":
+        t = tokens[i]
+        if t in ("ROOT", "JOINT"):
+            pending = tokens[i + 1]
+            i += 2
+        elif t == "End":
+            pending = None
+            i += 2
+        elif t == "{":
+            stack.append(pending)
+            i += 1
+        elif t == "}":
+            stack.pop()
+            i += 1
+        elif t == "OFFSET":
+            offset = [float(x) for x in tokens[i + 1:i + 4]]
+            parent = [j for j in joints if j[0] == stack[-2]] if len(stack) > 1 else []
+            base = parent[0][1] if parent else [0., 0., 0.]
+            if stack[-1] is not None:
+                joints.append((stack[-1], [base[k] + offset[k] for k in range(3)], stack[-2] if len(stack) > 1 else None))
+            i += 4
+        elif t == "CHANNELS":
+            i += 2 + int(tokens[i + 1])
+        else:
+            fail("bvh: unexpected %r" % t)
+    if stack:
+        fail("bvh: unbalanced braces")
+    frames = int(tokens[tokens.index("Frames:") + 1])
+    return joints, frames
 
 
 def main(argv):
@@ -137,6 +247,7 @@ def main(argv):
             fail("parallel edge %s" % e)
         pairs.add(key)
     comps, cycles = components_and_cycles(len(nodes), edges)
+    joints = check_structure(doc, nodes, edges)
     t = doc["topology"]
     if t["cycles"] != cycles or t["homotopic"] != (t["cycles"] == t["tunnels"]) or t["tunnels"] < 0:
         fail("topology block %s, but the edges have %d independent cycles" % (t, cycles))
@@ -173,6 +284,8 @@ def main(argv):
         elif o == "--unrefined":
             # the counts account for every node the refinement removed or added
             before = len(json.load(open(opts[i + 1]))["skeleton"]["nodes"])
+            if doc["pruning"]["applied"]:
+                before -= doc["pruning"]["removed_nodes"]
             expected = (before - counts["merged_spurs"] - counts["junction_merges"] - counts["joined_chain_nodes"]
                         + counts["region_slices"]
                         - counts["merged_branch_nodes"] + counts["edge_splits"])
@@ -237,9 +350,46 @@ def main(argv):
             polys = root.findall(".//" + ns + "polygon")
             circles = root.findall(".//" + ns + "circle")
             lines = root.findall(".//" + ns + "line")
+            # with --svg-bones, a square per joint in each view (and one in the legend), a line per bone
+            bones = len(joints) - 1 if root.findall(".//" + ns + "rect[@width='7']") else 0
             # Three views: each draws every node twice (thickness circle and marker) and every edge.
-            if len(circles) < 3 * 2 * len(nodes) or len(lines) != 3 * len(edges) or not polys:
+            if len(circles) < 3 * 2 * len(nodes) or len(lines) != 3 * (len(edges) + bones) or not polys:
                 fail("svg: %d polygons, %d circles, %d lines" % (len(polys), len(circles), len(lines)))
+            i += 2
+        elif o in ("--branches", "--joints", "--removed-branches", "--root"):
+            value = {"--branches": len(doc["skeleton"]["branches"]), "--joints": len(joints),
+                     "--removed-branches": doc["pruning"]["removed_branches"], "--root": doc["skeleton"]["root"]}[o]
+            if value != int(opts[i + 1]):
+                fail("%s: %d, expected %s" % (o[2:], value, opts[i + 1]))
+            i += 2
+        elif o == "--swc":
+            # read back: one row per node, ids 1..n, parents earlier (-1 at a root), the root first,
+            # tree edges plus the cycle edges in comments are the skeleton's edges, radii as in the JSON
+            rows, cycle_edges = read_swc(opts[i + 1])
+            if len(rows) != len(nodes) or [r[0] for r in rows] != list(range(1, len(nodes) + 1)):
+                fail("swc: %d rows for %d nodes" % (len(rows), len(nodes)))
+            if rows[0][6] != -1 or any(not (r[6] == -1 or 1 <= r[6] < r[0]) for r in rows):
+                fail("swc: bad parents")
+            index = {}
+            for r in rows:
+                k = min(range(len(nodes)), key=lambda q: sum((a - b) ** 2 for a, b in zip(nodes[q]["position"], r[2:5])))
+                index[r[0]] = k
+                if abs(nodes[k]["radius"] - r[5]) > 1e-6 * (1 + nodes[k]["radius"]):
+                    fail("swc: row %d radius %s, node %d has %s" % (r[0], r[5], k, nodes[k]["radius"]))
+            if index[1] != doc["skeleton"]["root"] or len(set(index.values())) != len(nodes):
+                fail("swc: the first row is not the root, or rows share a node")
+            swc_edges = {tuple(sorted((index[r[0]], index[r[6]]))) for r in rows if r[6] != -1}
+            swc_edges |= {tuple(sorted((index[int(a)], index[int(b)]))) for a, b in cycle_edges}
+            if swc_edges != {tuple(sorted(e)) for e in edges}:
+                fail("swc: its edges are not the skeleton's")
+            i += 2
+        elif o == "--bvh":
+            bvh, frames = read_bvh_joints(opts[i + 1])
+            if len(bvh) != len(joints) or frames != 1:
+                fail("bvh: %d joints (JSON: %d), %d frames" % (len(bvh), len(joints), frames))
+            for name, position, parent in bvh:
+                if not any(all(abs(a - b) <= 1e-6 * (1 + abs(b)) for a, b in zip(position, j["position"])) for j in joints):
+                    fail("bvh: joint %s at %s is at no joint of the JSON" % (name, position))
             i += 2
         else:
             fail("unknown option %s" % o)

@@ -33,7 +33,8 @@ help)
   run 0 --help
   for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --full-resolution-contraction --quiet \
                 --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair \
-                --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh --version; do
+                --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh --version \
+                --prune --prune-level --prune-branches --root --bone-angle --svg-bones; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
   grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
@@ -460,6 +461,33 @@ cad_part_tunnels)
   run 0 "$MESHES/joint.off" --json j.json
   check j.json "$(vertices_of "$MESHES/joint.off")" --components 1 --cycles 2 --tunnels 2 --homotopic true
   grep -q "not homotopic" err.txt && fail "warning about topology on joint.off"
+  ;;
+structure)
+  # The plus: two crossing boxes, united into a skeleton with a centre and four arms, two of them
+  # short (4% of the volume each) and two long (21%).
+  nv=$(vertices_of m/plus_shells.off)
+  run 0 m/plus_shells.off --quiet --json p.json --svg p.svg --svg-bones
+  check p.json "$nv" --branches 4 --removed-branches 0 --joints 5 --svg p.svg
+  run 0 m/plus_shells.off --quiet --prune --json p.json
+  check p.json "$nv" --branches 4 --removed-branches 0 --joints 5
+  # one number: the smallest arm goes first; two short arms below 5% of the volume
+  run 0 m/plus_shells.off --quiet --prune-branches 3 --json p.json
+  check p.json "$nv" --branches 3 --removed-branches 1
+  run 0 m/plus_shells.off --quiet --prune-level 0.05 --json p.json
+  check p.json "$nv" --branches 1 --removed-branches 2 --joints 3
+  # a root the user picks: the first bone-skeleton joint
+  run 0 m/plus_shells.off --quiet --root 0 --json p.json
+  check p.json "$nv" --root 0
+  # an ellipsoid is one branch; its bone skeleton goes from the middle to both ends
+  run 0 m/ellipsoid.off --quiet --json e.json
+  check e.json "$(vertices_of m/ellipsoid.off)" --branches 1 --joints 3
+  run 2 m/plus_shells.off --prune-level 1; stderr_has "prune-level needs a fraction"; one_line
+  run 2 m/plus_shells.off --prune-level -0.1
+  run 2 m/plus_shells.off --prune-branches 0; stderr_has "prune-branches needs an integer"
+  run 2 m/plus_shells.off --bone-angle 180; stderr_has "bone-angle needs an angle"
+  run 2 m/plus_shells.off --root x
+  run 2 m/plus_shells.off --quiet --root 100000 --json p.json; stderr_has "--root 100000 is not a node: the skeleton has"; one_line
+  [ ! -e p.json ] || [ p.json -ot err.txt ] || fail "a failed run wrote its JSON"
   ;;
 atomic_outputs)
   # Outputs replace existing files in one step; no temporary file is left behind, also when a

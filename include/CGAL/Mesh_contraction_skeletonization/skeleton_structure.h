@@ -198,6 +198,8 @@ struct Skeleton_branch
   /// junction belongs to no branch, so that the volumes of the branches and of the junctions add up
   /// to the skeleton's total volume. The paper's measure of a branch (Section 8.1), used to order
   /// the pruning: it needs only the skeleton, and is the same for a user who has only the graph.
+  /// In the input's unit cubed, so infinite for radii above about 1e102 (`prune_skeleton()` works
+  /// in a unit of its own and is not affected).
   double volume = 0.;
   /// Number of input vertices in the regions of the branch's own nodes (as for `volume`).
   std::size_t vertex_count = 0;
@@ -357,13 +359,24 @@ Skeleton_pruning_result prune_skeleton(Skeleton& skeleton, const Skeleton_prunin
                                                    + " is not in [0, 1)");
   const std::size_t n = boost::num_vertices(skeleton);
   Skeleton_pruning_result result;
+  // The volumes in units of the largest radius cubed, so that the order and the threshold do not
+  // depend on the scale: r^3 itself overflows for coordinates of 1e103 and underflows below 1e-103.
+  double unit = 0.;
+  for(std::size_t k = 0; k < n; ++k)
+    unit = (std::max)(unit, skeleton[k].radius);
+  if(!(unit > 0.) || !std::isfinite(unit))
+    unit = 1.;
+  const double unit_cubed = unit * unit * unit; // only for reporting
   std::vector<double> cube(n);
+  double total = 0.;
   for(std::size_t k = 0; k < n; ++k)
   {
-    cube[k] = skeleton[k].radius * skeleton[k].radius * skeleton[k].radius;
-    result.total_volume += cube[k];
+    const double r = skeleton[k].radius / unit;
+    cube[k] = r * r * r;
+    total += cube[k];
   }
-  const double threshold = level.volume_fraction * result.total_volume;
+  result.total_volume = total * unit_cubed;
+  const double threshold = level.volume_fraction * total;
   I::Chain_graph g = I::chain_graph(skeleton);
   std::vector<std::size_t> degree(n);
   for(;;)
@@ -397,7 +410,7 @@ Skeleton_pruning_result prune_skeleton(Skeleton& skeleton, const Skeleton_prunin
     if(degree[removed.nodes.front()] >= 3)
       std::reverse(removed.nodes.begin(), removed.nodes.end());
     removed.junction = removed.nodes.back();
-    removed.volume = best_volume;
+    removed.volume = best_volume * unit_cubed;
     auto& junction_vertices = skeleton[removed.junction].vertices;
     for(std::size_t i = 0; i + 1 < removed.nodes.size(); ++i)
     {
@@ -436,11 +449,16 @@ Skeleton_pruning_result prune_skeleton(Skeleton& skeleton, const Skeleton_prunin
 /// (`skeletonization.contraction_displacement(v)`), the local area as one third of the area of the
 /// faces around the vertex. Vertices that no face uses are left out.
 ///
+/// The volumes are in units of the cube of the mesh's bounding-box diagonal (the sum over a closed
+/// mesh is of the order of its volume over the diagonal cubed, below 1): the same numbers whatever
+/// the mesh's scale, where a volume in the input's unit would overflow for coordinates above about
+/// 1e100 and vanish below 1e-100, and the root would then be an arbitrary node.
+///
 /// \tparam TriangleMesh the mesh type of the skeletonization
 /// \tparam VertexPointMap a readable property map from vertices to the points of the input
 /// \tparam Skeletonization `Mesh_contraction_skeletonization<TriangleMesh, ...>`, contracted
 ///         (otherwise every volume is 0)
-/// \returns a map from vertex descriptor to volume (the cube of the input's unit)
+/// \returns a map from vertex descriptor to volume (in units of the bounding-box diagonal cubed)
 template <class TriangleMesh, class VertexPointMap, class Skeletonization>
 std::map<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, double>
 contraction_path_volumes(const TriangleMesh& tmesh, VertexPointMap vpm, const Skeletonization& skeletonization)
@@ -448,6 +466,31 @@ contraction_path_volumes(const TriangleMesh& tmesh, VertexPointMap vpm, const Sk
   namespace I = Mesh_contraction_internal;
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   std::map<vertex_descriptor, double> volume;
+  std::array<double, 3> low, high;
+  low.fill((std::numeric_limits<double>::max)());
+  high.fill(-(std::numeric_limits<double>::max)());
+  for(auto v : CGAL::make_range(vertices(tmesh)))
+  {
+    const std::array<double, 3> p = I::coordinates(get(vpm, v));
+    for(int i = 0; i < 3; ++i)
+    {
+      low[i] = (std::min)(low[i], p[i]);
+      high[i] = (std::max)(high[i], p[i]);
+    }
+  }
+  // the diagonal without squaring the extents (1e200 would overflow)
+  double diagonal = 0.;
+  for(int i = 0; i < 3; ++i)
+    diagonal = (std::max)(diagonal, high[i] - low[i]);
+  if(diagonal > 0.)
+  {
+    double sum = 0.;
+    for(int i = 0; i < 3; ++i)
+      sum += ((high[i] - low[i]) / diagonal) * ((high[i] - low[i]) / diagonal);
+    diagonal *= std::sqrt(sum);
+  }
+  if(!(diagonal > 0.) || !std::isfinite(diagonal))
+    diagonal = 1.;
   for(auto f : CGAL::make_range(faces(tmesh)))
   {
     std::vector<vertex_descriptor> corners;
@@ -457,7 +500,8 @@ contraction_path_volumes(const TriangleMesh& tmesh, VertexPointMap vpm, const Sk
       continue;
     const std::array<double, 3> a = I::coordinates(get(vpm, corners[0])), b = I::coordinates(get(vpm, corners[1])),
                                 c = I::coordinates(get(vpm, corners[2]));
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double u[3] = {(b[0] - a[0]) / diagonal, (b[1] - a[1]) / diagonal, (b[2] - a[2]) / diagonal},
+                 w[3] = {(c[0] - a[0]) / diagonal, (c[1] - a[1]) / diagonal, (c[2] - a[2]) / diagonal};
     const double x = u[1] * w[2] - u[2] * w[1], y = u[2] * w[0] - u[0] * w[2], z = u[0] * w[1] - u[1] * w[0];
     const double area = 0.5 * std::sqrt(x * x + y * y + z * z);
     for(vertex_descriptor v : corners)
@@ -466,7 +510,8 @@ contraction_path_volumes(const TriangleMesh& tmesh, VertexPointMap vpm, const Sk
   for(auto& entry : volume)
   {
     const auto d = skeletonization.contraction_displacement(entry.first);
-    const double dx = CGAL::to_double(d.x()), dy = CGAL::to_double(d.y()), dz = CGAL::to_double(d.z());
+    const double dx = CGAL::to_double(d.x()) / diagonal, dy = CGAL::to_double(d.y()) / diagonal,
+                 dz = CGAL::to_double(d.z()) / diagonal;
     entry.second *= std::sqrt(dx * dx + dy * dy + dz * dz);
   }
   return volume;
