@@ -7,6 +7,7 @@ set(MCS_EXAMPLES
   polyhedron_example             # the same on a Polyhedron_3
   correspondence_example         # input vertex -> skeleton node, as CSV
   branch_thickness_example       # local thickness per branch (segmentation, Section 8.1)
+  skeleton_structure_example     # branches, pruning, root, bone skeleton (Sections 7, 8.2)
   any_input_example)             # open meshes, shells, soups, point clouds: make_skeletonizable_mesh()
 
 set(MCS_EXAMPLE_MESH "${MCS_MESH_DIR}/elephant.off")
@@ -35,6 +36,7 @@ add_test(NAME example_polyhedron COMMAND mcs_polyhedron_example "${MCS_EXAMPLE_M
 add_test(NAME example_correspondence
          COMMAND mcs_correspondence_example "${MCS_EXAMPLE_MESH}" "${MCS_EXAMPLE_OUTPUT}/elephant_correspondence.csv")
 add_test(NAME example_branch_thickness COMMAND mcs_branch_thickness_example "${MCS_EXAMPLE_MESH}")
+add_test(NAME example_skeleton_structure COMMAND mcs_skeleton_structure_example "${MCS_EXAMPLE_MESH}")
 add_test(NAME example_any_input_open COMMAND mcs_any_input_example "${MCS_MESH_DIR}/elephant-with-holes.off")
 add_test(NAME example_any_input_cloud COMMAND mcs_any_input_example "${MCS_DATA_DIR}/points_3/kitten.xyz")
 set_tests_properties(example_any_input_open PROPERTIES PASS_REGULAR_EXPRESSION "holes filled")
@@ -43,8 +45,10 @@ set_tests_properties(example_any_input_cloud PROPERTIES PASS_REGULAR_EXPRESSION 
 # The step-by-step example must report a converged contraction (the iteration limit is not an error
 # for the library, but on the elephant it would mean a regression).
 set_tests_properties(example_step_by_step PROPERTIES FAIL_REGULAR_EXPRESSION "NOT converged")
+# The structure example prints "NO" where the mapping or the cycles would be broken.
+set_tests_properties(example_skeleton_structure PROPERTIES FAIL_REGULAR_EXPRESSION ": NO")
 
 # All examples are in `ctest -L quick` (a fraction of a second each).
 set_tests_properties(example_simple_skeleton example_step_by_step example_polyhedron
-  example_correspondence example_branch_thickness example_any_input_open example_any_input_cloud
+  example_correspondence example_branch_thickness example_skeleton_structure example_any_input_open example_any_input_cloud
   PROPERTIES LABELS quick)
