@@ -1,6 +1,7 @@
 // The skeleton's structure (paper, Sections 7, 8.1 and 8.2), from a skeleton to a rig:
 //   1. its branches, with their length and their two volumes,
-//   2. pruning by the volume hierarchy: terminal branches removed, smallest volume first,
+//   2. pruning by the volume hierarchy at the default level: terminal branches removed, smallest
+//      volume first,
 //   3. the root: the node whose region sweeps the largest volume along the contraction paths,
 //   4. the bone skeleton: a tree of joints from the root, down-sampled by the bend angle,
 //   5. the bone of every input vertex.
@@ -78,10 +79,10 @@ int main(int argc, char* argv[])
                 << (branch.is_cycle ? ", a cycle" : "") << "\n";
     }
 
-    // === 2. Pruning: terminal branches below 1% of the total volume go, smallest first; their
-    // vertices go to the junction they hang from. A branch on a cycle is never removed.
-    CGAL::Skeleton_pruning_level level;
-    level.volume_fraction = 0.01;
+    // === 2. Pruning at the default level (terminal branches below a fraction of the total volume
+    // go, smallest first; their vertices go to the junction they hang from). A branch on a cycle is
+    // never removed. Set `volume_fraction` or `max_branches` for another level.
+    const CGAL::Skeleton_pruning_level level = CGAL::default_skeleton_pruning_level();
     const CGAL::Skeleton_pruning_result pruning = CGAL::prune_skeleton(skeleton, level);
     std::cout << "pruning at " << 100. * level.volume_fraction << "% of the volume: " << pruning.removed.size()
               << " terminal branches removed, smallest first:";
