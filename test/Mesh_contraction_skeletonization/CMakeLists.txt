@@ -75,6 +75,48 @@ mcs_add_boost_test(test_input_routes
   SUITES corpus shapes point_sets
   QUICK shapes point_sets)
 
+# The exports (SWC, BVH, skinning weights, glTF) on hand-made skeletons: a small translation unit
+# without the pipeline. The gltf suite writes export_work/bent_tube.glb for the validator below.
+mcs_add_boost_test(test_skeleton_export
+  SOURCES test_skeleton_export.cpp
+  SUITES swc bvh weights gltf
+  QUICK swc bvh weights gltf)
+set(MCS_EXPORT_TEST_DIR "${CMAKE_CURRENT_BINARY_DIR}/export_work")
+target_compile_definitions(mcs_test_skeleton_export PRIVATE "MCS_EXPORT_TEST_DIR=\"${MCS_EXPORT_TEST_DIR}\"")
+set_tests_properties(test_skeleton_export.gltf PROPERTIES FIXTURES_SETUP mcs_export_glb)
+
+# The Khronos glTF validator (npm package gltf-validator, installed outside git by
+# scripts/install_dependencies.sh, or `npm install --prefix build/node gltf-validator`) on that GLB:
+# no error and no warning. Skipped (exit 77), not passed, where node or the validator is missing.
+find_program(MCS_NODE node)
+find_program(MCS_NPM npm)
+set(MCS_NPM_GLOBAL_ROOT "")
+if(MCS_NPM)
+  execute_process(COMMAND ${MCS_NPM} root -g OUTPUT_VARIABLE MCS_NPM_GLOBAL_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET TIMEOUT 30)
+endif()
+find_path(MCS_GLTF_VALIDATOR_DIR package.json
+          PATHS "${PROJECT_BINARY_DIR}/node/node_modules/gltf-validator"
+                "${PROJECT_SOURCE_DIR}/build/node/node_modules/gltf-validator"
+                "${MCS_NPM_GLOBAL_ROOT}/gltf-validator"
+                /usr/lib/node_modules/gltf-validator /usr/local/lib/node_modules/gltf-validator
+          NO_DEFAULT_PATH
+          DOC "Folder of the npm package gltf-validator (the Khronos glTF validator)")
+if(MCS_NODE AND MCS_GLTF_VALIDATOR_DIR)
+  message(STATUS "glTF validator: ${MCS_GLTF_VALIDATOR_DIR}")
+  add_test(NAME skeleton_export_gltf_validator
+           COMMAND ${MCS_NODE} ${PROJECT_SOURCE_DIR}/tools/tests/validate_gltf.mjs --validator ${MCS_GLTF_VALIDATOR_DIR}
+                   ${MCS_EXPORT_TEST_DIR}/bent_tube.glb)
+else()
+  message(STATUS "glTF validator not found (node: ${MCS_NODE}; run scripts/install_dependencies.sh): "
+                 "skeleton_export_gltf_validator is skipped")
+  find_program(MCS_SH sh REQUIRED)
+  add_test(NAME skeleton_export_gltf_validator
+           COMMAND ${MCS_SH} -c "echo 'SKIPPED: node or the Khronos glTF validator (npm gltf-validator) is not installed; run scripts/install_dependencies.sh and reconfigure'; exit 77")
+endif()
+set_tests_properties(skeleton_export_gltf_validator PROPERTIES FIXTURES_REQUIRED mcs_export_glb SKIP_RETURN_CODE 77
+                                                               LABELS quick TIMEOUT 120)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MCS_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,770 @@
+// Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Tests of the exports (skeleton_export.h) on hand-made skeletons and a generated bent tube, without
+// the contraction pipeline (a small translation unit): SWC and BVH read back, skinning weights
+// (normalised, one joint far from the joints, blended near them, the parent convention), and the GLB
+// container parsed back. The CTest test skeleton_export_gltf_validator then runs the Khronos
+// validator on the GLB that the gltf suite writes.
+
+#define BOOST_TEST_MODULE Mesh_contraction_skeletonization export
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Mesh_contraction_skeletonization/skeleton_export.h>
+
+#include <boost/graph/adjacency_list.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+/// The smallest point type the exports accept.
+struct Point
+{
+  double px = 0., py = 0., pz = 0.;
+  Point() = default;
+  Point(double x, double y, double z) : px(x), py(y), pz(z) {}
+  double x() const { return px; }
+  double y() const { return py; }
+  double z() const { return pz; }
+};
+
+double distance(const Point& a, const Point& b)
+{
+  return std::sqrt((a.x() - b.x()) * (a.x() - b.x()) + (a.y() - b.y()) * (a.y() - b.y()) + (a.z() - b.z()) * (a.z() - b.z()));
+}
+
+/// A skeleton node as `Mesh_contraction_skeletonization::Skeleton` has it.
+struct Node
+{
+  Point point;
+  std::vector<std::size_t> vertices;
+  double radius = 0.;
+};
+
+typedef boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, Node> Skeleton;
+
+const std::size_t unmapped = (std::numeric_limits<std::size_t>::max)();
+
+Skeleton graph_of(const std::vector<Point>& points, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                  const std::vector<double>& radii)
+{
+  Skeleton g;
+  for(std::size_t k = 0; k < points.size(); ++k)
+  {
+    const auto n = add_vertex(g);
+    g[n].point = points[k];
+    g[n].radius = radii[k];
+  }
+  for(const auto& e : edges)
+    add_edge(e.first, e.second, g);
+  return g;
+}
+
+bool kind_is_invalid(const CGAL::Mesh_contraction_skeletonization_error& e)
+{
+  return e.kind() == CGAL::Mesh_contraction_skeletonization_error::INVALID_PARAMETER && std::string(e.what()).size() > 20;
+}
+
+// === The bent tube: a tube of radius 0.3 around a centre line from (-2.5, 0, 0) along x to
+// (-0.5, 0, 0), a quarter circle of radius 0.5 to (0, 0.5, 0), then along y to (0, 2.5, 0); rings of
+// `ring_size` vertices about 0.1 apart, quads between rings and one polygon per cap (so that the fan
+// triangulation is exercised). The skeleton: the sharp L of nodes every 0.25 from (-2.5, 0, 0) to the
+// corner (0, 0, 0) to (0, 2.5, 0), each ring's vertices in the region of the node nearest to the
+// ring's centre. Its bone skeleton rooted at node 0: joints 0 (that end), 1 (the corner), 2 (the
+// other end).
+struct Bent_tube
+{
+  static constexpr std::size_t ring_size = 12;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  std::vector<Point> ring_centre; // per vertex
+  std::size_t ring_count = 0;     // vertex v is on ring v / ring_size
+  Skeleton skeleton;
+  CGAL::Bone_skeleton<Point> bones;
+  std::vector<std::size_t> joint_of_vertex;
+};
+
+Bent_tube bent_tube()
+{
+  const std::size_t ring_size = Bent_tube::ring_size;
+  const double radius = 0.3, pi = 3.14159265358979323846;
+  Bent_tube t;
+  std::vector<std::pair<Point, double> > centres; // centre and the tangent's angle from x
+  for(int i = 0; i <= 20; ++i)
+    centres.emplace_back(Point(-2.5 + 0.1 * i, 0., 0.), 0.);
+  for(int j = 1; j <= 8; ++j)
+  {
+    const double phi = 0.5 * pi * j / 8.;
+    centres.emplace_back(Point(-0.5 + 0.5 * std::sin(phi), 0.5 - 0.5 * std::cos(phi), 0.), phi);
+  }
+  for(int i = 1; i <= 20; ++i)
+    centres.emplace_back(Point(0., 0.5 + 0.1 * i, 0.), 0.5 * pi);
+  t.ring_count = centres.size();
+  for(const auto& centre : centres)
+    for(std::size_t k = 0; k < ring_size; ++k)
+    {
+      const double a = 2. * pi * double(k) / double(ring_size), c = radius * std::cos(a), s = radius * std::sin(a);
+      const Point& o = centre.first;
+      const double nx = -std::sin(centre.second), ny = std::cos(centre.second); // the normal in the plane of the bend
+      t.points.emplace_back(o.x() + c * nx, o.y() + c * ny, s);
+      t.ring_centre.push_back(o);
+    }
+  for(std::size_t r = 0; r + 1 < centres.size(); ++r)
+    for(std::size_t k = 0; k < ring_size; ++k)
+    {
+      const std::size_t a = r * ring_size + k, b = r * ring_size + (k + 1) % ring_size;
+      t.polygons.push_back({a, b, b + ring_size, a + ring_size});
+    }
+  std::vector<std::size_t> first_cap, last_cap;
+  for(std::size_t k = 0; k < ring_size; ++k)
+  {
+    first_cap.push_back(ring_size - 1 - k);
+    last_cap.push_back((centres.size() - 1) * ring_size + k);
+  }
+  t.polygons.push_back(first_cap);
+  t.polygons.push_back(last_cap);
+
+  std::vector<Point> nodes;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for(int i = -10; i <= 10; ++i)
+  {
+    nodes.push_back(i <= 0 ? Point(0.25 * i, 0., 0.) : Point(0., 0.25 * i, 0.));
+    if(nodes.size() > 1)
+      edges.emplace_back(nodes.size() - 2, nodes.size() - 1);
+  }
+  t.skeleton = graph_of(nodes, edges, std::vector<double>(nodes.size(), radius));
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+  {
+    std::size_t nearest = 0;
+    for(std::size_t k = 1; k < nodes.size(); ++k)
+      if(distance(nodes[k], t.ring_centre[v]) < distance(nodes[nearest], t.ring_centre[v]))
+        nearest = k;
+    t.skeleton[nearest].vertices.push_back(v);
+  }
+  t.bones = CGAL::bone_skeleton(t.skeleton, 0);
+  t.joint_of_vertex.assign(t.points.size(), unmapped);
+  for(const auto& entry : CGAL::bone_of_each_vertex(t.skeleton, t.bones))
+    t.joint_of_vertex[entry.first] = entry.second;
+  return t;
+}
+
+/// The weights that `w` gives vertex v, by joint (zero weights left out).
+std::map<std::size_t, double> weights_of(const CGAL::Skinning_weights& w, std::size_t v)
+{
+  std::map<std::size_t, double> result;
+  for(std::size_t k = 0; k < 4; ++k)
+    if(w.weights[v][k] > 0.f)
+      result[w.joints[v][k]] += w.weights[v][k];
+  return result;
+}
+
+/// Whether every vertex has at most 4 weights in [0, 1], decreasing, summing to 1, on existing
+/// joints, no joint twice ("" if so).
+std::string check_weights(const CGAL::Skinning_weights& w, std::size_t vertex_count, std::size_t joint_count)
+{
+  if(w.joints.size() != vertex_count || w.weights.size() != vertex_count)
+    return "not one entry per vertex";
+  for(std::size_t v = 0; v < vertex_count; ++v)
+  {
+    float sum = 0.f;
+    std::set<std::size_t> used;
+    for(std::size_t k = 0; k < 4; ++k)
+    {
+      const float x = w.weights[v][k];
+      if(!(x >= 0.f && x <= 1.f) || w.joints[v][k] >= joint_count)
+        return "vertex " + std::to_string(v) + ": weight " + std::to_string(x) + " on joint " + std::to_string(w.joints[v][k]);
+      if(k > 0 && x > w.weights[v][k - 1])
+        return "vertex " + std::to_string(v) + ": weights not decreasing";
+      if(x > 0.f && !used.insert(w.joints[v][k]).second)
+        return "vertex " + std::to_string(v) + ": joint " + std::to_string(w.joints[v][k]) + " twice";
+      sum += x;
+    }
+    if(std::abs(sum - 1.f) > 1e-6f)
+      return "vertex " + std::to_string(v) + ": weights sum to " + std::to_string(sum);
+  }
+  return "";
+}
+
+// --- Reading SWC back: the samples by id, and the cycle edges of the comments
+struct Swc_sample
+{
+  int type = 0;
+  Point point;
+  double radius = 0.;
+  long parent = 0;
+};
+
+struct Swc_file
+{
+  std::vector<Swc_sample> samples; // samples[id - 1]
+  std::vector<std::pair<long, long> > cycle_edges;
+  std::string error;
+};
+
+Swc_file read_swc(const std::string& text)
+{
+  Swc_file f;
+  std::istringstream in(text);
+  std::string line;
+  while(std::getline(in, line))
+  {
+    if(line.empty())
+      continue;
+    std::istringstream l(line);
+    if(line[0] == '#')
+    {
+      std::string hash, cycle, edge;
+      long a = 0, b = 0;
+      if(l >> hash >> cycle >> edge >> a >> b && cycle == "cycle" && edge == "edge")
+        f.cycle_edges.emplace_back(a, b);
+      continue;
+    }
+    long id = 0;
+    double x, y, z;
+    Swc_sample s;
+    if(!(l >> id >> s.type >> x >> y >> z >> s.radius >> s.parent))
+      f.error = "unreadable line: " + line;
+    else if(id != long(f.samples.size()) + 1)
+      f.error = "id " + std::to_string(id) + " after " + std::to_string(f.samples.size());
+    s.point = Point(x, y, z);
+    f.samples.push_back(s);
+  }
+  return f;
+}
+
+// --- Reading BVH back: joints with name, parent, offset, end sites, then the motion's values
+struct Bvh_joint
+{
+  std::string name;
+  long parent = -1;
+  std::array<double, 3> offset{{0., 0., 0.}};
+  std::size_t channels = 0;
+  bool has_end_site = false;
+};
+
+struct Bvh_file
+{
+  std::vector<Bvh_joint> joints; // in file order
+  std::size_t frames = 0;
+  std::vector<double> values;
+  std::string error;
+};
+
+Bvh_file read_bvh(const std::string& text)
+{
+  Bvh_file f;
+  std::istringstream in(text);
+  std::string token;
+  std::vector<long> open; // joints whose braces are open (-1: an end site)
+  in >> token;
+  if(token != "HIERARCHY")
+    f.error = "no HIERARCHY";
+  while(f.error.empty() && in >> token && token != "MOTION")
+  {
+    if(token == "ROOT" || token == "JOINT")
+    {
+      Bvh_joint j;
+      in >> j.name;
+      j.parent = open.empty() ? -1 : open.back();
+      if((token == "ROOT") != open.empty())
+        f.error = token + " " + j.name + " at the wrong depth";
+      f.joints.push_back(j);
+      in >> token;
+      if(token != "{")
+        f.error = "no { after " + j.name;
+      open.push_back(long(f.joints.size()) - 1);
+    }
+    else if(token == "End")
+    {
+      in >> token >> token; // Site {
+      if(open.empty() || open.back() < 0)
+        f.error = "End Site outside a joint";
+      else
+        f.joints[std::size_t(open.back())].has_end_site = true;
+      open.push_back(-1);
+    }
+    else if(token == "OFFSET")
+    {
+      std::array<double, 3> o;
+      in >> o[0] >> o[1] >> o[2];
+      if(!open.empty() && open.back() >= 0)
+        f.joints[std::size_t(open.back())].offset = o;
+    }
+    else if(token == "CHANNELS")
+    {
+      std::size_t count = 0;
+      in >> count;
+      if(open.empty() || open.back() < 0)
+        f.error = "CHANNELS outside a joint";
+      else
+        f.joints[std::size_t(open.back())].channels = count;
+      for(std::size_t k = 0; k < count; ++k)
+        in >> token;
+    }
+    else if(token == "}")
+    {
+      if(open.empty())
+        f.error = "unbalanced }";
+      else
+        open.pop_back();
+    }
+    else
+      f.error = "unexpected token " + token;
+  }
+  if(f.error.empty() && (token != "MOTION" || !open.empty()))
+    f.error = "no MOTION after a closed hierarchy";
+  std::string frames, frame, time;
+  double frame_time = 0.;
+  in >> frames >> f.frames >> frame >> time >> frame_time;
+  if(f.error.empty() && (frames != "Frames:" || frame != "Frame" || time != "Time:" || !(frame_time > 0.)))
+    f.error = "bad MOTION header";
+  double v;
+  while(in >> v)
+    f.values.push_back(v);
+  return f;
+}
+
+std::uint32_t read_u32(const std::string& bytes, std::size_t at)
+{
+  std::uint32_t v = 0;
+  for(int k = 3; k >= 0; --k)
+    v = (v << 8) | static_cast<unsigned char>(bytes[at + std::size_t(k)]);
+  return v;
+}
+
+float read_float(const std::string& bytes, std::size_t at)
+{
+  const std::uint32_t u = read_u32(bytes, at);
+  float x;
+  std::memcpy(&x, &u, sizeof x);
+  return x;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(swc)
+
+// A graph with a cycle, a tail, a second component with a double edge and an isolated node, rooted
+// at a node of the cycle: read back, the samples are a forest in breadth-first order from the root,
+// their parents and the cycle edges of the comments are the graph's edges, the radii are the nodes'.
+BOOST_AUTO_TEST_CASE(swc_reads_back_as_a_forest_with_the_cycle_edges)
+{
+  const std::vector<Point> points{Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                                  Point(2, 2, 0), Point(5, 0, 0), Point(6, 0, 0), Point(9, 9, 9)};
+  const std::vector<std::pair<std::size_t, std::size_t> > edges{{0, 1}, {1, 2}, {2, 3}, {3, 0}, {2, 4}, {5, 6}, {6, 5}};
+  std::vector<double> radii;
+  for(std::size_t k = 0; k < points.size(); ++k)
+    radii.push_back(0.1 + 0.01 * double(k));
+  const Skeleton g = graph_of(points, edges, radii);
+  const std::size_t root = 2;
+  std::ostringstream out;
+  CGAL::write_skeleton_SWC(out, g, root);
+  BOOST_TEST_MESSAGE("SWC:\n" << out.str());
+  const Swc_file f = read_swc(out.str());
+  BOOST_TEST_REQUIRE(f.error == "");
+  BOOST_TEST_REQUIRE(f.samples.size() == points.size());
+
+  // each sample is a node, found by its position; its radius is the node's
+  std::vector<std::size_t> node_of_id(f.samples.size() + 1, unmapped);
+  std::set<std::size_t> nodes_seen;
+  for(std::size_t i = 0; i < f.samples.size(); ++i)
+  {
+    for(std::size_t k = 0; k < points.size(); ++k)
+      if(distance(points[k], f.samples[i].point) < 1e-9)
+        node_of_id[i + 1] = k;
+    BOOST_TEST_REQUIRE(node_of_id[i + 1] != unmapped);
+    nodes_seen.insert(node_of_id[i + 1]);
+    BOOST_TEST(std::abs(f.samples[i].radius - radii[node_of_id[i + 1]]) < 1e-9);
+    BOOST_TEST(f.samples[i].type == (i == 0 ? 1 : 3));
+  }
+  BOOST_TEST(nodes_seen.size() == points.size());
+  BOOST_TEST(node_of_id[1] == root);
+
+  // a forest: every parent comes before its child; one root per component (3)
+  std::size_t roots = 0;
+  std::multiset<std::pair<std::size_t, std::size_t> > written;
+  for(std::size_t i = 0; i < f.samples.size(); ++i)
+  {
+    const long parent = f.samples[i].parent;
+    BOOST_TEST((parent == -1 || (parent >= 1 && parent <= long(i))), "sample " << i + 1 << " has parent " << parent);
+    if(parent == -1)
+      ++roots;
+    else
+      written.insert(std::minmax(node_of_id[std::size_t(parent)], node_of_id[i + 1]));
+  }
+  BOOST_TEST(roots == 3u);
+  // the edges not in the forest: E - V + C = 7 - 8 + 3 = 2 (the square and the double edge), in
+  // the comments with A < B
+  BOOST_TEST(f.cycle_edges.size() == 2u);
+  for(const auto& e : f.cycle_edges)
+  {
+    BOOST_TEST((e.first >= 1 && e.first < e.second && e.second <= long(f.samples.size())));
+    written.insert(std::minmax(node_of_id[std::size_t(e.first)], node_of_id[std::size_t(e.second)]));
+  }
+  std::multiset<std::pair<std::size_t, std::size_t> > expected;
+  for(const auto& e : edges)
+    expected.insert(std::minmax(e.first, e.second));
+  BOOST_TEST((written == expected));
+  // breadth-first from the root: its neighbours 1, 3, 4 come right after it
+  std::set<std::size_t> second_layer{node_of_id[2], node_of_id[3], node_of_id[4]};
+  BOOST_TEST((second_layer == std::set<std::size_t>{1, 3, 4}));
+}
+
+BOOST_AUTO_TEST_CASE(swc_of_a_path_is_one_chain)
+{
+  const Skeleton g = graph_of({Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)}, {{0, 1}, {1, 2}}, {0.5, 0.5, 0.5});
+  std::ostringstream out;
+  CGAL::write_skeleton_SWC(out, g, 0);
+  const Swc_file f = read_swc(out.str());
+  BOOST_TEST_REQUIRE(f.samples.size() == 3u);
+  BOOST_TEST(f.samples[0].parent == -1);
+  BOOST_TEST(f.samples[1].parent == 1);
+  BOOST_TEST(f.samples[2].parent == 2);
+  BOOST_TEST(f.cycle_edges.empty());
+}
+
+BOOST_AUTO_TEST_CASE(swc_usage_errors)
+{
+  const Skeleton g = graph_of({Point(0, 0, 0), Point(1, 0, 0)}, {{0, 1}}, {0.5, 0.5});
+  std::ostringstream out;
+  BOOST_CHECK_EXCEPTION(CGAL::write_skeleton_SWC(out, g, 2), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  BOOST_CHECK_EXCEPTION(CGAL::write_skeleton_SWC(out, Skeleton(), 0), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  Skeleton bad = g;
+  bad[1].radius = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_THROW(CGAL::write_skeleton_SWC(out, bad, 0), CGAL::Mesh_contraction_skeletonization_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(bvh)
+
+// A tree of joints (a root with a chain and a fork): read back, the hierarchy is the bones', names
+// are unique, the root's position channels plus the offsets down each chain give the positions,
+// each leaf has an End Site along its bone, and the one frame is the rest pose.
+BOOST_AUTO_TEST_CASE(bvh_reads_back_with_the_hierarchy_and_positions)
+{
+  //        3 - 5
+  //  0 - 1 <
+  //    \   4
+  //     2
+  const std::vector<Point> points{Point(1, 1, 1), Point(2, 1, 1), Point(1, 0, 1), Point(3, 2, 1), Point(3, 0, 1), Point(4, 2, 2)};
+  const Skeleton g = graph_of(points, {{0, 1}, {0, 2}, {1, 3}, {1, 4}, {3, 5}}, std::vector<double>(6, 0.1));
+  const CGAL::Bone_skeleton<Point> bones = CGAL::bone_skeleton(g, 0, 0.);
+  BOOST_TEST_REQUIRE(bones.joints.size() == 6u);
+  std::ostringstream out;
+  CGAL::write_bone_skeleton_BVH(out, bones);
+  BOOST_TEST_MESSAGE("BVH:\n" << out.str());
+  const Bvh_file f = read_bvh(out.str());
+  BOOST_TEST_REQUIRE(f.error == "");
+  BOOST_TEST_REQUIRE(f.joints.size() == bones.joints.size());
+
+  std::map<std::string, std::size_t> index_of_name;
+  for(std::size_t i = 0; i < f.joints.size(); ++i)
+    BOOST_TEST(index_of_name.emplace(f.joints[i].name, i).second, "name " << f.joints[i].name << " twice");
+  BOOST_TEST_REQUIRE(f.values.size() == 6u + 3u * (bones.joints.size() - 1));
+  BOOST_TEST(f.frames == 1u);
+  const std::array<double, 3> root_position{{f.values[0], f.values[1], f.values[2]}};
+  for(std::size_t k = 3; k < f.values.size(); ++k)
+    BOOST_TEST(f.values[k] == 0.); // rest pose
+  for(std::size_t i = 0; i < f.joints.size(); ++i)
+  {
+    const Bvh_joint& j = f.joints[i];
+    BOOST_TEST_REQUIRE(j.name.rfind("joint_", 0) == 0u);
+    const std::size_t id = std::stoul(j.name.substr(6));
+    BOOST_TEST_REQUIRE(id < bones.joints.size());
+    BOOST_TEST(j.channels == (id == 0 ? 6u : 3u));
+    // the file's parent is the bones' parent
+    const long expected_parent = bones.joints[id].parent;
+    BOOST_TEST((j.parent == -1 ? -1 : long(std::stoul(f.joints[std::size_t(j.parent)].name.substr(6)))) == expected_parent);
+    // the root's channels plus the offsets from the root down to the joint give its position
+    std::array<double, 3> p = root_position;
+    for(long k = long(i); k != -1; k = f.joints[std::size_t(k)].parent)
+      for(std::size_t c = 0; c < 3; ++c)
+        p[c] += f.joints[std::size_t(k)].offset[c];
+    const Point& q = bones.joints[id].position;
+    BOOST_TEST(distance(Point(p[0], p[1], p[2]), q) < 1e-9, "joint " << id << " at " << p[0] << " " << p[1] << " " << p[2]);
+    // an End Site exactly at the joints without children
+    bool has_child = false;
+    for(const auto& other : bones.joints)
+      has_child = has_child || other.parent == long(id);
+    BOOST_TEST(j.has_end_site == !has_child);
+  }
+  BOOST_TEST((f.joints[0].offset == std::array<double, 3>{{0., 0., 0.}}));
+}
+
+BOOST_AUTO_TEST_CASE(bvh_of_a_single_joint_and_usage_errors)
+{
+  CGAL::Bone_skeleton<Point> one;
+  one.joints.resize(1);
+  one.joints[0].position = Point(1, 2, 3);
+  std::ostringstream out;
+  CGAL::write_bone_skeleton_BVH(out, one);
+  const Bvh_file f = read_bvh(out.str());
+  BOOST_TEST_REQUIRE(f.error == "");
+  BOOST_TEST(f.joints.size() == 1u);
+  BOOST_TEST(f.joints[0].has_end_site);
+  BOOST_TEST((f.values == std::vector<double>{1, 2, 3, 0, 0, 0}));
+
+  BOOST_CHECK_EXCEPTION(CGAL::write_bone_skeleton_BVH(out, CGAL::Bone_skeleton<Point>()), CGAL::Mesh_contraction_skeletonization_error,
+                        kind_is_invalid);
+  CGAL::Bone_skeleton<Point> child_first = one;
+  child_first.joints.resize(2);
+  child_first.joints[1].parent = 1;
+  BOOST_CHECK_EXCEPTION(CGAL::write_bone_skeleton_BVH(out, child_first), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(weights)
+
+// The bent tube rooted at the end of its first arm. The first arm is joint 1's bone and turns about
+// joint 0: its vertices go with the root; the second arm turns about the corner: its vertices go with
+// joint 1; joint 2 (a leaf) moves nothing. Far from the bend one joint, near it both: about half and
+// half on the two rings next to the boundary, and smooth along the tube.
+BOOST_AUTO_TEST_CASE(bent_tube_weights_follow_the_parent_joint_and_blend_at_the_bend)
+{
+  const Bent_tube t = bent_tube();
+  const std::size_t ring_size = Bent_tube::ring_size;
+  BOOST_TEST_REQUIRE(t.bones.joints.size() == 3u);
+  BOOST_TEST_REQUIRE(distance(t.bones.joints[1].position, Point(0, 0, 0)) < 1e-12);
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(t.points, t.polygons, t.bones, t.joint_of_vertex);
+  const CGAL::Skinning_weights hard = CGAL::skinning_weights(t.points, t.polygons, t.bones, t.joint_of_vertex, 0.);
+  BOOST_TEST_REQUIRE(check_weights(w, t.points.size(), 3) == "");
+  BOOST_TEST_REQUIRE(check_weights(hard, t.points.size(), 3) == "");
+
+  // without blending: the parent convention, ring by ring; one boundary, in the bend
+  std::size_t boundary = 0; // the last ring with the root
+  for(std::size_t r = 0; r < t.ring_count; ++r)
+    for(std::size_t k = 0; k < ring_size; ++k)
+    {
+      const std::size_t v = r * ring_size + k;
+      BOOST_TEST_REQUIRE(weights_of(hard, v).size() == 1u);
+      const std::size_t expected = t.bones.joints[t.joint_of_vertex[v]].parent == -1 ? 0 : std::size_t(t.bones.joints[t.joint_of_vertex[v]].parent);
+      BOOST_TEST(hard.joints[v][0] == expected, "vertex " << v);
+      if(hard.joints[v][0] == 0)
+        boundary = (std::max)(boundary, r);
+    }
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+    BOOST_TEST(hard.joints[v][0] == (v / ring_size <= boundary ? 0u : 1u), "vertex " << v << ": one boundary");
+  const Point& last_root_ring = t.ring_centre[boundary * ring_size];
+  BOOST_TEST((last_root_ring.x() > -0.5 && last_root_ring.y() < 0.5), "boundary after the ring at " << last_root_ring.x() << " "
+                                                                                                   << last_root_ring.y());
+
+  std::size_t blended = 0;
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+  {
+    const std::map<std::size_t, double> m = weights_of(w, v);
+    const Point& c = t.ring_centre[v];
+    BOOST_TEST(m.count(2) == 0u, "vertex " << v << " moves with the leaf joint");
+    if(c.x() < -1.)
+      BOOST_TEST((m == std::map<std::size_t, double>{{0, 1.}}), "vertex " << v << " of the first arm");
+    if(c.y() > 1.)
+      BOOST_TEST((m == std::map<std::size_t, double>{{1, 1.}}), "vertex " << v << " of the second arm");
+    blended += m.size() > 1 ? 1 : 0;
+    const std::size_t r = v / ring_size;
+    if(r == boundary || r == boundary + 1)
+    {
+      BOOST_TEST_REQUIRE(m.size() == 2u, "vertex " << v << " next to the boundary");
+      BOOST_TEST((m.at(0) > 0.3 && m.at(0) < 0.7), "vertex " << v << " next to the boundary has root weight " << m.at(0));
+      BOOST_TEST((r == boundary) == (m.at(0) > 0.5), "vertex " << v << ": its own joint weighs more");
+    }
+  }
+  BOOST_TEST(blended >= 4 * ring_size);
+
+  // smooth along the tube: from ring to ring, the root's weight changes by less than 0.4 (by 1 without
+  // blending; the edges on the bend's outside are 0.16 long, half the band's half-width)
+  double largest_step = 0.;
+  std::size_t largest_step_at = 0;
+  for(std::size_t v = 0; v + ring_size < t.points.size(); ++v)
+  {
+    const double step = std::abs(weights_of(w, v)[0] - weights_of(w, v + ring_size)[0]);
+    if(step > largest_step)
+    {
+      largest_step = step;
+      largest_step_at = v;
+    }
+  }
+  BOOST_TEST_MESSAGE("largest step from vertex " << largest_step_at << " at " << t.points[largest_step_at].x() << " "
+                     << t.points[largest_step_at].y() << " " << t.points[largest_step_at].z() << " (ring " << largest_step_at / ring_size
+                     << ", boundary after ring " << boundary << ")");
+  BOOST_TEST(largest_step < 0.4);
+
+  // a wider band blends more vertices
+  const CGAL::Skinning_weights wide = CGAL::skinning_weights(t.points, t.polygons, t.bones, t.joint_of_vertex, 3.);
+  BOOST_TEST(check_weights(wide, t.points.size(), 3) == "");
+  std::size_t blended_wide = 0;
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+    blended_wide += weights_of(wide, v).size() > 1 ? 1 : 0;
+  BOOST_TEST(blended_wide > blended);
+  BOOST_TEST_MESSAGE("bent tube: " << blended << " of " << t.points.size() << " vertices blended (width 1), " << blended_wide
+                                   << " (width 3); largest step of the root's weight between rings " << largest_step);
+}
+
+// Unmapped vertices take their nearest mapped neighbour's bone; with nothing mapped, the root's.
+BOOST_AUTO_TEST_CASE(unmapped_vertices_take_their_neighbours_bone)
+{
+  const Bent_tube t = bent_tube();
+  std::vector<std::size_t> partial = t.joint_of_vertex;
+  std::vector<std::size_t> removed;
+  for(std::size_t v = 0; v < partial.size(); ++v)
+    if(t.ring_centre[v].y() > 1.5 && v % 3 == 0)
+    {
+      partial[v] = unmapped;
+      removed.push_back(v);
+    }
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(t.points, t.polygons, t.bones, partial);
+  BOOST_TEST_REQUIRE(check_weights(w, t.points.size(), 3) == "");
+  for(std::size_t v : removed)
+    BOOST_TEST((weights_of(w, v) == std::map<std::size_t, double>{{1, 1.}}), "vertex " << v);
+  const CGAL::Skinning_weights none = CGAL::skinning_weights(t.points, t.polygons, t.bones, std::vector<std::size_t>(t.points.size(), unmapped));
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+    BOOST_TEST((weights_of(none, v) == std::map<std::size_t, double>{{0, 1.}}));
+}
+
+// Four bones meeting at a junction blend into at most 4 weights, normalised.
+BOOST_AUTO_TEST_CASE(a_junction_keeps_at_most_four_weights)
+{
+  // a star of 6 arms of 2 nodes around node 0, rooted at the end of arm 0; the mesh: a fan of
+  // triangles around the centre vertex, each spoke vertex on its arm
+  std::vector<Point> nodes{Point(0, 0, 0)};
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  const double pi = 3.14159265358979323846;
+  for(std::size_t a = 0; a < 6; ++a)
+    for(std::size_t i = 1; i <= 2; ++i)
+    {
+      nodes.emplace_back(double(i) * std::cos(pi * double(a) / 3.), double(i) * std::sin(pi * double(a) / 3.), 0.);
+      edges.emplace_back(i == 1 ? 0 : nodes.size() - 2, nodes.size() - 1);
+    }
+  const Skeleton g = graph_of(nodes, edges, std::vector<double>(nodes.size(), 0.5));
+  const CGAL::Bone_skeleton<Point> bones = CGAL::bone_skeleton(g, 0, 0.);
+  // mesh vertices at the nodes, each mapped to its node's joint; triangles between neighbouring arms
+  std::vector<std::vector<std::size_t> > polygons;
+  for(std::size_t a = 0; a < 6; ++a)
+  {
+    const std::size_t b = (a + 1) % 6;
+    polygons.push_back({0, 1 + 2 * a, 1 + 2 * b});
+    polygons.push_back({1 + 2 * a, 2 + 2 * a, 2 + 2 * b, 1 + 2 * b});
+  }
+  std::vector<std::size_t> joint_of_vertex(nodes.size());
+  for(std::size_t k = 0; k < nodes.size(); ++k)
+    joint_of_vertex[k] = bones.joint_of_node[k];
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(nodes, polygons, bones, joint_of_vertex, 10.);
+  BOOST_TEST(check_weights(w, nodes.size(), bones.joints.size()) == "");
+  std::size_t full = 0;
+  for(std::size_t v = 0; v < nodes.size(); ++v)
+    full += weights_of(w, v).size() == 4 ? 1 : 0;
+  BOOST_TEST(full > 0u); // the band is wide enough for more than 4 candidates: the cap applies
+}
+
+BOOST_AUTO_TEST_CASE(weights_usage_errors)
+{
+  const Bent_tube t = bent_tube();
+  const auto call = [&](const std::vector<std::vector<std::size_t> >& polygons, const std::vector<std::size_t>& joint_of_vertex,
+                        double width) { return CGAL::skinning_weights(t.points, polygons, t.bones, joint_of_vertex, width); };
+  BOOST_CHECK_EXCEPTION(call(t.polygons, std::vector<std::size_t>(3, 0), 1.), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  std::vector<std::size_t> wrong_joint = t.joint_of_vertex;
+  wrong_joint[5] = 3;
+  BOOST_CHECK_EXCEPTION(call(t.polygons, wrong_joint, 1.), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  for(double width : {-1., std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    BOOST_CHECK_EXCEPTION(call(t.polygons, t.joint_of_vertex, width), CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  BOOST_CHECK_EXCEPTION(call({{0, 1, t.points.size()}}, t.joint_of_vertex, 1.), CGAL::Mesh_contraction_skeletonization_error,
+                        kind_is_invalid);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(gltf)
+
+// The bent tube as GLB, written where the CTest test skeleton_export_gltf_validator validates it:
+// the container (magic, version 2, lengths, chunk types and padding) and the binary data read back.
+BOOST_AUTO_TEST_CASE(bent_tube_glb_reads_back)
+{
+  const Bent_tube t = bent_tube();
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(t.points, t.polygons, t.bones, t.joint_of_vertex);
+  std::filesystem::create_directories(MCS_EXPORT_TEST_DIR);
+  const std::string path = std::string(MCS_EXPORT_TEST_DIR) + "/bent_tube.glb";
+  {
+    std::ofstream file(path, std::ios::binary);
+    CGAL::write_skinned_mesh_glTF(file, t.points, t.polygons, t.bones, w);
+    BOOST_TEST_REQUIRE(bool(file));
+  }
+  std::ifstream file(path, std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  BOOST_TEST_REQUIRE(glb.size() >= 28u);
+  BOOST_TEST(glb.substr(0, 4) == "glTF");
+  BOOST_TEST(read_u32(glb, 4) == 2u);
+  BOOST_TEST(read_u32(glb, 8) == glb.size());
+  const std::uint32_t json_length = read_u32(glb, 12);
+  BOOST_TEST(json_length % 4 == 0u);
+  BOOST_TEST(glb.substr(16, 4) == "JSON");
+  BOOST_TEST_REQUIRE(20u + json_length + 8u <= glb.size());
+  const std::string json = glb.substr(20, json_length);
+  const std::size_t bin_at = 20 + json_length;
+  const std::uint32_t bin_length = read_u32(glb, bin_at);
+  BOOST_TEST(bin_length % 4 == 0u);
+  BOOST_TEST(glb.substr(bin_at + 4, 4) == std::string("BIN\0", 4));
+  BOOST_TEST(bin_at + 8 + bin_length == glb.size());
+  BOOST_TEST_MESSAGE("GLB: " << glb.size() << " bytes, JSON " << json_length << ", BIN " << bin_length);
+
+  // the JSON: the skin's joints are nodes 0 .. 2, the scene has the joint root and the mesh node
+  BOOST_TEST(json.find("\"joints\":[0,1,2]") != std::string::npos);
+  BOOST_TEST(json.find("\"scenes\":[{\"nodes\":[0,3]}]") != std::string::npos);
+  BOOST_TEST(json.find("\"name\":\"joint_1\",\"translation\":[2.5,0,0]") != std::string::npos, json);
+
+  // the binary data: positions first, then indices (the fan of each quad: 2 triangles, of each cap:
+  // ring_size - 2), joints, weights, inverse bind matrices
+  const std::string bin = glb.substr(bin_at + 8, bin_length);
+  const std::size_t n = t.points.size();
+  std::size_t triangles = 0;
+  for(const auto& p : t.polygons)
+    triangles += p.size() - 2;
+  const std::size_t joints_at = 12 * n + 12 * triangles, weights_at = joints_at + 8 * n, matrices_at = weights_at + 16 * n;
+  BOOST_TEST_REQUIRE(bin.size() >= matrices_at + 64 * 3);
+  BOOST_TEST(read_float(bin, 12 * 7 + 4) == float(t.points[7].y()));
+  BOOST_TEST(read_u32(bin, 12 * n) == t.polygons[0][0]);
+  for(std::size_t v = 0; v < n; v += 37)
+    for(std::size_t k = 0; k < 4; ++k)
+    {
+      BOOST_TEST((read_u32(bin, joints_at + 8 * v + 2 * k) & 0xFFFFu) == w.joints[v][k]);
+      BOOST_TEST(read_float(bin, weights_at + 16 * v + 4 * k) == w.weights[v][k]);
+    }
+  // joint 1's inverse bind matrix translates by minus its position (the corner: 0)
+  BOOST_TEST(read_float(bin, matrices_at + 64 * 2 + 4 * 13) == -2.5f);
+  BOOST_TEST(read_float(bin, matrices_at + 64 * 0 + 4 * 12) == 2.5f);
+  BOOST_TEST(read_float(bin, matrices_at + 64 * 1 + 4 * 15) == 1.f);
+}
+
+BOOST_AUTO_TEST_CASE(gltf_usage_errors)
+{
+  const Bent_tube t = bent_tube();
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(t.points, t.polygons, t.bones, t.joint_of_vertex);
+  std::ostringstream out;
+  BOOST_CHECK_EXCEPTION(CGAL::write_skinned_mesh_glTF(out, std::vector<Point>(), t.polygons, t.bones, w),
+                        CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  CGAL::Skinning_weights short_weights = w;
+  short_weights.joints.pop_back();
+  BOOST_CHECK_EXCEPTION(CGAL::write_skinned_mesh_glTF(out, t.points, t.polygons, t.bones, short_weights),
+                        CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  CGAL::Skinning_weights wrong_joint = w;
+  wrong_joint.joints[0][0] = 7;
+  BOOST_CHECK_EXCEPTION(CGAL::write_skinned_mesh_glTF(out, t.points, t.polygons, t.bones, wrong_joint),
+                        CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  BOOST_CHECK_EXCEPTION(CGAL::write_skinned_mesh_glTF(out, t.points, {{0, 1}, {2, 2, 2}}, t.bones, w),
+                        CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+  BOOST_CHECK_EXCEPTION(CGAL::write_skinned_mesh_glTF(out, t.points, {{0, 1, t.points.size()}}, t.bones, w),
+                        CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
