@@ -76,7 +76,7 @@ mcs_add_boost_test(test_input_routes
   QUICK shapes point_sets)
 
 # The exports (SWC, BVH, skinning weights, glTF) on hand-made skeletons: a small translation unit
-# without the pipeline. The gltf suite writes export_work/bent_tube.glb for the validator below.
+# without the pipeline. The gltf suite writes export_work/*.glb for the validator below.
 mcs_add_boost_test(test_skeleton_export
   SOURCES test_skeleton_export.cpp
   SUITES swc bvh weights gltf
@@ -86,8 +86,9 @@ target_compile_definitions(mcs_test_skeleton_export PRIVATE "MCS_EXPORT_TEST_DIR
 set_tests_properties(test_skeleton_export.gltf PROPERTIES FIXTURES_SETUP mcs_export_glb)
 
 # The Khronos glTF validator (npm package gltf-validator, installed outside git by
-# scripts/install_dependencies.sh, or `npm install --prefix build/node gltf-validator`) on that GLB:
-# no error and no warning. Skipped (exit 77), not passed, where node or the validator is missing.
+# scripts/install_dependencies.sh, or `npm install --prefix build/node gltf-validator`) on those GLBs
+# (a bent tube; a star whose vertices have 4 joints): no error and no warning. Skipped (exit 77),
+# not passed, where node or the validator is missing.
 find_program(MCS_NODE node)
 find_program(MCS_NPM npm)
 set(MCS_NPM_GLOBAL_ROOT "")
@@ -102,20 +103,26 @@ find_path(MCS_GLTF_VALIDATOR_DIR package.json
                 /usr/lib/node_modules/gltf-validator /usr/local/lib/node_modules/gltf-validator
           NO_DEFAULT_PATH
           DOC "Folder of the npm package gltf-validator (the Khronos glTF validator)")
+set(MCS_EXPORT_GLBS bent_tube star)
+foreach(glb IN LISTS MCS_EXPORT_GLBS)
+  if(MCS_NODE AND MCS_GLTF_VALIDATOR_DIR)
+    add_test(NAME skeleton_export_gltf_validator.${glb}
+             COMMAND ${MCS_NODE} ${PROJECT_SOURCE_DIR}/tools/tests/validate_gltf.mjs --validator ${MCS_GLTF_VALIDATOR_DIR}
+                     ${MCS_EXPORT_TEST_DIR}/${glb}.glb)
+  else()
+    find_program(MCS_SH sh REQUIRED)
+    add_test(NAME skeleton_export_gltf_validator.${glb}
+             COMMAND ${MCS_SH} -c "echo 'SKIPPED: node or the Khronos glTF validator (npm gltf-validator) is not installed; run scripts/install_dependencies.sh and reconfigure'; exit 77")
+  endif()
+  set_tests_properties(skeleton_export_gltf_validator.${glb} PROPERTIES FIXTURES_REQUIRED mcs_export_glb SKIP_RETURN_CODE 77
+                                                                        LABELS quick TIMEOUT 120)
+endforeach()
 if(MCS_NODE AND MCS_GLTF_VALIDATOR_DIR)
   message(STATUS "glTF validator: ${MCS_GLTF_VALIDATOR_DIR}")
-  add_test(NAME skeleton_export_gltf_validator
-           COMMAND ${MCS_NODE} ${PROJECT_SOURCE_DIR}/tools/tests/validate_gltf.mjs --validator ${MCS_GLTF_VALIDATOR_DIR}
-                   ${MCS_EXPORT_TEST_DIR}/bent_tube.glb)
 else()
   message(STATUS "glTF validator not found (node: ${MCS_NODE}; run scripts/install_dependencies.sh): "
-                 "skeleton_export_gltf_validator is skipped")
-  find_program(MCS_SH sh REQUIRED)
-  add_test(NAME skeleton_export_gltf_validator
-           COMMAND ${MCS_SH} -c "echo 'SKIPPED: node or the Khronos glTF validator (npm gltf-validator) is not installed; run scripts/install_dependencies.sh and reconfigure'; exit 77")
+                 "skeleton_export_gltf_validator.* are skipped")
 endif()
-set_tests_properties(skeleton_export_gltf_validator PROPERTIES FIXTURES_REQUIRED mcs_export_glb SKIP_RETURN_CODE 77
-                                                               LABELS quick TIMEOUT 120)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt AND MCS_FUZZ)
   add_subdirectory(fuzz)

@@ -5,7 +5,7 @@
 // the contraction pipeline (a small translation unit): SWC and BVH read back, skinning weights
 // (normalised, one joint far from the joints, blended near them, the parent convention), and the GLB
 // container parsed back. The CTest test skeleton_export_gltf_validator then runs the Khronos
-// validator on the GLB that the gltf suite writes.
+// validator on the GLBs that the gltf suite writes.
 
 #define BOOST_TEST_MODULE Mesh_contraction_skeletonization export
 #include <boost/test/unit_test.hpp>
@@ -158,6 +158,42 @@ Bent_tube bent_tube()
   for(const auto& entry : CGAL::bone_of_each_vertex(t.skeleton, t.bones))
     t.joint_of_vertex[entry.first] = entry.second;
   return t;
+}
+
+/// A star of 6 arms of 2 nodes around node 0, its bone skeleton rooted at the centre keeping every
+/// node; the mesh: a vertex at each node (mapped to the node's joint), triangles between the centre
+/// and neighbouring arms, quads between their outer halves.
+struct Star_mesh
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  CGAL::Bone_skeleton<Point> bones;
+  std::vector<std::size_t> joint_of_vertex;
+};
+
+Star_mesh star_mesh()
+{
+  Star_mesh m;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  const double pi = 3.14159265358979323846;
+  m.points.emplace_back(0., 0., 0.);
+  for(std::size_t a = 0; a < 6; ++a)
+    for(std::size_t i = 1; i <= 2; ++i)
+    {
+      m.points.emplace_back(double(i) * std::cos(pi * double(a) / 3.), double(i) * std::sin(pi * double(a) / 3.), 0.1 * double(i));
+      edges.emplace_back(i == 1 ? 0 : m.points.size() - 2, m.points.size() - 1);
+    }
+  const Skeleton g = graph_of(m.points, edges, std::vector<double>(m.points.size(), 0.5));
+  m.bones = CGAL::bone_skeleton(g, 0, 0.);
+  for(std::size_t a = 0; a < 6; ++a)
+  {
+    const std::size_t b = (a + 1) % 6;
+    m.polygons.push_back({0, 1 + 2 * a, 1 + 2 * b});
+    m.polygons.push_back({1 + 2 * a, 2 + 2 * a, 2 + 2 * b, 1 + 2 * b});
+  }
+  for(std::size_t k = 0; k < m.points.size(); ++k)
+    m.joint_of_vertex.push_back(m.bones.joint_of_node[k]);
+  return m;
 }
 
 /// The weights that `w` gives vertex v, by joint (zero weights left out).
@@ -636,34 +672,11 @@ BOOST_AUTO_TEST_CASE(unmapped_vertices_take_their_neighbours_bone)
 // Four bones meeting at a junction blend into at most 4 weights, normalised.
 BOOST_AUTO_TEST_CASE(a_junction_keeps_at_most_four_weights)
 {
-  // a star of 6 arms of 2 nodes around node 0, rooted at the end of arm 0; the mesh: a fan of
-  // triangles around the centre vertex, each spoke vertex on its arm
-  std::vector<Point> nodes{Point(0, 0, 0)};
-  std::vector<std::pair<std::size_t, std::size_t> > edges;
-  const double pi = 3.14159265358979323846;
-  for(std::size_t a = 0; a < 6; ++a)
-    for(std::size_t i = 1; i <= 2; ++i)
-    {
-      nodes.emplace_back(double(i) * std::cos(pi * double(a) / 3.), double(i) * std::sin(pi * double(a) / 3.), 0.);
-      edges.emplace_back(i == 1 ? 0 : nodes.size() - 2, nodes.size() - 1);
-    }
-  const Skeleton g = graph_of(nodes, edges, std::vector<double>(nodes.size(), 0.5));
-  const CGAL::Bone_skeleton<Point> bones = CGAL::bone_skeleton(g, 0, 0.);
-  // mesh vertices at the nodes, each mapped to its node's joint; triangles between neighbouring arms
-  std::vector<std::vector<std::size_t> > polygons;
-  for(std::size_t a = 0; a < 6; ++a)
-  {
-    const std::size_t b = (a + 1) % 6;
-    polygons.push_back({0, 1 + 2 * a, 1 + 2 * b});
-    polygons.push_back({1 + 2 * a, 2 + 2 * a, 2 + 2 * b, 1 + 2 * b});
-  }
-  std::vector<std::size_t> joint_of_vertex(nodes.size());
-  for(std::size_t k = 0; k < nodes.size(); ++k)
-    joint_of_vertex[k] = bones.joint_of_node[k];
-  const CGAL::Skinning_weights w = CGAL::skinning_weights(nodes, polygons, bones, joint_of_vertex, 10.);
-  BOOST_TEST(check_weights(w, nodes.size(), bones.joints.size()) == "");
+  const Star_mesh star = star_mesh();
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(star.points, star.polygons, star.bones, star.joint_of_vertex, 10.);
+  BOOST_TEST(check_weights(w, star.points.size(), star.bones.joints.size()) == "");
   std::size_t full = 0;
-  for(std::size_t v = 0; v < nodes.size(); ++v)
+  for(std::size_t v = 0; v < star.points.size(); ++v)
     full += weights_of(w, v).size() == 4 ? 1 : 0;
   BOOST_TEST(full > 0u); // the band is wide enough for more than 4 candidates: the cap applies
 }
@@ -744,6 +757,17 @@ BOOST_AUTO_TEST_CASE(bent_tube_glb_reads_back)
   BOOST_TEST(read_float(bin, matrices_at + 64 * 2 + 4 * 13) == -2.5f);
   BOOST_TEST(read_float(bin, matrices_at + 64 * 0 + 4 * 12) == 2.5f);
   BOOST_TEST(read_float(bin, matrices_at + 64 * 1 + 4 * 15) == 1.f);
+}
+
+// A junction with every vertex on 4 joints (and unused slots elsewhere): the validator's other case.
+BOOST_AUTO_TEST_CASE(star_glb_is_written)
+{
+  const Star_mesh star = star_mesh();
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(star.points, star.polygons, star.bones, star.joint_of_vertex, 10.);
+  std::filesystem::create_directories(MCS_EXPORT_TEST_DIR);
+  std::ofstream file(std::string(MCS_EXPORT_TEST_DIR) + "/star.glb", std::ios::binary);
+  CGAL::write_skinned_mesh_glTF(file, star.points, star.polygons, star.bones, w);
+  BOOST_TEST(bool(file));
 }
 
 BOOST_AUTO_TEST_CASE(gltf_usage_errors)
