@@ -85,6 +85,23 @@ set(MCS_MESH_DIR "${MCS_DATA_DIR}/meshes")
 
 if(MCS_BUILD_TESTS)
   enable_testing()
+  # The Khronos glTF validator (npm package gltf-validator, installed outside git by
+  # scripts/install_dependencies.sh, or `npm install --prefix build/node gltf-validator`), for the
+  # tests of the exports and of the tool's --gltf.
+  find_program(MCS_NODE node)
+  find_program(MCS_NPM npm)
+  set(MCS_NPM_GLOBAL_ROOT "")
+  if(MCS_NPM)
+    execute_process(COMMAND ${MCS_NPM} root -g OUTPUT_VARIABLE MCS_NPM_GLOBAL_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE
+                    ERROR_QUIET TIMEOUT 30)
+  endif()
+  find_path(MCS_GLTF_VALIDATOR_DIR package.json
+            PATHS "${PROJECT_BINARY_DIR}/node/node_modules/gltf-validator"
+                  "${PROJECT_SOURCE_DIR}/build/node/node_modules/gltf-validator"
+                  "${MCS_NPM_GLOBAL_ROOT}/gltf-validator"
+                  /usr/lib/node_modules/gltf-validator /usr/local/lib/node_modules/gltf-validator
+            NO_DEFAULT_PATH
+            DOC "Folder of the npm package gltf-validator (the Khronos glTF validator)")
 endif()
 if(MCS_BUILD_TOOLS)
   add_subdirectory(tools)

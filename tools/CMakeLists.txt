@@ -21,7 +21,7 @@ if(MCS_BUILD_TESTS)
       help usage_errors missing_empty_garbage unknown_extension non_finite output_is_input progress
       tetrahedron cube_quads octahedron hole wrap duplicates unreferenced non_manifold orientation
       zero_area no_repair skip_refinement uniform_proxy full_resolution_contraction node_spacing not_converged scale components round_sphere default_mesh cad_part_tunnels
-      structure atomic_outputs fuzz_regressions)
+      structure gltf atomic_outputs fuzz_regressions)
     foreach(case IN LISTS MCS_TOOL_TEST_CASES)
       add_test(NAME tool_${case}
                COMMAND ${MCS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tool_tests.sh ${case}
@@ -29,6 +29,9 @@ if(MCS_BUILD_TESTS)
                        ${MCS_PYTHON3} ${MCS_MESH_DIR})
       set_tests_properties(tool_${case} PROPERTIES TIMEOUT 300 LABELS tool)
     endforeach()
+    # the glTF case runs the Khronos validator (found by the top-level CMakeLists.txt); 77: skipped
+    set_tests_properties(tool_gltf PROPERTIES SKIP_RETURN_CODE 77
+                         ENVIRONMENT "MCS_NODE=${MCS_NODE};GLTF_VALIDATOR_DIR=${MCS_GLTF_VALIDATOR_DIR}")
     # `ctest -L quick`: the options, a small and a repaired input, the default mesh and the outputs
     # (the wrap is in test_input_routes's quick suites).
     foreach(case help usage_errors tetrahedron hole default_mesh structure atomic_outputs)

@@ -12,6 +12,7 @@
 // (the class's header includes it once it moves onto the options struct)
 #include <CGAL/Mesh_contraction_skeletonization.h>
 #include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
+#include <CGAL/Mesh_contraction_skeletonization/skeleton_export.h>
 #include <CGAL/Mesh_contraction_skeletonization/skeleton_structure.h>
 
 #include "mcs/memory_reuse.h"
@@ -101,6 +102,15 @@ void usage(std::ostream& out)
       << "                         that many by vertex clustering, so that the file stays a few MB)\n"
       << "  --closed-mesh FILE     the closed mesh the skeleton was computed on (the input repaired, its\n"
       << "                         holes filled, or its wrap) as OFF\n"
+      << "  --swc FILE             the skeleton (pruned with --prune*) as SWC, for neuron and plant tools:\n"
+      << "                         'id type x y z radius parent', a tree from the root by breadth-first\n"
+      << "                         search (type 1 at the root, 3 elsewhere); an edge closing a cycle\n"
+      << "                         cannot be a parent and is a comment line '# cycle edge A B'\n"
+      << "  --bvh FILE             the bone skeleton as a BVH hierarchy in its rest pose (one frame)\n"
+      << "  --gltf FILE            binary glTF 2.0 (.glb): the input mesh with a skin on the bone skeleton\n"
+      << "                         and per-vertex weights from the vertex-to-node mapping, blended across\n"
+      << "                         the boundaries between bones (see the user manual); for a point\n"
+      << "                         cloud, the wrap it was skeletonized on\n"
       << "\n"
       << "Parameters:\n"
       << "  --contraction-strength K  kappa in W_L^0 = kappa * area / mean face area (> 0, default "
@@ -204,7 +214,7 @@ const char* const standard_output = "-";
 struct Options
 {
   std::string input = MCS_DEFAULT_MESH;
-  std::string json, obj, polylines, correspondence, contracted, svg, closed_mesh;
+  std::string json, obj, polylines, correspondence, contracted, svg, closed_mesh, swc, bvh, gltf;
   // The library's options, filled from the command line (the defaults are the library's).
   Skeletonization_options skeletonization;
   // The input route's, with fill_holes and repair.
@@ -222,7 +232,8 @@ struct Options
   std::vector<std::pair<const char*, const std::string*> > outputs() const
   {
     return {{"--json", &json}, {"--obj", &obj}, {"--polylines", &polylines}, {"--correspondence", &correspondence},
-            {"--contracted", &contracted}, {"--svg", &svg}, {"--closed-mesh", &closed_mesh}};
+            {"--contracted", &contracted}, {"--svg", &svg}, {"--closed-mesh", &closed_mesh},
+            {"--swc", &swc},           {"--bvh", &bvh},       {"--gltf", &gltf}};
   }
 };
 
@@ -317,6 +328,9 @@ Options parse(int argc, char** argv)
     else if(arg == "--contracted") o.contracted = next();
     else if(arg == "--svg") o.svg = next();
     else if(arg == "--closed-mesh") o.closed_mesh = next();
+    else if(arg == "--swc") o.swc = next();
+    else if(arg == "--bvh") o.bvh = next();
+    else if(arg == "--gltf") o.gltf = next();
     else if(arg == "--svg-bones") o.svg_bones = flag();
     else if(arg == "--prune") o.prune = flag();
     else if(arg == "--prune-level")
@@ -875,6 +889,42 @@ int run(const Options& o)
                     + " nodes, " + std::to_string(edges.size()) + " edges, " + std::to_string(branches.size())
                     + " branches" + (o.svg_bones ? ", " + std::to_string(bones.joints.size()) + " joints" : std::string());
       mcs_tool::write_svg(out, scene);
+    });
+
+  if(!o.swc.empty())
+    writers.emplace_back(o.swc, [&](std::ostream& out) { CGAL::write_skeleton_SWC(out, skeleton, root); });
+  if(!o.bvh.empty())
+    writers.emplace_back(o.bvh, [&](std::ostream& out) { CGAL::write_bone_skeleton_BVH(out, bones); });
+  if(!o.gltf.empty())
+    writers.emplace_back(o.gltf, [&](std::ostream& out) {
+      if(!polygons.empty())
+      {
+        const CGAL::Skinning_weights weights = CGAL::skinning_weights(points, polygons, bones, joint_of_input);
+        CGAL::write_skinned_mesh_glTF(out, points, polygons, bones, weights);
+        return;
+      }
+      // A point cloud has no surface to skin: the wrap it was skeletonized on stands in for it.
+      std::vector<Point> wrap_points;
+      std::vector<std::vector<std::size_t> > wrap_faces;
+      std::vector<std::size_t> index_of(mesh.num_vertices(), none); // also right where the mesh has garbage
+      for(Mesh::Vertex_index v : mesh.vertices())
+      {
+        index_of[static_cast<std::size_t>(v)] = wrap_points.size();
+        wrap_points.push_back(mesh.point(v));
+      }
+      std::vector<std::size_t> joint_of_wrap_vertex(wrap_points.size(), none);
+      for(Mesh::Face_index f : mesh.faces())
+      {
+        wrap_faces.emplace_back();
+        for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
+          wrap_faces.back().push_back(index_of[static_cast<std::size_t>(v)]);
+      }
+      for(std::size_t k = 0; k < boost::num_vertices(pruned); ++k)
+        for(Mesh::Vertex_index v : pruned[k].vertices)
+          if(index_of[static_cast<std::size_t>(v)] != none)
+            joint_of_wrap_vertex[index_of[static_cast<std::size_t>(v)]] = bones.joint_of_node[k];
+      const CGAL::Skinning_weights weights = CGAL::skinning_weights(wrap_points, wrap_faces, bones, joint_of_wrap_vertex);
+      CGAL::write_skinned_mesh_glTF(out, wrap_points, wrap_faces, bones, weights);
     });
 
   r.total_seconds = seconds_since(start);

@@ -89,20 +89,7 @@ set_tests_properties(test_skeleton_export.gltf PROPERTIES FIXTURES_SETUP mcs_exp
 # scripts/install_dependencies.sh, or `npm install --prefix build/node gltf-validator`) on those GLBs
 # (a bent tube; a star whose vertices have 4 joints): no error and no warning. Skipped (exit 77),
 # not passed, where node or the validator is missing.
-find_program(MCS_NODE node)
-find_program(MCS_NPM npm)
-set(MCS_NPM_GLOBAL_ROOT "")
-if(MCS_NPM)
-  execute_process(COMMAND ${MCS_NPM} root -g OUTPUT_VARIABLE MCS_NPM_GLOBAL_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE
-                  ERROR_QUIET TIMEOUT 30)
-endif()
-find_path(MCS_GLTF_VALIDATOR_DIR package.json
-          PATHS "${PROJECT_BINARY_DIR}/node/node_modules/gltf-validator"
-                "${PROJECT_SOURCE_DIR}/build/node/node_modules/gltf-validator"
-                "${MCS_NPM_GLOBAL_ROOT}/gltf-validator"
-                /usr/lib/node_modules/gltf-validator /usr/local/lib/node_modules/gltf-validator
-          NO_DEFAULT_PATH
-          DOC "Folder of the npm package gltf-validator (the Khronos glTF validator)")
+# (MCS_NODE and MCS_GLTF_VALIDATOR_DIR are found by the top-level CMakeLists.txt.)
 set(MCS_EXPORT_GLBS bent_tube star)
 foreach(glb IN LISTS MCS_EXPORT_GLBS)
   if(MCS_NODE AND MCS_GLTF_VALIDATOR_DIR)

@@ -169,6 +169,9 @@ def read_bvh_joints(path):
     if stack:
         fail("bvh: unbalanced braces")
     frames = int(tokens[tokens.index("Frames:") + 1])
+    # the first frame's first values are the root's position channels (its OFFSET may be 0)
+    first = [float(x) for x in tokens[tokens.index("Time:") + 2:tokens.index("Time:") + 5]]
+    joints = [(name, [p[k] + first[k] for k in range(3)], parent) for name, p, parent in joints]
     return joints, frames
 
 

@@ -34,7 +34,7 @@ help)
   for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --full-resolution-contraction --quiet \
                 --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair \
                 --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh --version \
-                --prune --prune-level --prune-branches --root --bone-angle --svg-bones; do
+                --prune --prune-level --prune-branches --root --bone-angle --svg-bones --swc --bvh --gltf; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
   grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
@@ -481,6 +481,11 @@ structure)
   # an ellipsoid is one branch; its bone skeleton goes from the middle to both ends
   run 0 m/ellipsoid.off --quiet --json e.json
   check e.json "$(vertices_of m/ellipsoid.off)" --branches 1 --joints 3
+  # the exports, read back: SWC (a tree from the root plus the cycle edges), BVH (the joints)
+  run 0 m/plus_shells.off --quiet --json p.json --swc p.swc --bvh p.bvh
+  check p.json "$nv" --swc p.swc --bvh p.bvh
+  run 0 --quiet --prune --json e.json --swc e.swc --bvh e.bvh
+  check e.json "$(vertices_of "$MESHES/elephant.off")" --swc e.swc --bvh e.bvh --cycles 3
   run 2 m/plus_shells.off --prune-level 1; stderr_has "prune-level needs a fraction"; one_line
   run 2 m/plus_shells.off --prune-level -0.1
   run 2 m/plus_shells.off --prune-branches 0; stderr_has "prune-branches needs an integer"
@@ -488,6 +493,18 @@ structure)
   run 2 m/plus_shells.off --root x
   run 2 m/plus_shells.off --quiet --root 100000 --json p.json; stderr_has "--root 100000 is not a node: the skeleton has"; one_line
   [ ! -e p.json ] || [ p.json -ot err.txt ] || fail "a failed run wrote its JSON"
+  ;;
+gltf)
+  # Binary glTF with the mesh and its skin, through the Khronos validator: a mesh, a mesh of quads,
+  # and a point cloud (skinned on its wrap). Skipped (77) without node or the validator.
+  [ -n "${MCS_NODE:-}" ] && [ -n "${GLTF_VALIDATOR_DIR:-}" ] && [ -d "${GLTF_VALIDATOR_DIR:-}" ] || {
+    echo "SKIPPED: node or the Khronos glTF validator (npm gltf-validator) is not installed; run scripts/install_dependencies.sh and reconfigure"
+    exit 77
+  }
+  for input in m/plus_shells.off m/cube_quads.off m/ellipsoid_cloud.xyz "$MESHES/elephant.off"; do
+    run 0 "$input" --quiet --prune --gltf g.glb
+    "$MCS_NODE" "$HERE/validate_gltf.mjs" --validator "$GLTF_VALIDATOR_DIR" g.glb || fail "the validator rejects the glTF of $input"
+  done
   ;;
 atomic_outputs)
   # Outputs replace existing files in one step; no temporary file is left behind, also when a
