@@ -3,8 +3,9 @@
 //
 // Tests of the exports (skeleton_export.h) on hand-made skeletons and a generated bent tube, without
 // the contraction pipeline (a small translation unit): SWC and BVH read back, skinning weights
-// (normalised, one joint far from the joints, blended near them, the parent convention), and the GLB
-// container parsed back. The CTest test skeleton_export_gltf_validator then runs the Khronos
+// (normalised, one joint far from the joints, blended near them, each bone on its own rig joint),
+// the GLB container parsed back, and the independence of the bones that leave one joint (the rig of
+// one joint per bone, at the bone's head). The CTest test skeleton_export_gltf_validator then runs the Khronos
 // validator on the GLBs that the gltf suite writes.
 
 #define BOOST_TEST_MODULE Mesh_contraction_skeletonization export
@@ -83,7 +84,8 @@ bool kind_is_invalid(const CGAL::Mesh_contraction_skeletonization_error& e)
 // triangulation is exercised). The skeleton: the sharp L of nodes every 0.25 from (-2.5, 0, 0) to the
 // corner (0, 0, 0) to (0, 2.5, 0), each ring's vertices in the region of the node nearest to the
 // ring's centre. Its bone skeleton rooted at node 0: joints 0 (that end), 1 (the corner), 2 (the
-// other end).
+// other end). bent_tube(10, shift): rooted at the corner instead (a "V": a root with two child bones)
+// and everything moved by shift.
 struct Bent_tube
 {
   static constexpr std::size_t ring_size = 12;
@@ -96,7 +98,7 @@ struct Bent_tube
   std::vector<std::size_t> joint_of_vertex;
 };
 
-Bent_tube bent_tube()
+Bent_tube bent_tube(std::size_t root = 0, const Point& shift = Point())
 {
   const std::size_t ring_size = Bent_tube::ring_size;
   const double radius = 0.3, pi = 3.14159265358979323846;
@@ -118,8 +120,8 @@ Bent_tube bent_tube()
       const double a = 2. * pi * double(k) / double(ring_size), c = radius * std::cos(a), s = radius * std::sin(a);
       const Point& o = centre.first;
       const double nx = -std::sin(centre.second), ny = std::cos(centre.second); // the normal in the plane of the bend
-      t.points.emplace_back(o.x() + c * nx, o.y() + c * ny, s);
-      t.ring_centre.push_back(o);
+      t.points.emplace_back(o.x() + c * nx + shift.x(), o.y() + c * ny + shift.y(), s + shift.z());
+      t.ring_centre.push_back(Point(o.x() + shift.x(), o.y() + shift.y(), o.z() + shift.z()));
     }
   for(std::size_t r = 0; r + 1 < centres.size(); ++r)
     for(std::size_t k = 0; k < ring_size; ++k)
@@ -140,7 +142,7 @@ Bent_tube bent_tube()
   std::vector<std::pair<std::size_t, std::size_t> > edges;
   for(int i = -10; i <= 10; ++i)
   {
-    nodes.push_back(i <= 0 ? Point(0.25 * i, 0., 0.) : Point(0., 0.25 * i, 0.));
+    nodes.push_back(i <= 0 ? Point(0.25 * i + shift.x(), shift.y(), shift.z()) : Point(shift.x(), 0.25 * i + shift.y(), shift.z()));
     if(nodes.size() > 1)
       edges.emplace_back(nodes.size() - 2, nodes.size() - 1);
   }
@@ -153,7 +155,7 @@ Bent_tube bent_tube()
         nearest = k;
     t.skeleton[nearest].vertices.push_back(v);
   }
-  t.bones = CGAL::bone_skeleton(t.skeleton, 0);
+  t.bones = CGAL::bone_skeleton(t.skeleton, root);
   t.joint_of_vertex.assign(t.points.size(), unmapped);
   for(const auto& entry : CGAL::bone_of_each_vertex(t.skeleton, t.bones))
     t.joint_of_vertex[entry.first] = entry.second;
@@ -288,6 +290,7 @@ struct Bvh_joint
   std::array<double, 3> offset{{0., 0., 0.}};
   std::size_t channels = 0;
   bool has_end_site = false;
+  std::array<double, 3> end_site{{0., 0., 0.}}; // the End Site's offset
 };
 
 struct Bvh_file
@@ -337,6 +340,8 @@ Bvh_file read_bvh(const std::string& text)
       in >> o[0] >> o[1] >> o[2];
       if(!open.empty() && open.back() >= 0)
         f.joints[std::size_t(open.back())].offset = o;
+      else if(open.size() >= 2 && open[open.size() - 2] >= 0)
+        f.joints[std::size_t(open[open.size() - 2])].end_site = o;
     }
     else if(token == "CHANNELS")
     {
@@ -386,6 +391,27 @@ float read_float(const std::string& bytes, std::size_t at)
   float x;
   std::memcpy(&x, &u, sizeof x);
   return x;
+}
+
+/// The JSON and BIN chunks of a GLB (both empty if it is not one).
+std::pair<std::string, std::string> glb_chunks(const std::string& glb)
+{
+  if(glb.size() < 28 || glb.substr(0, 4) != "glTF")
+    return {};
+  const std::size_t json_length = read_u32(glb, 12), bin_at = 20 + json_length;
+  if(bin_at + 8 > glb.size() || bin_at + 8 + read_u32(glb, bin_at) > glb.size())
+    return {};
+  return {glb.substr(20, json_length), glb.substr(bin_at + 8, read_u32(glb, bin_at))};
+}
+
+/// The id j of a rig joint's name (`root`: 0, `bone_<j>`: j), or `unmapped`.
+std::size_t rig_id(const std::string& name)
+{
+  if(name == "root")
+    return 0;
+  if(name.rfind("bone_", 0) != 0 || name.size() == 5)
+    return unmapped;
+  return std::stoul(name.substr(5));
 }
 
 } // namespace
@@ -486,9 +512,10 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(bvh)
 
-// A tree of joints (a root with a chain and a fork): read back, the hierarchy is the bones', names
-// are unique, the root's position channels plus the offsets down each chain give the positions,
-// each leaf has an End Site along its bone, and the one frame is the rest pose.
+// A tree of joints (a root with a chain and a fork): read back, the hierarchy is the bones' (rig
+// joint bone_<j> in rig joint parent(j)), names are unique, the root's position channels plus the
+// offsets down each chain give each rig joint's head (the position of parent(j)), each bone that ends
+// at a leaf has an End Site at its tail (the leaf), and the one frame is the rest pose.
 BOOST_AUTO_TEST_CASE(bvh_reads_back_with_the_hierarchy_and_positions)
 {
   //        3 - 5
@@ -517,27 +544,37 @@ BOOST_AUTO_TEST_CASE(bvh_reads_back_with_the_hierarchy_and_positions)
   for(std::size_t i = 0; i < f.joints.size(); ++i)
   {
     const Bvh_joint& j = f.joints[i];
-    BOOST_TEST_REQUIRE(j.name.rfind("joint_", 0) == 0u);
-    const std::size_t id = std::stoul(j.name.substr(6));
-    BOOST_TEST_REQUIRE(id < bones.joints.size());
+    const std::size_t id = rig_id(j.name);
+    BOOST_TEST_REQUIRE(id < bones.joints.size(), "name " << j.name);
+    BOOST_TEST((id == 0) == (j.name == "root"));
     BOOST_TEST(j.channels == (id == 0 ? 6u : 3u));
     // the file's parent is the bones' parent
     const long expected_parent = bones.joints[id].parent;
-    BOOST_TEST((j.parent == -1 ? -1 : long(std::stoul(f.joints[std::size_t(j.parent)].name.substr(6)))) == expected_parent);
-    // the root's channels plus the offsets from the root down to the joint give its position
+    BOOST_TEST((j.parent == -1 ? -1 : long(rig_id(f.joints[std::size_t(j.parent)].name))) == expected_parent);
+    // the root's channels plus the offsets from the root down to the rig joint give its head, the
+    // position of parent(id) (the root's for the root)
     std::array<double, 3> p = root_position;
     for(long k = long(i); k != -1; k = f.joints[std::size_t(k)].parent)
       for(std::size_t c = 0; c < 3; ++c)
         p[c] += f.joints[std::size_t(k)].offset[c];
-    const Point& q = bones.joints[id].position;
-    BOOST_TEST(distance(Point(p[0], p[1], p[2]), q) < 1e-9, "joint " << id << " at " << p[0] << " " << p[1] << " " << p[2]);
-    // an End Site exactly at the joints without children
+    const Point& head = bones.joints[id == 0 ? 0 : std::size_t(bones.joints[id].parent)].position;
+    BOOST_TEST(distance(Point(p[0], p[1], p[2]), head) < 1e-9, "rig joint " << id << " at " << p[0] << " " << p[1] << " " << p[2]);
+    // an End Site exactly at the bones that end at a leaf, at the leaf (the bone's tail)
     bool has_child = false;
     for(const auto& other : bones.joints)
       has_child = has_child || other.parent == long(id);
     BOOST_TEST(j.has_end_site == !has_child);
+    if(j.has_end_site)
+    {
+      const Point tail(p[0] + j.end_site[0], p[1] + j.end_site[1], p[2] + j.end_site[2]);
+      BOOST_TEST(distance(tail, bones.joints[id].position) < 1e-9, "the End Site of rig joint " << id);
+    }
   }
   BOOST_TEST((f.joints[0].offset == std::array<double, 3>{{0., 0., 0.}}));
+  // the bones that leave the root (1 and 2) have their heads at the root: offset 0
+  for(std::size_t i = 0; i < f.joints.size(); ++i)
+    if(f.joints[i].parent == 0)
+      BOOST_TEST((f.joints[i].offset == std::array<double, 3>{{0., 0., 0.}}), f.joints[i].name);
 }
 
 BOOST_AUTO_TEST_CASE(bvh_of_a_single_joint_and_usage_errors)
@@ -550,7 +587,9 @@ BOOST_AUTO_TEST_CASE(bvh_of_a_single_joint_and_usage_errors)
   const Bvh_file f = read_bvh(out.str());
   BOOST_TEST_REQUIRE(f.error == "");
   BOOST_TEST(f.joints.size() == 1u);
+  BOOST_TEST(f.joints[0].name == "root");
   BOOST_TEST(f.joints[0].has_end_site);
+  BOOST_TEST((f.joints[0].end_site == std::array<double, 3>{{0., 0., 0.}}));
   BOOST_TEST((f.values == std::vector<double>{1, 2, 3, 0, 0, 0}));
 
   BOOST_CHECK_EXCEPTION(CGAL::write_bone_skeleton_BVH(out, CGAL::Bone_skeleton<Point>()), CGAL::Mesh_contraction_skeletonization_error,
@@ -565,11 +604,12 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(weights)
 
-// The bent tube rooted at the end of its first arm. The first arm is joint 1's bone and turns about
-// joint 0: its vertices go with the root; the second arm turns about the corner: its vertices go with
-// joint 1; joint 2 (a leaf) moves nothing. Far from the bend one joint, near it both: about half and
-// half on the two rings next to the boundary, and smooth along the tube.
-BOOST_AUTO_TEST_CASE(bent_tube_weights_follow_the_parent_joint_and_blend_at_the_bend)
+// The bent tube rooted at the end of its first arm. Each vertex goes with its own bone's rig joint:
+// the root's two rings (the cap) with rig joint 0, the first arm (joint 1's bone, from the end to the
+// corner) with rig joint 1, the second arm (joint 2's bone) with rig joint 2. Far from a boundary one
+// joint, near it both: about half and half on the two rings next to each boundary (the cap and the
+// bend), and smooth along the tube.
+BOOST_AUTO_TEST_CASE(bent_tube_weights_follow_the_bone_and_blend_at_the_bend)
 {
   const Bent_tube t = bent_tube();
   const std::size_t ring_size = Bent_tube::ring_size;
@@ -580,61 +620,71 @@ BOOST_AUTO_TEST_CASE(bent_tube_weights_follow_the_parent_joint_and_blend_at_the_
   BOOST_TEST_REQUIRE(check_weights(w, t.points.size(), 3) == "");
   BOOST_TEST_REQUIRE(check_weights(hard, t.points.size(), 3) == "");
 
-  // without blending: the parent convention, ring by ring; one boundary, in the bend
-  std::size_t boundary = 0; // the last ring with the root
+  // without blending: each vertex on its bone's rig joint, ring by ring: rings of the root, then of
+  // joint 1, then of joint 2; the boundary between the arms in the bend
+  std::size_t root_rings = 0, boundary = 0; // the number of rings with rig joint 0, the last ring with rig joint 1
   for(std::size_t r = 0; r < t.ring_count; ++r)
     for(std::size_t k = 0; k < ring_size; ++k)
     {
       const std::size_t v = r * ring_size + k;
       BOOST_TEST_REQUIRE(weights_of(hard, v).size() == 1u);
-      const std::size_t expected = t.bones.joints[t.joint_of_vertex[v]].parent == -1 ? 0 : std::size_t(t.bones.joints[t.joint_of_vertex[v]].parent);
-      BOOST_TEST(hard.joints[v][0] == expected, "vertex " << v);
+      BOOST_TEST(hard.joints[v][0] == t.joint_of_vertex[v], "vertex " << v);
       if(hard.joints[v][0] == 0)
+        root_rings = (std::max)(root_rings, r + 1);
+      if(hard.joints[v][0] == 1)
         boundary = (std::max)(boundary, r);
     }
+  BOOST_TEST_REQUIRE((root_rings >= 1 && root_rings < 5), root_rings << " rings of the root");
   for(std::size_t v = 0; v < t.points.size(); ++v)
-    BOOST_TEST(hard.joints[v][0] == (v / ring_size <= boundary ? 0u : 1u), "vertex " << v << ": one boundary");
-  const Point& last_root_ring = t.ring_centre[boundary * ring_size];
-  BOOST_TEST((last_root_ring.x() > -0.5 && last_root_ring.y() < 0.5), "boundary after the ring at " << last_root_ring.x() << " "
-                                                                                                   << last_root_ring.y());
+    BOOST_TEST(hard.joints[v][0] == (v / ring_size < root_rings ? 0u : v / ring_size <= boundary ? 1u : 2u),
+               "vertex " << v << ": two boundaries");
+  const Point& last_first_arm_ring = t.ring_centre[boundary * ring_size];
+  BOOST_TEST((last_first_arm_ring.x() > -0.5 && last_first_arm_ring.y() < 0.5),
+             "boundary after the ring at " << last_first_arm_ring.x() << " " << last_first_arm_ring.y());
 
   std::size_t blended = 0;
   for(std::size_t v = 0; v < t.points.size(); ++v)
   {
     const std::map<std::size_t, double> m = weights_of(w, v);
     const Point& c = t.ring_centre[v];
-    BOOST_TEST(m.count(2) == 0u, "vertex " << v << " moves with the leaf joint");
-    if(c.x() < -1.)
-      BOOST_TEST((m == std::map<std::size_t, double>{{0, 1.}}), "vertex " << v << " of the first arm");
+    BOOST_TEST(w.joints[v][0] == t.joint_of_vertex[v], "vertex " << v << ": its own bone weighs most");
+    if(c.x() < -1. && c.x() > -2.)
+      BOOST_TEST((m == std::map<std::size_t, double>{{1, 1.}}), "vertex " << v << " of the first arm");
     if(c.y() > 1.)
-      BOOST_TEST((m == std::map<std::size_t, double>{{1, 1.}}), "vertex " << v << " of the second arm");
+      BOOST_TEST((m == std::map<std::size_t, double>{{2, 1.}}), "vertex " << v << " of the second arm");
     blended += m.size() > 1 ? 1 : 0;
     const std::size_t r = v / ring_size;
     if(r == boundary || r == boundary + 1)
     {
-      BOOST_TEST_REQUIRE(m.size() == 2u, "vertex " << v << " next to the boundary");
-      BOOST_TEST((m.at(0) > 0.3 && m.at(0) < 0.7), "vertex " << v << " next to the boundary has root weight " << m.at(0));
-      BOOST_TEST((r == boundary) == (m.at(0) > 0.5), "vertex " << v << ": its own joint weighs more");
+      BOOST_TEST_REQUIRE((m.size() == 2u && m.count(1) && m.count(2)), "vertex " << v << " next to the bend's boundary");
+      BOOST_TEST((m.at(1) > 0.3 && m.at(1) < 0.7), "vertex " << v << " next to the boundary has weight " << m.at(1) << " on bone 1");
+      BOOST_TEST((r == boundary) == (m.at(1) > 0.5), "vertex " << v << ": its own bone weighs more");
+    }
+    if(r + 1 == root_rings || r == root_rings)
+    {
+      BOOST_TEST_REQUIRE((m.size() == 2u && m.count(0) && m.count(1)), "vertex " << v << " next to the cap's boundary");
+      BOOST_TEST((m.at(0) > 0.3 && m.at(0) < 0.7), "vertex " << v << " next to the cap has root weight " << m.at(0));
     }
   }
-  BOOST_TEST(blended >= 4 * ring_size);
+  BOOST_TEST(blended >= 6 * ring_size);
 
-  // smooth along the tube: from ring to ring, the root's weight changes by less than 0.4 (by 1 without
+  // smooth along the tube: from ring to ring, no joint's weight changes by 0.4 or more (by 1 without
   // blending; the edges on the bend's outside are 0.16 long, half the band's half-width)
   double largest_step = 0.;
   std::size_t largest_step_at = 0;
   for(std::size_t v = 0; v + ring_size < t.points.size(); ++v)
-  {
-    const double step = std::abs(weights_of(w, v)[0] - weights_of(w, v + ring_size)[0]);
-    if(step > largest_step)
+    for(std::size_t joint = 0; joint < 3; ++joint)
     {
-      largest_step = step;
-      largest_step_at = v;
+      const double step = std::abs(weights_of(w, v)[joint] - weights_of(w, v + ring_size)[joint]);
+      if(step > largest_step)
+      {
+        largest_step = step;
+        largest_step_at = v;
+      }
     }
-  }
   BOOST_TEST_MESSAGE("largest step from vertex " << largest_step_at << " at " << t.points[largest_step_at].x() << " "
                      << t.points[largest_step_at].y() << " " << t.points[largest_step_at].z() << " (ring " << largest_step_at / ring_size
-                     << ", boundary after ring " << boundary << ")");
+                     << ", boundaries after rings " << root_rings - 1 << " and " << boundary << ")");
   BOOST_TEST(largest_step < 0.4);
 
   // a wider band blends more vertices
@@ -645,10 +695,11 @@ BOOST_AUTO_TEST_CASE(bent_tube_weights_follow_the_parent_joint_and_blend_at_the_
     blended_wide += weights_of(wide, v).size() > 1 ? 1 : 0;
   BOOST_TEST(blended_wide > blended);
   BOOST_TEST_MESSAGE("bent tube: " << blended << " of " << t.points.size() << " vertices blended (width 1), " << blended_wide
-                                   << " (width 3); largest step of the root's weight between rings " << largest_step);
+                                   << " (width 3); largest step of a joint's weight between rings " << largest_step);
 }
 
-// Unmapped vertices take their nearest mapped neighbour's bone; with nothing mapped, the root's.
+// Unmapped vertices take their nearest mapped neighbour's bone (here the second arm's: rig joint 2);
+// with nothing mapped, the root's.
 BOOST_AUTO_TEST_CASE(unmapped_vertices_take_their_neighbours_bone)
 {
   const Bent_tube t = bent_tube();
@@ -663,7 +714,7 @@ BOOST_AUTO_TEST_CASE(unmapped_vertices_take_their_neighbours_bone)
   const CGAL::Skinning_weights w = CGAL::skinning_weights(t.points, t.polygons, t.bones, partial);
   BOOST_TEST_REQUIRE(check_weights(w, t.points.size(), 3) == "");
   for(std::size_t v : removed)
-    BOOST_TEST((weights_of(w, v) == std::map<std::size_t, double>{{1, 1.}}), "vertex " << v);
+    BOOST_TEST((weights_of(w, v) == std::map<std::size_t, double>{{2, 1.}}), "vertex " << v);
   const CGAL::Skinning_weights none = CGAL::skinning_weights(t.points, t.polygons, t.bones, std::vector<std::size_t>(t.points.size(), unmapped));
   for(std::size_t v = 0; v < t.points.size(); ++v)
     BOOST_TEST((weights_of(none, v) == std::map<std::size_t, double>{{0, 1.}}));
@@ -731,10 +782,14 @@ BOOST_AUTO_TEST_CASE(bent_tube_glb_reads_back)
   BOOST_TEST(bin_at + 8 + bin_length == glb.size());
   BOOST_TEST_MESSAGE("GLB: " << glb.size() << " bytes, JSON " << json_length << ", BIN " << bin_length);
 
-  // the JSON: the skin's joints are nodes 0 .. 2, the scene has the joint root and the mesh node
+  // the JSON: the skin's joints are nodes 0 .. 2, the scene has the rig's root and the mesh node; the
+  // rig: the root at the root's position, bone 1 (end -> corner) at its head, the root, bone 2
+  // (corner -> other end) at its head, the corner, 2.5 from bone 1's head
   BOOST_TEST(json.find("\"joints\":[0,1,2]") != std::string::npos);
   BOOST_TEST(json.find("\"scenes\":[{\"nodes\":[0,3]}]") != std::string::npos);
-  BOOST_TEST(json.find("\"name\":\"joint_1\",\"translation\":[2.5,0,0]") != std::string::npos, json);
+  BOOST_TEST(json.find("{\"name\":\"root\",\"translation\":[-2.5,0,0],\"children\":[1]}") != std::string::npos, json);
+  BOOST_TEST(json.find("{\"name\":\"bone_1\",\"translation\":[0,0,0],\"children\":[2]}") != std::string::npos, json);
+  BOOST_TEST(json.find("{\"name\":\"bone_2\",\"translation\":[2.5,0,0]}") != std::string::npos, json);
 
   // the binary data: positions first, then indices (the fan of each quad: 2 triangles, of each cap:
   // ring_size - 2), joints, weights, inverse bind matrices
@@ -753,9 +808,12 @@ BOOST_AUTO_TEST_CASE(bent_tube_glb_reads_back)
       BOOST_TEST((read_u32(bin, joints_at + 8 * v + 2 * k) & 0xFFFFu) == w.joints[v][k]);
       BOOST_TEST(read_float(bin, weights_at + 16 * v + 4 * k) == w.weights[v][k]);
     }
-  // joint 1's inverse bind matrix translates by minus its position (the corner: 0)
-  BOOST_TEST(read_float(bin, matrices_at + 64 * 2 + 4 * 13) == -2.5f);
+  // each rig joint's inverse bind matrix translates by minus its head: the root's position for rig
+  // joints 0 and 1, the corner (0) for rig joint 2
   BOOST_TEST(read_float(bin, matrices_at + 64 * 0 + 4 * 12) == 2.5f);
+  BOOST_TEST(read_float(bin, matrices_at + 64 * 1 + 4 * 12) == 2.5f);
+  BOOST_TEST(read_float(bin, matrices_at + 64 * 2 + 4 * 12) == 0.f);
+  BOOST_TEST(read_float(bin, matrices_at + 64 * 2 + 4 * 13) == 0.f);
   BOOST_TEST(read_float(bin, matrices_at + 64 * 1 + 4 * 15) == 1.f);
 }
 
@@ -789,6 +847,124 @@ BOOST_AUTO_TEST_CASE(gltf_usage_errors)
                         CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
   BOOST_CHECK_EXCEPTION(CGAL::write_skinned_mesh_glTF(out, t.points, {{0, 1, t.points.size()}}, t.bones, w),
                         CGAL::Mesh_contraction_skeletonization_error, kind_is_invalid);
+}
+
+// The rig (one rig joint per bone, at the bone's head) and its point. The bent tube rooted at its corner (moved to (1, 2, 3)) is a
+// "V", a root with two child bones, as an animal's legs leave the hips. With one node per skeleton
+// joint both arms would turn about the root's node, together; here the two arms' vertices are on two
+// different rig joints, which are both children of the root, both at the root's position (the bones'
+// common head), in the BVH (offset 0, the arms' tips as End Sites) and in glTF (translation 0, inverse
+// bind matrix the translation by minus the root's position): each arm turns on its own.
+BOOST_AUTO_TEST_CASE(two_bones_leaving_the_root_turn_independently)
+{
+  const Point shift(1, 2, 3);
+  const Bent_tube t = bent_tube(10, shift);
+  const std::vector<CGAL::Bone_skeleton_joint<Point> >& joints = t.bones.joints;
+  BOOST_TEST_REQUIRE(joints.size() == 3u);
+  BOOST_TEST_REQUIRE(distance(joints[0].position, shift) < 1e-12);
+  BOOST_TEST_REQUIRE((joints[1].parent == 0 && joints[2].parent == 0));
+  // which child bone is which arm
+  const std::size_t first_arm = joints[1].position.x() < shift.x() ? 1 : 2, second_arm = 3 - first_arm;
+  BOOST_TEST_REQUIRE(distance(joints[first_arm].position, Point(-1.5, 2, 3)) < 1e-12);
+  BOOST_TEST_REQUIRE(distance(joints[second_arm].position, Point(1, 4.5, 3)) < 1e-12);
+
+  // the weights: every vertex weighs most on its own bone's rig joint; each arm away from the bend on
+  // its bone's rig joint alone, the two arms on two different rig joints
+  const CGAL::Skinning_weights w = CGAL::skinning_weights(t.points, t.polygons, t.bones, t.joint_of_vertex);
+  BOOST_TEST_REQUIRE(check_weights(w, t.points.size(), 3) == "");
+  std::size_t on_first = 0, on_second = 0, blended = 0;
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+  {
+    BOOST_TEST(w.joints[v][0] == t.joint_of_vertex[v], "vertex " << v);
+    on_first += w.joints[v][0] == first_arm ? 1 : 0;
+    on_second += w.joints[v][0] == second_arm ? 1 : 0;
+    const std::map<std::size_t, double> m = weights_of(w, v);
+    blended += m.size() > 1 ? 1 : 0;
+    const Point& c = t.ring_centre[v];
+    if(c.x() < shift.x() - 0.8)
+      BOOST_TEST((m == std::map<std::size_t, double>{{first_arm, 1.}}), "vertex " << v << " of the first arm");
+    if(c.y() > shift.y() + 0.8)
+      BOOST_TEST((m == std::map<std::size_t, double>{{second_arm, 1.}}), "vertex " << v << " of the second arm");
+  }
+  BOOST_TEST_MESSAGE("V: " << on_first << " vertices mostly on rig joint " << first_arm << ", " << on_second << " on rig joint "
+                           << second_arm << ", " << t.points.size() - on_first - on_second << " on the root; " << blended << " blended");
+  BOOST_TEST(on_first > t.points.size() / 3);
+  BOOST_TEST(on_second > t.points.size() / 3);
+  BOOST_TEST(blended > 0u); // the two arms blend into each other at the bend
+
+  // BVH: root, then the two bones as its children, at its position (offset 0), each ending with an
+  // End Site at its arm's tip
+  std::ostringstream bvh;
+  CGAL::write_bone_skeleton_BVH(bvh, t.bones);
+  BOOST_TEST_MESSAGE("BVH of the V:\n" << bvh.str());
+  const Bvh_file f = read_bvh(bvh.str());
+  BOOST_TEST_REQUIRE(f.error == "");
+  BOOST_TEST_REQUIRE(f.joints.size() == 3u);
+  BOOST_TEST_REQUIRE(f.values.size() == 12u);
+  BOOST_TEST((f.joints[0].name == "root" && f.joints[0].parent == -1 && !f.joints[0].has_end_site));
+  BOOST_TEST((f.values[0] == 1. && f.values[1] == 2. && f.values[2] == 3.));
+  std::set<std::size_t> bones_seen;
+  for(std::size_t i = 1; i < 3; ++i)
+  {
+    const Bvh_joint& j = f.joints[i];
+    const std::size_t id = rig_id(j.name);
+    BOOST_TEST_REQUIRE((id == 1 || id == 2), j.name);
+    bones_seen.insert(id);
+    BOOST_TEST(j.parent == 0);
+    BOOST_TEST((j.offset == std::array<double, 3>{{0., 0., 0.}}), j.name << " is at the root");
+    BOOST_TEST(j.has_end_site);
+    const Point tip(f.values[0] + j.end_site[0], f.values[1] + j.end_site[1], f.values[2] + j.end_site[2]);
+    BOOST_TEST(distance(tip, joints[id].position) < 1e-9, "the End Site of " << j.name << " is its arm's tip");
+  }
+  BOOST_TEST(bones_seen.size() == 2u);
+
+  // glTF: nodes 1 and 2 are children of node 0, with translation 0, and bind at the root's position
+  std::ostringstream out;
+  CGAL::write_skinned_mesh_glTF(out, t.points, t.polygons, t.bones, w);
+  const std::pair<std::string, std::string> chunks = glb_chunks(out.str());
+  const std::string &json = chunks.first, &bin = chunks.second;
+  BOOST_TEST_REQUIRE(!json.empty());
+  BOOST_TEST(json.find("{\"name\":\"root\",\"translation\":[1,2,3],\"children\":[1,2]}") != std::string::npos, json);
+  BOOST_TEST(json.find("{\"name\":\"bone_1\",\"translation\":[0,0,0]}") != std::string::npos, json);
+  BOOST_TEST(json.find("{\"name\":\"bone_2\",\"translation\":[0,0,0]}") != std::string::npos, json);
+  BOOST_TEST(json.find("\"joints\":[0,1,2]") != std::string::npos);
+  BOOST_TEST_REQUIRE(bin.size() >= 64u * 3u);
+  const std::size_t matrices_at = bin.size() - 64 * 3;
+  for(std::size_t j = 0; j < 3; ++j)
+    for(std::size_t c = 0; c < 3; ++c)
+      BOOST_TEST(read_float(bin, matrices_at + 64 * j + 4 * (12 + c)) == -float(c + 1), "inverse bind matrix " << j);
+}
+
+// The star's six arms all leave the root: their first bones are six rig joints, children of the
+// root, at the root's position, and each arm's inner vertex goes with its own.
+BOOST_AUTO_TEST_CASE(the_arms_of_a_star_are_six_rig_joints)
+{
+  const Star_mesh star = star_mesh();
+  const CGAL::Skinning_weights hard = CGAL::skinning_weights(star.points, star.polygons, star.bones, star.joint_of_vertex, 0.);
+  std::set<std::size_t> inner;
+  for(std::size_t a = 0; a < 6; ++a)
+  {
+    const std::size_t v = 1 + 2 * a, j = hard.joints[v][0];
+    BOOST_TEST((weights_of(hard, v) == std::map<std::size_t, double>{{j, 1.}}));
+    BOOST_TEST(j == star.joint_of_vertex[v]);
+    BOOST_TEST_REQUIRE(j < star.bones.joints.size());
+    BOOST_TEST(star.bones.joints[j].parent == 0);
+    inner.insert(j);
+  }
+  BOOST_TEST(inner.size() == 6u);
+  std::ostringstream bvh;
+  CGAL::write_bone_skeleton_BVH(bvh, star.bones);
+  const Bvh_file f = read_bvh(bvh.str());
+  BOOST_TEST_REQUIRE(f.error == "");
+  std::size_t at_root = 0, end_sites = 0;
+  for(const Bvh_joint& j : f.joints)
+  {
+    if(j.parent == 0 && inner.count(rig_id(j.name)) && j.offset == std::array<double, 3>{{0., 0., 0.}})
+      ++at_root;
+    end_sites += j.has_end_site ? 1 : 0;
+  }
+  BOOST_TEST(at_root == 6u);
+  BOOST_TEST(end_sites == 6u); // the six tips
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -7,12 +7,19 @@
 // tools read SWC (the skeleton graph with radii), animation tools read BVH (the bone skeleton's
 // hierarchy) and glTF 2.0 (the mesh skinned on the bone skeleton, Au et al. 2008, Section 8.2).
 //
-// The skinning convention, in one place: glTF moves a vertex weighted to joint node J with J's
-// transform, and a node's rotation turns everything below it about the node's position. The bone
-// that `Bone_skeleton` calls joint j's bone goes from parent(j) to j, so it turns about parent(j):
-// its vertices are weighted to parent(j)'s node (the root's own vertices to the root). The joint ids
-// of `Skinning_weights` are then directly the glTF skin's joint indices, which are the
-// `Bone_skeleton` joint ids.
+// The rig, in one place (BVH and glTF): one rig joint per bone, at the bone's head, as motion-capture
+// BVH files and Blender's glTF exports have it. Rig joint 0 is the root joint, at the root's
+// position; rig joint j > 0 is the bone that `Bone_skeleton` calls joint j's bone, from parent(j) to
+// j, placed at its head, the position of parent(j); its rig parent is rig joint parent(j) (the bone
+// that ends at parent(j), or the root rig joint). A node's rotation turns everything below it about
+// the node's position, so rotating rig joint j turns exactly the segment parent(j) -> j, and what
+// hangs below j, about parent(j); the bones that leave one joint (an animal's legs at the hips) are
+// siblings that turn each on its own. One node per skeleton joint instead would make the bones that
+// leave a joint turn about one node, together. A vertex of joint j's bone is weighted to rig joint j,
+// the root's own vertices to rig joint 0: the joint ids of `Skinning_weights` are the `Bone_skeleton`
+// joint ids, the rig joint ids, the glTF skin's joint indices and the j of the BVH's `bone_<j>`. The tail of
+// a bone without children (a limb's tip) is in the BVH as an `End Site` and in glTF in the bone's
+// vertices only (glTF has no tail).
 
 #ifndef CGAL_MESH_CONTRACTION_SKELETONIZATION_SKELETON_EXPORT_H
 #define CGAL_MESH_CONTRACTION_SKELETONIZATION_SKELETON_EXPORT_H
@@ -91,6 +98,42 @@ std::vector<std::vector<std::size_t> > bone_children(const Bone_skeleton<Point>&
   for(std::size_t j = 1; j < bones.joints.size(); ++j)
     children[std::size_t(bones.joints[j].parent)].push_back(j);
   return children;
+}
+
+// The rig (see the file's comment): rig joint j's head, the position of parent(j) (the root's own
+// position for rig joint 0), and its translation from its rig parent's head (the root's position for
+// rig joint 0, which has no rig parent). The rig parent of rig joint j is parent(j), as in `bones`.
+struct Bone_rig
+{
+  std::vector<std::array<double, 3> > position; // of each skeleton joint
+  std::vector<std::array<double, 3> > head;     // of each rig joint
+  std::vector<std::array<double, 3> > translation;
+};
+
+template <class Point>
+Bone_rig bone_rig(const Bone_skeleton<Point>& bones)
+{
+  Bone_rig rig;
+  const std::size_t joint_count = bones.joints.size();
+  rig.position.resize(joint_count);
+  for(std::size_t j = 0; j < joint_count; ++j)
+    rig.position[j] = coordinates(bones.joints[j].position);
+  rig.head.resize(joint_count);
+  for(std::size_t j = 0; j < joint_count; ++j)
+    rig.head[j] = rig.position[j == 0 ? 0 : std::size_t(bones.joints[j].parent)];
+  rig.translation.resize(joint_count);
+  rig.translation[0] = rig.head[0];
+  for(std::size_t j = 1; j < joint_count; ++j)
+  {
+    const std::array<double, 3>&p = rig.head[std::size_t(bones.joints[j].parent)], &q = rig.head[j];
+    rig.translation[j] = {{q[0] - p[0], q[1] - p[1], q[2] - p[2]}};
+  }
+  return rig;
+}
+
+inline std::string rig_joint_name(std::size_t j)
+{
+  return j == 0 ? std::string("root") : "bone_" + std::to_string(j);
 }
 
 // The edge graph of a polygon soup, each edge both ways with its length (an edge shared by two
@@ -270,19 +313,31 @@ void write_skeleton_SWC(std::ostream& out, const Skeleton& skeleton, std::size_t
 
 /// \ingroup PkgMeshContractionSkeletonizationRef
 ///
-/// Writes the hierarchy of `bones` in its rest pose to `out` as BVH (Biovision hierarchy), which
-/// Blender, three.js, MotionBuilder and most animation tools import.
+/// Writes the rig of `bones` in its rest pose to `out` as BVH (Biovision hierarchy), which Blender,
+/// three.js, MotionBuilder and most animation tools import.
 ///
-/// - Joint j is `ROOT joint_0` or `JOINT joint_<j>`; its children are nested in the order of their
-///   ids. The root has 6 channels (`Xposition Yposition Zposition Zrotation Xrotation Yrotation`),
-///   the other joints 3 (`Zrotation Xrotation Yrotation`).
-/// - `OFFSET` of a joint: its position minus its parent's. The root's `OFFSET` is 0 and its position
-///   is in the position channels of the motion: readers disagree on whether those channels are
-///   absolute (Blender subtracts the rest offset) or added to the offset (three.js), and with a zero
-///   root offset both read the root at its position, as in motion-capture files.
-/// - A joint without children ends with an `End Site` whose offset continues its bone by a tenth of
-///   its length (0 at a root without children), so that readers that make a bone from each joint to
-///   its child (Blender) get a short bone along the limb and not one of length zero.
+/// **The rig: one BVH joint per bone, at the bone's head**, as in motion-capture files. BVH joint 0,
+/// `ROOT root`, is the root joint; BVH joint j > 0, `JOINT bone_<j>`, is the bone that ends at
+/// joint j of `bones` (from parent(j) to j), placed at its head, the position of parent(j), and
+/// nested in BVH joint parent(j). Rotating BVH joint j turns that bone and everything below joint j
+/// about parent(j), on its own: the bones that leave the same joint (the legs at the hips) are
+/// sibling BVH joints at that joint's position, which turn independently, where one BVH joint per
+/// skeleton joint would turn them together. BVH joint `bone_<j>` is rig joint j, the joint id j of
+/// `bones` and of `skinning_weights()` (`root`: 0); the file nests the joints depth first, so that
+/// its order is not the order of the ids.
+///
+/// - Children are nested in the order of their ids. The root has 6 channels (`Xposition Yposition
+///   Zposition Zrotation Xrotation Yrotation`), the other joints 3 (`Zrotation Xrotation Yrotation`).
+/// - `OFFSET` of BVH joint j > 0: its head minus its parent's head, i.e. the position of parent(j)
+///   minus that of parent(parent(j)), 0 for the bones that leave the root. The root's `OFFSET` is 0
+///   and its position is in the position channels of the motion: readers disagree on whether those
+///   channels are absolute (Blender subtracts the rest offset) or added to the offset (three.js),
+///   and with a zero root offset both read the root at its position, as in motion-capture files.
+/// - A BVH joint without children (a bone that ends at a leaf of `bones`) ends with an `End Site`
+///   at the bone's tail: offset the position of j minus that of parent(j), so that the tip of every
+///   limb is in the file and readers that make a bone from each joint to its children or its end
+///   site (Blender) get the limb's last bone at its length. A root without children has an `End Site`
+///   of offset 0.
 /// - `MOTION`: one frame (`Frame Time` 1/30 s) of the rest pose: the root's position, then zeros.
 ///
 /// Numbers are written with 10 significant digits in the classic locale.
@@ -299,9 +354,8 @@ void write_bone_skeleton_BVH(std::ostream& out, const Bone_skeleton<Point>& bone
   namespace I = Mesh_contraction_internal;
   I::check_bone_skeleton(bones, "write_bone_skeleton_BVH");
   const std::vector<std::vector<std::size_t> > children = I::bone_children(bones);
-  std::vector<std::array<double, 3> > xyz(bones.joints.size());
-  for(std::size_t j = 0; j < xyz.size(); ++j)
-    xyz[j] = I::coordinates(bones.joints[j].position);
+  const I::Bone_rig rig = I::bone_rig(bones);
+  const std::vector<std::array<double, 3> >& xyz = rig.position;
   std::ostringstream s = I::classic_stream(10);
   const auto indent = [&](std::size_t depth) { s << std::string(depth, '\t'); };
   const auto offset = [&](std::size_t depth, const std::array<double, 3>& v) {
@@ -312,24 +366,18 @@ void write_bone_skeleton_BVH(std::ostream& out, const Bone_skeleton<Point>& bone
   // call stack allows. Each entry: a joint and the next child to write.
   s << "HIERARCHY\n";
   std::vector<std::pair<std::size_t, std::size_t> > stack{{0, 0}};
-  std::vector<std::size_t> written; // joints in the order of their channels
+  std::vector<std::size_t> written; // rig joints in the order of their channels
   while(!stack.empty())
   {
     const std::size_t j = stack.back().first, next_child = stack.back().second, depth = stack.size() - 1;
-    if(next_child == 0) // first visit: the joint's header
+    if(next_child == 0) // first visit: the rig joint's header
     {
       written.push_back(j);
       indent(depth);
-      s << (j == 0 ? "ROOT" : "JOINT") << " joint_" << j << '\n';
+      s << (j == 0 ? "ROOT " : "JOINT ") << I::rig_joint_name(j) << '\n';
       indent(depth);
       s << "{\n";
-      if(j == 0)
-        offset(depth + 1, {{0., 0., 0.}});
-      else
-      {
-        const std::array<double, 3>&p = xyz[std::size_t(bones.joints[j].parent)], &q = xyz[j];
-        offset(depth + 1, {{q[0] - p[0], q[1] - p[1], q[2] - p[2]}});
-      }
+      offset(depth + 1, j == 0 ? std::array<double, 3>{{0., 0., 0.}} : rig.translation[j]);
       indent(depth + 1);
       s << (j == 0 ? "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
                    : "CHANNELS 3 Zrotation Xrotation Yrotation\n");
@@ -340,13 +388,13 @@ void write_bone_skeleton_BVH(std::ostream& out, const Bone_skeleton<Point>& bone
       stack.emplace_back(children[j][next_child], 0);
       continue;
     }
-    if(children[j].empty())
+    if(children[j].empty()) // the bone's tail, joint j, from its head, parent(j)
     {
       std::array<double, 3> tip{{0., 0., 0.}};
       if(j != 0)
       {
-        const std::array<double, 3>&p = xyz[std::size_t(bones.joints[j].parent)], &q = xyz[j];
-        tip = {{0.1 * (q[0] - p[0]), 0.1 * (q[1] - p[1]), 0.1 * (q[2] - p[2])}};
+        const std::array<double, 3>&p = rig.head[j], &q = xyz[j];
+        tip = {{q[0] - p[0], q[1] - p[1], q[2] - p[2]}};
       }
       indent(depth + 1);
       s << "End Site\n";
@@ -378,8 +426,9 @@ void write_bone_skeleton_BVH(std::ostream& out, const Bone_skeleton<Point>& bone
 /// joints a vertex. Made by `skinning_weights()`, written by `write_skinned_mesh_glTF()`.
 struct Skinning_weights
 {
-  /// Per vertex, up to 4 joint ids (`Bone_skeleton` joint ids, which are the glTF skin's joint
-  /// indices); an unused slot has joint 0 and weight 0.
+  /// Per vertex, up to 4 joint ids: `Bone_skeleton` joint ids, id j > 0 standing for joint j's bone
+  /// (the rig joint at the bone's head, see `write_bone_skeleton_BVH()`), 0 for the root; they are
+  /// the glTF skin's joint indices. An unused slot has joint 0 and weight 0.
   std::vector<std::array<std::uint16_t, 4> > joints;
   /// Per vertex, the weights of `joints`: in [0, 1], decreasing, summing to 1.
   std::vector<std::array<float, 4> > weights;
@@ -389,27 +438,31 @@ struct Skinning_weights
 ///
 /// Skinning weights of a polygon mesh on a bone skeleton, from the mapping of its vertices to bones.
 ///
-/// - **Which joint moves a bone's vertices.** A vertex weighted to a joint follows the joint's
-///   transform, and a joint's rotation turns everything below it about the joint's position (glTF,
-///   BVH). Joint j's bone goes from parent(j) to j and turns about parent(j): its vertices get
-///   parent(j); the root's own vertices get the root. So on a bent tube rooted at one end, the first
-///   segment goes with the root and the second with the joint at the bend. (Bones that leave the
-///   same joint move together: they turn about the same node.)
+/// - **Which rig joint moves a bone's vertices.** The rig of `write_bone_skeleton_BVH()` and
+///   `write_skinned_mesh_glTF()` has one joint per bone, at the bone's head: rig joint j > 0 is
+///   joint j's bone, from parent(j) to j, and turns about parent(j); rig joint 0 is the root. A
+///   vertex of joint j's bone (`joint_of_vertex[i]` = j) gets rig joint j, the root's own vertices
+///   rig joint 0: the weights' joint ids are the ids of `joint_of_vertex`. So the bones that leave
+///   the same joint (the legs at the hips) move each with its own rig joint, independently; on a
+///   bent tube rooted at one end, the first segment goes with rig joint 1 (about the end) and the
+///   second with rig joint 2 (about the bend).
 /// - **Unmapped vertices** (`joint_of_vertex[i]` is `std::numeric_limits<std::size_t>::max()`) take
 ///   the bone of the nearest mapped vertex along the mesh's edges, or the root's where none is
 ///   connected.
 /// - **Blending across bone boundaries**, so that a bend does not crease or tear the surface: a vertex
-///   i keeps weight 1 for its own joint and gets weight \f$ f(d_J(i) / h(i)) \f$ for each other joint
-///   J within geodesic distance \f$ d_J(i) < h(i) \f$ of J's vertices (shortest paths along the
-///   mesh's edges, measured from the boundary: the middle of the edges that leave J's vertices), where \f$ f(t) = 1 - 3t^2 + 2t^3 \f$ fades from 1 to 0 with zero slope at both
-///   ends. The band's half-width \f$ h(i) \f$ is `blend_width` times the radius of the vertex's
+///   i keeps weight 1 for its own bone's joint and gets weight \f$ f(d_J(i) / h(i)) \f$ for each
+///   other joint J within geodesic distance \f$ d_J(i) < h(i) \f$ of the vertices of J's bone
+///   (shortest paths along the mesh's edges, measured from the boundary between the two bones'
+///   vertex sets: the middle of the edges that leave J's vertices), where
+///   \f$ f(t) = 1 - 3t^2 + 2t^3 \f$ fades from 1 to 0 with zero slope at both ends. The band's half-width \f$ h(i) \f$ is `blend_width` times the radius of the vertex's
 ///   bone, at least the mean length of the vertex's edges: the blend scales with the limb's
 ///   thickness, not with the mesh's resolution. A bone's radius is the median distance of its
 ///   vertices to its segment (to the root's position for the root's own vertices): the median and
 ///   not each vertex's distance, because a skeleton cuts the corner at a bend, where the distance
 ///   of the vertices on the bend's outside to the bone drops. On the two ends of an edge that
-///   crosses a boundary the joints weigh about 1/2 each; a vertex farther than \f$ h \f$ from
-///   every other joint's vertices is weighted to its joint alone. The 4 largest weights are kept
+///   crosses a boundary the two bones' joints weigh about 1/2 each, at a bend as between two bones
+///   that leave the same joint; a vertex farther than \f$ h \f$ from every other bone's vertices is
+///   weighted to its bone's joint alone. The 4 largest weights are kept
 ///   (ties: the smaller joint id), normalised to sum 1 and sorted in decreasing order.
 ///
 /// \tparam Point as for `Bone_skeleton`: x(), y(), z() convertible with `CGAL::to_double()`.
@@ -422,8 +475,9 @@ struct Skinning_weights
 /// \param blend_width the half-width of the blend band in units of the bone's radius, \f$ \ge 0 \f$;
 ///        0: each vertex weighted to one joint. The default, 1, blends over about one limb diameter
 ///        around each joint.
-/// \returns one entry per vertex; the joint ids are `Bone_skeleton` joint ids, which
-///          `write_skinned_mesh_glTF()` uses as the skin's joint indices.
+/// \returns one entry per vertex; the joint ids are `Bone_skeleton` joint ids (j: joint j's bone),
+///          which are the rig joints of `write_bone_skeleton_BVH()` (`bone_<j>`, `root` for 0) and
+///          the skin's joint indices of `write_skinned_mesh_glTF()`.
 /// \throws Mesh_contraction_skeletonization_error (`INVALID_PARAMETER`) if `joint_of_vertex` does
 ///         not have one entry per point or names a joint that does not exist, a polygon names a
 ///         vertex that does not exist, `blend_width` is negative or not finite, `bones` has more than
@@ -485,16 +539,16 @@ Skinning_weights skinning_weights(const std::vector<Point>& points, const std::v
         b = 0;
   }
 
-  // === The joint that moves each vertex: its bone's parent (the root for the root's own vertices)
-  std::vector<std::size_t> mover(n);
-  for(std::size_t i = 0; i < n; ++i)
-    mover[i] = bone[i] == 0 ? 0 : std::size_t(bones.joints[bone[i]].parent);
+  // === The rig joint that moves each vertex: its bone's (one rig joint per bone, at the bone's head;
+  // rig joint 0, the root, for the root's own vertices)
+  const std::vector<std::size_t>& mover = bone;
 
   // === The band's half-width: blend_width times the bone's radius, at least the mean edge length
   std::vector<std::vector<double> > distances_to_bone(joint_count);
   for(std::size_t i = 0; i < n; ++i)
   {
-    const std::array<double, 3> start = I::coordinates(bones.joints[mover[i]].position),
+    const std::size_t head = bone[i] == 0 ? 0 : std::size_t(bones.joints[bone[i]].parent);
+    const std::array<double, 3> start = I::coordinates(bones.joints[head].position),
                                 end = I::coordinates(bones.joints[bone[i]].position);
     distances_to_bone[bone[i]].push_back(I::distance_to_segment(xyz[i], start, end));
   }
@@ -515,7 +569,8 @@ Skinning_weights skinning_weights(const std::vector<Point>& points, const std::v
     band[i] = blend_width * (std::max)(bone_radius[bone[i]], mean_edge);
   }
 
-  // === For each joint, the vertices of other joints within their band from its vertices
+  // === For each rig joint, the vertices of other bones within their band from its bone's vertices
+  // (from the boundary between the two vertex sets)
   std::vector<std::vector<std::size_t> > vertices_of_joint(joint_count);
   for(std::size_t i = 0; i < n; ++i)
     vertices_of_joint[mover[i]].push_back(i);
@@ -610,13 +665,21 @@ Skinning_weights skinning_weights(const std::vector<Point>& points, const std::v
 ///   `POSITION` (float, with its min and max), `JOINTS_0` (unsigned short vec4) and `WEIGHTS_0`
 ///   (float vec4) from `weights`, indices as unsigned int. No normals: viewers compute flat ones, as
 ///   the glTF specification requires.
-/// - **Nodes**: node j is joint j of `bones` (name `joint_<j>`), with translation its position minus
-///   its parent's (the root's: its position) and no rotation, the children of each joint as in
-///   `bones`; node J (J joints) holds the mesh and the skin (name `mesh`, no transform, as a skinned
-///   mesh's node must be). The scene's roots: node 0 and node J.
-/// - **Skin**: its joints are nodes 0 .. J-1 in order, so that a joint id of `weights` is a skin
-///   joint index; `skeleton` is node 0; the inverse bind matrices are the translations by minus each
-///   joint's position (the joints' rest pose has no rotation).
+/// - **Nodes: the rig, one node per bone at the bone's head** (as Blender's glTF exports have it,
+///   and as `write_bone_skeleton_BVH()` writes it). Node 0 (name `root`) is the root joint, with
+///   translation the root's position. Node j > 0 (name `bone_<j>`) is the bone that ends at joint j
+///   of `bones`, from parent(j) to j: its head is the position of parent(j), it is a child of node
+///   parent(j), and its translation is its head minus its parent node's head (0 for the bones that
+///   leave the root). No rotation. Rotating node j turns exactly that bone, and what hangs below
+///   joint j, about parent(j): the bones that leave the same joint are sibling nodes at that joint,
+///   which a viewer or a rigger poses each on its own (with one node per skeleton joint they would
+///   turn about one node, together). glTF has no bone tails: a limb's tip is in its vertices. Node J
+///   (J joints) holds the mesh and the skin (name `mesh`, no transform, as a skinned mesh's node
+///   must be). The scene's roots: node 0 and node J.
+/// - **Skin**: its joints are nodes 0 .. J-1 in order, so that a joint id of `weights` (a vertex of
+///   joint j's bone is weighted to j) is a skin joint index; `skeleton` is node 0; the inverse bind
+///   matrices are the translations by minus each node's head, in the scene's frame (the rest pose
+///   has no rotation).
 ///
 /// \tparam Point as for `Bone_skeleton`: x(), y(), z() convertible with `CGAL::to_double()`.
 /// \param out the stream to write to (open it in binary mode)
@@ -704,12 +767,12 @@ void write_skinned_mesh_glTF(std::ostream& out, const std::vector<Point>& points
     for(float x : w)
       I::append_float(bin, x);
   const std::size_t matrices_offset = bin.size();
-  std::vector<std::array<double, 3> > xyz(joint_count);
+  const I::Bone_rig rig = I::bone_rig(bones);
   for(std::size_t j = 0; j < joint_count; ++j)
   {
-    xyz[j] = I::coordinates(bones.joints[j].position);
+    const std::array<double, 3>& head = rig.head[j];
     const float matrix[16] = {1.f, 0.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 0.f, 1.f, 0.f, // column-major
-                              static_cast<float>(-xyz[j][0]), static_cast<float>(-xyz[j][1]), static_cast<float>(-xyz[j][2]), 1.f};
+                              static_cast<float>(-head[0]), static_cast<float>(-head[1]), static_cast<float>(-head[2]), 1.f};
     for(float x : matrix)
       I::append_float(bin, x);
   }
@@ -745,14 +808,8 @@ void write_skinned_mesh_glTF(std::ostream& out, const std::vector<Point>& points
   const std::vector<std::vector<std::size_t> > children = I::bone_children(bones);
   for(std::size_t j = 0; j < joint_count; ++j)
   {
-    std::array<double, 3> translation = xyz[j];
-    if(j != 0)
-    {
-      const std::array<double, 3>& p = xyz[std::size_t(bones.joints[j].parent)];
-      translation = {{xyz[j][0] - p[0], xyz[j][1] - p[1], xyz[j][2] - p[2]}};
-    }
-    json << "{\"name\":\"joint_" << j << "\",\"translation\":";
-    triple(translation);
+    json << "{\"name\":\"" << I::rig_joint_name(j) << "\",\"translation\":";
+    triple(rig.translation[j]);
     if(!children[j].empty())
     {
       json << ",\"children\":[";
