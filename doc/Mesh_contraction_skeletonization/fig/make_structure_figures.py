@@ -14,33 +14,13 @@ import subprocess
 import sys
 import tempfile
 
-WIDTH = 520  # pixels per panel
+# the OFF reader and the front view's frame are the step figures' (same panel width)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from make_step_figures import WIDTH, frame, read_off  # noqa: E402
+
 CAPTION = 30  # pixels below a panel
 LEVELS = [0.05, 0.2]  # the --prune-level fractions after the unpruned skeleton and the default
 ORANGE, PURPLE = 'rgb(240,140,0)', 'rgb(150,40,170)'
-
-
-def read_off(path):
-    with open(path) as f:
-        tokens = [t for line in f for t in line.split('#')[0].split()]
-    assert tokens[0].endswith('OFF')
-    nv, nf = int(tokens[1]), int(tokens[2])
-    values = tokens[4:]
-    points = [tuple(float(v) for v in values[3 * i:3 * i + 3]) for i in range(nv)]
-    faces, k = [], 3 * nv
-    for _ in range(nf):
-        n = int(values[k])
-        faces.append(tuple(int(v) for v in values[k + 1:k + 1 + n]))
-        k += 1 + n
-    return points, faces
-
-
-def frame(points):
-    # the front view (looking down -z) of the input's bounding box, with a margin
-    xs, ys = [p[0] for p in points], [p[1] for p in points]
-    size = max(max(xs) - min(xs), max(ys) - min(ys)) * 1.08
-    cx, cy = (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2
-    return lambda p: (WIDTH / 2 + (p[0] - cx) / size * WIDTH, WIDTH / 2 - (p[1] - cy) / size * WIDTH)
 
 
 def mesh_polygons(points, faces, to_screen, dx, dy, colour, opacity):
