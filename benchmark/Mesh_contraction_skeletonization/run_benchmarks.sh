@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the benchmark programs, runs the quality evaluation (ours vs CGAL's MCF, issue 4), the
-# scaling series (issue 5) and the input routes benchmark (issue 45), and writes
+# scaling series (issue 5), the input routes benchmark (issue 45) and the structure benchmark
+# (issue 47: the pruned skeleton under perturbation, the default pruning level), and writes
 # benchmark/Mesh_contraction_skeletonization/RESULTS.md: per section a short definition of every
 # column, then the current tables, with the machine, the compiler and flags, the code and the date.
 # The report is generated whole (no hand-written part): what the figures imply belongs in the user
@@ -8,7 +9,7 @@
 #
 # usage: run_benchmarks.sh [--build DIR] [--full] [--max-vertices N]
 #                          [--quality-only | --scaling-only | --fast-path-only | --input-routes-only
-#                           | --report-only]
+#                           | --structure-only | --report-only]
 #                          [--meshes "elephant armadillo ..."] [--time-limit S] [--output FILE]
 #   --build DIR        build folder (default: build/ at the repository root; configured if needed)
 #   --full             scaling series up to 1.12M vertices (default: up to 104k). Slow: CGAL's MCF
@@ -25,15 +26,22 @@
 #                      only input_routes_benchmark.py (open meshes, shells, soups, point clouds
 #                      through the command-line tool; its corpus in DIR/input_routes/); the
 #                      other sections are taken from the last raw outputs
+#   --structure-only   only structure_benchmark.py (the stability of the pruned skeleton under a
+#                      6-digit rotation and noise, the scan of pruning levels, the time of the
+#                      structure steps, through the command-line tool; its copies of the meshes in
+#                      DIR/structure_benchmark/); the other sections are taken from the last raw
+#                      outputs
 #   --report-only      run nothing: rewrite the report from the last raw outputs
 #   --meshes "..."     quality meshes (names in the CGAL data set, or paths to .off files)
 #   --time-limit S     kill a scaling run after S seconds (default: none)
 #   --output FILE      where to write the report (default: RESULTS.md beside this script)
 # Environment: MCS_BENCHMARK_CODE_LABEL names the code measured when the tree is no git checkout.
 # Raw outputs (Markdown and CSV) stay in DIR/benchmark_results/; generated meshes in
-# DIR/benchmark_cache/ and DIR/input_routes/ (never in git). The input routes section lies between
-# markers (<!-- input routes begin/end -->): input_routes_benchmark.py --output RESULTS.md writes it
-# there too, and a rerun keeps it unless its raw output in DIR/benchmark_results/ is newer.
+# DIR/benchmark_cache/, DIR/input_routes/ and DIR/structure_benchmark/ (never in git). The input
+# routes and structure sections lie between markers (<!-- input routes begin/end -->,
+# <!-- structure begin/end -->): input_routes_benchmark.py and structure_benchmark.py with --output
+# RESULTS.md write them there too, and a rerun keeps each unless its raw output in
+# DIR/benchmark_results/ is newer.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -45,6 +53,7 @@ run_scaling=1
 run_fast_path=1
 run_input_routes=1
 input_routes_args=()
+run_structure=1
 meshes="elephant armadillo camel man dino elk hand bull cow homer knot eight bones fandisk triceratops femur"
 time_limit=0
 output="$here/RESULTS.md"
@@ -54,15 +63,16 @@ while [ $# -gt 0 ]; do
     --build) build="$(realpath -m "$2")"; shift 2 ;;
     --full) scaling_args+=(--full); input_routes_args+=(--large); shift ;;
     --max-vertices) scaling_args+=(--max-vertices "$2"); shift 2 ;;
-    --quality-only) run_scaling=0; run_fast_path=0; run_input_routes=0; shift ;;
-    --scaling-only) run_quality=0; run_input_routes=0; shift ;;
-    --fast-path-only) run_quality=0; run_scaling=0; run_input_routes=0; shift ;;
-    --input-routes-only) run_quality=0; run_scaling=0; run_fast_path=0; shift ;;
-    --report-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; shift ;;
+    --quality-only) run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; shift ;;
+    --scaling-only) run_quality=0; run_input_routes=0; run_structure=0; shift ;;
+    --fast-path-only) run_quality=0; run_scaling=0; run_input_routes=0; run_structure=0; shift ;;
+    --input-routes-only) run_quality=0; run_scaling=0; run_fast_path=0; run_structure=0; shift ;;
+    --structure-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; shift ;;
+    --report-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; shift ;;
     --meshes) meshes="$2"; shift 2 ;;
     --time-limit) time_limit="$2"; shift 2 ;;
     --output) output="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,36p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,44p' "$0"; exit 0 ;;
     *) echo "run_benchmarks.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -256,6 +266,33 @@ if [ "$run_input_routes" = 1 ]; then
   mv "$results/input_routes.md.partial" "$results/input_routes.md"
 fi
 
+# === Structure (issue 47): the pruned skeleton of each quality mesh against the unpruned skeleton of
+# its perturbed copies (a rotation written with 6 digits, 3 noisy copies) and the other way round, at
+# the tool's default pruning level and at each level of a scan, beside the unpruned and MCF
+# Hausdorff distances, and the time of the structure steps. The script prints the whole section, with
+# its own date line; it needs NumPy and SciPy (Debian's interpreter).
+if [ "$run_structure" = 1 ]; then
+  echo "== structure" >&2
+  for package in python3-numpy python3-scipy; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" && continue
+    sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+    $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "$package" >/dev/null
+  done
+  python_with_numpy=/usr/bin/python3
+  [ -x "$python_with_numpy" ] || python_with_numpy=python3
+  structure_meshes=()
+  for m in $meshes; do
+    case "$m" in
+      */*|*.off) structure_meshes+=("$m") ;;
+      *) structure_meshes+=("$mesh_dir/$m.off") ;;
+    esac
+  done
+  "$python_with_numpy" "$here/structure_benchmark.py" --tool "$bin/skeletonize" --quality "$bin/mcs_quality_evaluation" \
+    --data "$(cache_value MCS_DATA_DIR)" --work "$build/structure_benchmark" --meshes "${structure_meshes[*]}" \
+    > "$results/structure.md.partial"
+  mv "$results/structure.md.partial" "$results/structure.md"
+fi
+
 # === Report.
 cpu="$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)"
 cores="$(nproc)"
@@ -286,6 +323,21 @@ else
     input_routes="$(printf '%s\n%s\n\n%s\n%s' "$input_routes_begin" \
       '## Input routes: open, multi-shell, soups and point clouds' \
       '_Not measured yet: run `run_benchmarks.sh --input-routes-only`._' "$input_routes_end")"
+  fi
+fi
+
+# The structure section, between its markers, chosen the same way.
+structure_begin='<!-- structure begin -->'
+structure_end='<!-- structure end -->'
+structure=""
+[ -f "$output" ] && structure="$(sed -n "/^$structure_begin\$/,/^$structure_end\$/p" "$output")"
+if [ -f "$results/structure.md" ] && { [ -z "$structure" ] || [ "$results/structure.md" -nt "$output" ]; }; then
+  structure="$(printf '%s\n' "$structure_begin"; cat "$results/structure.md"; printf '%s' "$structure_end")"
+else
+  if [ -z "$structure" ]; then
+    structure="$(printf '%s\n%s\n\n%s\n%s' "$structure_begin" \
+      '## Structure: the pruned skeleton under perturbation, and the default pruning level' \
+      '_Not measured yet: run `run_benchmarks.sh --structure-only`._' "$structure_end")"
   fi
 fi
 
@@ -437,6 +489,8 @@ full resolution" (\`--proxy-vertex-count 0\`).
 $(section "$results/proxy.md" "$results/proxy.date")
 
 $input_routes
+
+$structure
 EOF
 } > "$tmp"
 mv "$tmp" "$output"
