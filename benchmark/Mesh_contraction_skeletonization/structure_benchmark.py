@@ -31,15 +31,16 @@
 # rotated back by the inverse rotation before the comparison: a rotation keeps distances, so this is
 # the comparison in the rotated frame, up to the 6-digit rounding of the copy (relative 5e-6).
 #
-# Time: on the 16 clean meshes, the tool's `total_seconds` with and without `--prune` (the best of
-# --repeat runs each) and the pipeline's stage seconds (contraction, surgery, refinement) of the same
-# runs; the steps the tool adds after the pipeline (branches, pruning, root, bone skeleton, which it
-# computes with or without --prune) are the difference between the total and the stages.
+# Time: on the 16 clean meshes, the tool's `total_seconds` with and without `--prune` (the run with
+# the smallest total of --repeat runs each), and of the --prune run the pipeline's stage seconds
+# (contraction, surgery, refinement) and the JSON's `structure_seconds` (branches, pruning, root,
+# bone skeleton, which the tool computes with or without --prune), and their ratio (target of issue
+# 47: under 5%).
 #
 # usage: structure_benchmark.py [--tool build/bin/skeletonize] [--quality build/bin/mcs_quality_evaluation]
 #                               [--data build/data] [--work build/structure_benchmark]
 #                               [--levels 0,0.002,...] [--meshes "elephant hand ..."] [--no-mcf]
-#                               [--repeat 3] [--compare skelcompare.py] [--output RESULTS.md]
+#                               [--repeat 3] [--compare skelcompare.py] [--reuse] [--output RESULTS.md]
 #                               [--report-only]
 # Prints the Markdown section on stdout; with --output FILE, also writes it into FILE between the
 # markers <!-- structure begin --> and <!-- structure end --> (replacing what is there, or appended at
@@ -67,7 +68,7 @@ END = "<!-- structure end -->"
 
 MESHES = ["elephant", "armadillo", "camel", "man", "dino", "elk", "hand", "bull", "cow", "homer", "knot",
           "eight", "bones", "fandisk", "triceratops", "femur"]
-LEVELS = [0.0, 0.002, 0.005, 0.01, 0.02, 0.03, 0.05, 0.1]
+LEVELS = [0.0, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
 VARIANTS = ["rot6", "noise1", "noise2", "noise3"]
 TOLERANCE = 2.0        # % of the diagonal
 NOISE = 0.5            # mean edge lengths
@@ -200,8 +201,14 @@ def branch_count(nodes, edges):
     return count
 
 
-def run_tool(tool, mesh, out, extra=()):
-    """The tool's JSON document, or None (with the reason on stderr)."""
+def run_tool(tool, mesh, out, extra=(), reuse=False):
+    """The tool's JSON document, or None (with the reason on stderr). reuse: an output newer than the
+    tool and the mesh is read instead of running again (--reuse)."""
+    if reuse and os.path.exists(out) and os.path.getmtime(out) > max(os.path.getmtime(tool), os.path.getmtime(mesh)):
+        try:
+            return json.load(open(out))
+        except ValueError:
+            pass
     if os.path.exists(out):
         os.remove(out)
     p = subprocess.run(["nice", tool, mesh, "--quiet", "--json", out] + list(extra), stdout=subprocess.PIPE,
@@ -304,6 +311,30 @@ def branches_of(doc):
     return branch_count(s["nodes"], s["edges"])
 
 
+def longest_removed(unpruned, pruned, mesh):
+    """The longest branch of the unpruned skeleton whose terminal is no node of the pruned one (the
+    pruning keeps the nodes it does not remove where they were): (length in % of M's diagonal, share
+    of M's input vertices in %), or None."""
+    kept = {tuple(n["position"]) for n in pruned["skeleton"]["nodes"]}
+    nodes = unpruned["skeleton"]["nodes"]
+    degree = [0] * len(nodes)
+    for a, b in unpruned["skeleton"]["edges"]:
+        degree[a] += 1
+        degree[b] += 1
+    V = read_off(mesh)[0]
+    diag = float(np.linalg.norm(V.max(0) - V.min(0)))
+    best = None
+    for br in unpruned["skeleton"].get("branches", []):
+        ends = [br["nodes"][0], br["nodes"][-1]]
+        if br.get("is_cycle") or not any(degree[e] == 1 and tuple(nodes[e]["position"]) not in kept for e in ends):
+            continue
+        own = br["nodes"] if all(degree[e] < 3 for e in ends) else [k for k in br["nodes"] if degree[k] < 3]
+        share = 100. * sum(len(nodes[k]["vertices"]) for k in own) / len(V)
+        item = (100. * br["length"] / diag, share)
+        best = item if best is None or item > best else best
+    return best
+
+
 def stage_seconds(doc):
     return sum(float(doc.get(k, {}).get("seconds", 0.)) for k in ("contraction", "surgery", "refinement"))
 
@@ -312,6 +343,11 @@ def measure_mesh(name, path, options, compare, work):
     """Every number of one mesh: per level the worst one-sided distances, the branch counts, the
     unpruned and MCF Hausdorff distances."""
     copies = make_copies(name, path, work)
+    # skelcompare.py reads the mesh only for its diagonal, and reads no COFF (the dino): it is given a
+    # plain OFF copy of M, the same coordinates to the last bit
+    plain = os.path.join(work, "meshes", name + "_M.off")
+    if not os.path.exists(plain):
+        write_off(plain, *read_off(path), "%.17g")
     out = os.path.join(work, "out")
     os.makedirs(out, exist_ok=True)
     runs = {}   # (variant, tag) -> file in M's frame
@@ -323,7 +359,7 @@ def measure_mesh(name, path, options, compare, work):
     for variant, mesh, R in sources:
         for tag, extra in tags:
             raw = os.path.join(out, "%s_%s_%s.json" % (name, variant, tag))
-            doc = run_tool(options.tool, mesh, raw, extra)
+            doc = run_tool(options.tool, mesh, raw, extra, options.reuse)
             if doc is None:
                 r["failed"].append("%s %s" % (variant, tag))
                 continue
@@ -337,32 +373,30 @@ def measure_mesh(name, path, options, compare, work):
             if (v, "unpruned") not in runs or ("M", tag) not in runs or (v, tag) not in runs:
                 continue
             # pruned M -> unpruned M'
-            d1 = compare(path, runs["M", tag], runs[v, "unpruned"])["ours_to_gt_max"]
+            d1 = compare(plain, runs["M", tag], runs[v, "unpruned"])["ours_to_gt_max"]
             # pruned M' -> unpruned M
-            d2 = compare(path, runs[v, tag], runs["M", "unpruned"])["ours_to_gt_max"]
+            d2 = compare(plain, runs[v, tag], runs["M", "unpruned"])["ours_to_gt_max"]
             a.append((d1, v))
             b.append((d2, v))
         if ("M", tag) not in docs:
             continue
         entry = {"branches": branches_of(docs["M", tag]),
+                 "rot6": max((d for d, v in a + b if v == "rot6"), default=None),
+                 "longest_removed": longest_removed(docs["M", "unpruned"], docs["M", tag], path),
                  "branches_copies": [branches_of(docs[v, tag]) for v in VARIANTS if (v, tag) in docs],
                  "nodes": len(docs["M", tag]["skeleton"]["nodes"]),
                  "m_to_copy": max(a) if a else None, "copy_to_m": max(b) if b else None,
                  "copies": len(a)}
-        pruning = docs["M", tag].get("pruning") or docs["M", tag]["skeleton"].get("pruning")
-        if isinstance(pruning, dict):
-            entry["pruning"] = {k: v for k, v in pruning.items() if not isinstance(v, list)}
-            removed = pruning.get("removed") or pruning.get("removed_branches")
-            if isinstance(removed, list):
-                entry["removed"] = removed
-        level = docs["M", tag].get("parameters", {}).get("prune_level")
-        if level is None and isinstance(pruning, dict):
-            level = pruning.get("level", pruning.get("volume_fraction"))
-        entry["level"] = level
+        # the JSON's "pruning": applied, volume_fraction (the level in effect), removed_branches
+        pruning = docs["M", tag].get("pruning") or {}
+        applied = bool(pruning.get("applied"))
+        entry["level"] = float(pruning["volume_fraction"]) if applied and "volume_fraction" in pruning else 0.0
+        entry["removed"] = int(pruning.get("removed_branches", 0)) if applied else 0
+        entry["removed_copies"] = [int((docs[v, tag].get("pruning") or {}).get("removed_branches", 0))
+                                   if (docs[v, tag].get("pruning") or {}).get("applied") else 0
+                                   for v in VARIANTS if (v, tag) in docs]
         r["levels"][tag] = entry
     u = r["levels"].get("unpruned")
-    if u:
-        u["level"] = 0.0
     # the full Hausdorff distance, unpruned against unpruned, is the larger of the two at "unpruned"
     if u and u["m_to_copy"]:
         r["hausdorff"] = max(u["m_to_copy"], u["copy_to_m"])
@@ -387,7 +421,7 @@ def measure_mesh(name, path, options, compare, work):
                     continue
                 vfile = rotated_back(s[0], s[1], copies[v][1] if copies[v][1] is not None else np.eye(3),
                                      os.path.join(out, "%s_%s_mcf.json" % (name, v)))
-                c = compare(path, vfile, mfile)
+                c = compare(plain, vfile, mfile)
                 d = max(c["ours_to_gt_max"], c["gt_to_ours_max"])
                 worst = d if worst is None else max(worst, d)
             r["mcf"] = worst
@@ -396,7 +430,8 @@ def measure_mesh(name, path, options, compare, work):
 
 
 def measure_time(name, path, options, work):
-    """Best of --repeat runs of the tool on M without and with --prune: total_seconds and the stages."""
+    """Best of --repeat runs of the tool on M without and with --prune: (total_seconds, the stages'
+    seconds, structure_seconds) of the run with the smallest total."""
     out = os.path.join(work, "out", "%s_time.json" % name)
     best = {}
     for _ in range(options.repeat):
@@ -406,7 +441,7 @@ def measure_time(name, path, options, work):
                 continue
             total, stages = float(doc["total_seconds"]), stage_seconds(doc)
             if tag not in best or total < best[tag][0]:
-                best[tag] = (total, stages)
+                best[tag] = (total, stages, float(doc.get("structure_seconds", 0.)))
     return best
 
 
@@ -491,7 +526,8 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
     out.append("""Columns:
 - **vertices**: of M. **branches unpruned / default**: branches of M's skeleton (maximal chains
   between junctions and terminals, `skeleton.branches` in the JSON) without pruning and with
-  `--prune`; in parentheses the range over the 4 copies where it differs.
+  `--prune`; in parentheses the range over the 4 copies where it differs. **removed**: the branches
+  the default pruning removed from M's skeleton (the JSON's `pruning.removed_branches`).
 - **pruned M -> M'** and **pruned M' -> M** (%% of the diagonal): the worst over the 4 copies of the
   one-sided Hausdorff distance from the pruned skeleton of one to the unpruned skeleton of the
   other, with the copy that gives it.
@@ -508,7 +544,7 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
         L = r["levels"]
         u, d = L.get("unpruned"), L.get("default")
         if not u or not d:
-            rows.append([r["name"], str(r.get("vertices", "-"))] + ["-"] * 7)
+            rows.append([r["name"], str(r.get("vertices", "-"))] + ["-"] * 8)
             notes.append("- %s: the tool failed on %s" % (r["name"], ", ".join(r["failed"])))
             continue
 
@@ -522,13 +558,13 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
         elif r.get("mcf_missing"):
             notes.append("- %s: MCF failed on %s (its column is the worst of the other copies)" %
                          (r["name"], "; ".join(r["mcf_missing"])))
-        rows.append([r["name"], str(r["vertices"]), count(u), count(d), dist_cell(d["m_to_copy"]),
+        rows.append([r["name"], str(r["vertices"]), count(u), count(d), str(d["removed"]), dist_cell(d["m_to_copy"]),
                      dist_cell(d["copy_to_m"]), "yes" if passes(d) else "**no**",
                      dist_cell(max(u["m_to_copy"], u["copy_to_m"])) if u["m_to_copy"] else "-",
                      "%.2f" % mcf if isinstance(mcf, float) else "-"])
         if r["failed"]:
             notes.append("- %s: the tool failed on %s" % (r["name"], ", ".join(r["failed"])))
-    out += table(["mesh", "vertices", "branches unpruned", "branches default", "pruned M -> M' (%)",
+    out += table(["mesh", "vertices", "branches unpruned", "branches default", "removed", "pruned M -> M' (%)",
                   "pruned M' -> M (%)", "pass", "full Hausdorff, unpruned (%)", "MCF full Hausdorff (%)"], rows)
     n_pass = sum(1 for r in results if passes(r["levels"].get("default")))
     out.append("")
@@ -543,47 +579,56 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
     out.append("")
     out.append("""Per level (`--prune-level F`, a fraction of the skeleton's total volume, the sum of r^3 over its
 nodes: terminal branches are removed, smallest volume first, while the smallest is below F times the
-total; level 0 is the unpruned skeleton): **meshes passing** the criterion (of %d), those that fail;
-**branches** of the 16 skeletons of M together, **removed**: how many fewer than unpruned (a removal
-can join the two chains left at its junction into one, so this can exceed the removals); **largest
-removed** : the mesh whose branch count fell most, and how much; **worst M -> M'** and **worst M' -> M**:
-the largest of the per-mesh worst distances.""" % len(results))
+total; level 0 is the unpruned skeleton): **meshes passing** the criterion (of %d) and those that
+fail; **passing, rotation only**: the meshes that meet the criterion on the rotated copy `rot6` (the
+noisy copies left out); **branches**: of the %d skeletons of M together; **removed**: the branches the pruning removed
+from them (the JSON's `pruning.removed_branches`; a removal can join the two chains left at its
+junction into one, so the branch count can fall by more); **most removed**: the mesh that lost most
+branches, and how many; **longest removed branch**: of the branches of the unpruned skeletons
+that the level removes (those whose terminal is gone), the longest, as %% of the diagonal, with the
+share of the mesh's vertices its nodes stand for, and the mesh (what a person would call a limb is long
+against its thickness: a finger, a tail); **worst M -> M'** and **worst M' -> M**: the largest of the per-mesh worst
+distances (%% of the diagonal).""" % (len(results), len(results)))
     out.append("")
     rows = []
     for level in levels:
         tag = "unpruned" if level == 0 else level_tag(level)
-        entries = [(r["name"], r["levels"].get(tag), r["levels"].get("unpruned")) for r in results]
-        ok = [n for n, e, u in entries if passes(e)]
-        bad = [n for n, e, u in entries if not passes(e)]
-        branches = sum(e["branches"] for n, e, u in entries if e)
-        removed = [(u["branches"] - e["branches"], n) for n, e, u in entries if e and u]
+        entries = [(r["name"], r["levels"].get(tag)) for r in results]
+        ok = [n for n, e in entries if passes(e)]
+        bad = [n for n, e in entries if not passes(e)]
+        branches = sum(e["branches"] for n, e in entries if e)
+        removed = [(e["removed"], n) for n, e in entries if e]
         top = max(removed) if removed else (0, "-")
-        w1 = max((e["m_to_copy"][0] for n, e, u in entries if e and e["m_to_copy"]), default=None)
-        w2 = max((e["copy_to_m"][0] for n, e, u in entries if e and e["copy_to_m"]), default=None)
-        rows.append(["%g" % level, str(len(ok)), ", ".join(bad) or "none", str(branches),
+        rot = sum(1 for n, e in entries if e and e.get("rot6") is not None and e["rot6"] <= TOLERANCE)
+        gone = [(e["longest_removed"], n) for n, e in entries if e and e.get("longest_removed")]
+        top_gone = max(gone) if gone else None
+        w1 = max((e["m_to_copy"][0] for n, e in entries if e and e["m_to_copy"]), default=None)
+        w2 = max((e["copy_to_m"][0] for n, e in entries if e and e["copy_to_m"]), default=None)
+        rows.append(["%g" % level, str(len(ok)), str(rot), ", ".join(bad) or "none", str(branches),
                      str(sum(x for x, _ in removed)), "%s (%d)" % (top[1], top[0]) if top[0] else "-",
+                     "%.1f%%, %.1f%% of the vertices (%s)" % (top_gone[0][0], top_gone[0][1], top_gone[1]) if top_gone else "-",
                      "%.2f" % w1 if w1 is not None else "-", "%.2f" % w2 if w2 is not None else "-"])
-    out += table(["level", "meshes passing", "failing", "branches", "removed", "most removed",
+    out += table(["level", "meshes passing", "passing, rotation only", "failing", "branches", "removed", "most removed",
+                  "longest removed branch",
                   "worst M -> M' (%)", "worst M' -> M (%)"], rows)
     out.append("")
 
     # --- per mesh branch counts over the levels
-    out.append("Branches of each mesh's skeleton (M) per level:")
+    out.append("""Per mesh and level: the branches of M's skeleton, and in parentheses the larger of the two worst
+one-sided distances (%% of the diagonal); \\* where the mesh fails the criterion (above %g%%).""" % TOLERANCE)
     out.append("")
     rows = []
     for r in results:
         cells = [r["name"]]
         for level in levels:
             e = r["levels"].get("unpruned" if level == 0 else level_tag(level))
-            if not e:
+            if not e or e["m_to_copy"] is None:
                 cells.append("-")
                 continue
-            mark = "" if passes(e) else "*"
-            cells.append("%d%s" % (e["branches"], mark))
+            worst = max(e["m_to_copy"][0], e["copy_to_m"][0])
+            cells.append("%d (%.1f)%s" % (e["branches"], worst, "" if passes(e) else "\\*"))
         rows.append(cells)
     out += table(["mesh"] + ["%g" % l for l in levels], rows)
-    out.append("")
-    out.append("\\* the mesh fails the criterion at that level.")
     out.append("")
 
     # --- time
@@ -591,37 +636,31 @@ the largest of the per-mesh worst distances.""" % len(results))
     if t:
         out.append("### Time of the structure steps")
         out.append("")
-        out.append("""The tool on the 16 clean meshes, the best of %d runs each without and with `--prune`:
-**total** is the JSON's `total_seconds`, **stages** the sum of its contraction, surgery and
-refinement seconds (the pipeline), **after** the difference (reading, repairs and the steps after the
-pipeline: branches, pruning, root and bone skeleton, which the tool computes with or without
-`--prune`), **ratio** after over stages.""" % state.get("repeat", 1))
+        out.append("""The tool on the clean meshes, the best of %d runs each (smallest `total_seconds`) without and
+with `--prune`: **total** and **total, --prune**: the JSON's `total_seconds`; **pipeline**: the sum of
+its contraction, surgery and refinement seconds (of the `--prune` run); **structure**: its
+`structure_seconds` (branches, pruning, root, bone skeleton: computed with or without `--prune`), and
+**structure / pipeline**. The last row sums the meshes.""" % state.get("repeat", 1))
         out.append("")
         rows = []
-        sums = {"unpruned": [0., 0.], "prune": [0., 0.]}
+        sums = [0.] * 4
         for r in results:
             b = t.get(r["name"], {})
-            cells = [r["name"]]
-            for tag in ("unpruned", "prune"):
-                if tag not in b:
-                    cells += ["-"] * 4
-                    continue
-                total, stages = b[tag]
-                sums[tag][0] += total
-                sums[tag][1] += stages
-                cells += ["%.3f" % total, "%.3f" % stages, "%.3f" % (total - stages),
-                          "%.1f%%" % (100 * (total - stages) / stages) if stages > 0 else "-"]
-            rows.append(cells)
-        cells = ["all 16"]
-        for tag in ("unpruned", "prune"):
-            total, stages = sums[tag]
-            cells += ["%.3f" % total, "%.3f" % stages, "%.3f" % (total - stages),
-                      "%.1f%%" % (100 * (total - stages) / stages) if stages > 0 else "-"]
-        rows.append(cells)
-        out += table(["mesh", "total (s)", "stages (s)", "after (s)", "ratio", "total, --prune (s)",
-                      "stages (s)", "after (s)", "ratio"], rows)
+            if "unpruned" not in b or "prune" not in b:
+                rows.append([r["name"]] + ["-"] * 5)
+                continue
+            values = [b["unpruned"][0], b["prune"][0], b["prune"][1], b["prune"][2]]
+            sums = [x + y for x, y in zip(sums, values)]
+            rows.append([r["name"]] + ["%.3f" % x for x in values] +
+                        ["%.2f%%" % (100 * values[3] / values[2]) if values[2] > 0 else "-"])
+        rows.append(["all"] + ["%.3f" % x for x in sums] +
+                    ["%.2f%%" % (100 * sums[3] / sums[2]) if sums[2] > 0 else "-"])
+        out += table(["mesh", "total (s)", "total, --prune (s)", "pipeline (s)", "structure (s)",
+                      "structure / pipeline"], rows)
         out.append("")
     return "\n".join(out)
+
+
 
 
 def write_section(path, section):
@@ -653,6 +692,8 @@ def main():
     p.add_argument("--meshes", default=" ".join(MESHES), help="quality meshes (names in the data set)")
     p.add_argument("--no-mcf", action="store_true", help="do not run CGAL's MCF")
     p.add_argument("--repeat", type=int, default=3, help="runs per mesh and mode for the time table (0: none)")
+    p.add_argument("--reuse", action="store_true",
+                   help="read the tool's outputs of an earlier run where newer than the tool and the mesh")
     p.add_argument("--output", help="also write the section into this file, between its markers")
     p.add_argument("--report-only", action="store_true",
                    help="run nothing: the section from the last run's results (WORK/results.json)")
@@ -678,7 +719,11 @@ def main():
         name = os.path.splitext(os.path.basename(path))[0]
         print("== %s" % name, file=sys.stderr)
         start = time.time()
-        results.append(measure_mesh(name, path, options, compare, work))
+        try:
+            results.append(measure_mesh(name, path, options, compare, work))
+        except Exception as e:   # a result to report, the run goes on
+            print("   failed: %r" % e, file=sys.stderr)
+            results.append({"name": name, "levels": {}, "failed": ["the benchmark (%s)" % e]})
         if options.repeat > 0:
             times[name] = measure_time(name, path, options, work)
         print("   %.0f s" % (time.time() - start), file=sys.stderr)
