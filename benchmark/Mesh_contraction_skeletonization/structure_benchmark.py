@@ -68,7 +68,7 @@ END = "<!-- structure end -->"
 
 MESHES = ["elephant", "armadillo", "camel", "man", "dino", "elk", "hand", "bull", "cow", "homer", "knot",
           "eight", "bones", "fandisk", "triceratops", "femur"]
-LEVELS = [0.0, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
+LEVELS = [0.0, 0.00005, 0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1]
 VARIANTS = ["rot6", "noise1", "noise2", "noise3"]
 TOLERANCE = 2.0        # % of the diagonal
 NOISE = 0.5            # mean edge lengths
