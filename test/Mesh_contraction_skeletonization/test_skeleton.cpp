@@ -2585,8 +2585,9 @@ BOOST_AUTO_TEST_CASE(pruning_keeps_cycles_and_components)
   BOOST_TEST(std::count_if(b.begin(), b.end(), [](const CGAL::Skeleton_branch& x) { return x.is_cycle; }) == 1);
 }
 
-// A k-armed star (generated, contracted, refined): k arms at a small level, the smallest lost first
-// as the level grows (each level's removals extend the previous one's), every vertex in one node.
+// A k-armed star (generated, contracted, refined): k arms at a small level and at the default level,
+// the smallest lost first as the level grows (each level's removals extend the previous one's),
+// every vertex in one node.
 BOOST_DATA_TEST_CASE(star_pruning_sequence, bdata::make(std::vector<std::size_t>{3, 5}), k)
 {
   const Pipeline& p = pipeline("gen:star" + std::to_string(k));
@@ -2616,6 +2617,11 @@ BOOST_DATA_TEST_CASE(star_pruning_sequence, bdata::make(std::vector<std::size_t>
                                 << CGAL::skeleton_branches(s).size() << " branches, " << terminal_count(s) << " terminals");
     previous = r.removed;
   }
+  // the default level keeps every arm: an arm is a limb, not noise
+  Skeleton s = p.refined;
+  const CGAL::Skeleton_pruning_result r = CGAL::prune_skeleton(s, CGAL::default_skeleton_pruning_level());
+  BOOST_TEST(r.removed.empty());
+  BOOST_TEST(terminal_count(s) == k);
 }
 
 // Section 8.2: the root of a star, by the contraction paths' volumes, is at its centre (the ball of

@@ -287,13 +287,15 @@ struct Skeleton_pruning_level
 /// \ingroup PkgMeshContractionSkeletonizationRef
 ///
 /// The pruning level that removes what is noise and keeps the limbs: terminal branches whose volume
-/// is below 1% of the skeleton's total volume (`Skeleton_pruning_level::volume_fraction = 0.01`, no
-/// branch limit). How it was chosen: the manual's section on the skeleton's structure and the
-/// "Structure" section of the benchmark report (RESULTS.md).
+/// is below 0.005% of the skeleton's total volume (`Skeleton_pruning_level::volume_fraction =
+/// 5e-5`, no branch limit). On \cgal's 16 quality meshes it removes 11 spurs of 1 to 3 nodes; the
+/// thinnest limbs (a dinosaur's fingers) are at 1e-4 and a camel's tail at 1e-3, so no larger
+/// level is safe. How it was chosen: the manual's section on pruning and the "Structure" section of
+/// the benchmark report (RESULTS.md).
 inline Skeleton_pruning_level default_skeleton_pruning_level()
 {
   Skeleton_pruning_level level;
-  level.volume_fraction = 0.01;
+  level.volume_fraction = 5e-5;
   return level;
 }
 
