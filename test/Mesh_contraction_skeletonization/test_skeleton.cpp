@@ -2637,8 +2637,12 @@ BOOST_DATA_TEST_CASE(root_of_a_star_is_its_centre, bdata::make(std::vector<std::
     BOOST_TEST(v.second >= 0.);
     sum += v.second;
   }
-  // the paths fill the volume roughly: the star's volume is about 4/3 pi + k * pi 0.25^2 * 1.5
-  const double expected = 4. / 3. * pi + double(k) * pi * 0.0625 * 1.5;
+  // the paths fill the volume roughly: the star's volume is about 4/3 pi + k * pi 0.25^2 * 1.5, in
+  // units of the bounding-box diagonal cubed
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(*p.mesh);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin())
+                                    + CGAL::square(box.zmax() - box.zmin()));
+  const double expected = (4. / 3. * pi + double(k) * pi * 0.0625 * 1.5) / (diagonal * diagonal * diagonal);
   BOOST_TEST(sum > 0.3 * expected, "summed path volumes " << sum << " vs the star's " << expected);
   BOOST_TEST(sum < 3. * expected, "summed path volumes " << sum << " vs the star's " << expected);
   const std::size_t root = CGAL::skeleton_root(p.refined, volumes);

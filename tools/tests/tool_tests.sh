@@ -353,6 +353,10 @@ for name, s in (("e_1e-9.json", 1e-9), ("e_1e9.json", 1e9), ("e_1e-120.json", 1e
         d = math.dist([x / s for x in a["position"]], b["position"])
         assert d < 1e-3 * 6, (name, d)  # 6: the ellipsoid's diameter; measured: 7e-5 of it
         assert abs(a["radius"] / s - b["radius"]) < 1e-6, name
+    # the structure too: the root and the path volumes (in units of the diagonal cubed) at any scale
+    assert sk["root"] == ref["root"], (name, sk["root"], ref["root"])
+    for a, b in zip(sk["branches"], ref["branches"]):
+        assert a["nodes"] == b["nodes"] and abs(a["path_volume"] - b["path_volume"]) < 1e-9, name
 EOF
   ;;
 components)

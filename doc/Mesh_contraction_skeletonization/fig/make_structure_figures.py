@@ -19,7 +19,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from make_step_figures import WIDTH, frame, read_off  # noqa: E402
 
 CAPTION = 30  # pixels below a panel
-LEVELS = [0.05, 0.2]  # the --prune-level fractions after the unpruned skeleton and the default
+LEVELS = [0.002, 0.05]  # the --prune-level fractions after the unpruned skeleton and the default
 ORANGE, PURPLE = 'rgb(240,140,0)', 'rgb(150,40,170)'
 
 
