@@ -385,6 +385,7 @@ def measure_mesh(name, path, options, compare, work):
                  "longest_removed": longest_removed(docs["M", "unpruned"], docs["M", tag], path),
                  "branches_copies": [branches_of(docs[v, tag]) for v in VARIANTS if (v, tag) in docs],
                  "nodes": len(docs["M", tag]["skeleton"]["nodes"]),
+                 "joints": len((docs["M", tag].get("bone_skeleton") or {}).get("joints", [])),
                  "m_to_copy": max(a) if a else None, "copy_to_m": max(b) if b else None,
                  "copies": len(a)}
         # the JSON's "pruning": applied, volume_fraction (the level in effect), removed_branches
@@ -528,6 +529,8 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
   between junctions and terminals, `skeleton.branches` in the JSON) without pruning and with
   `--prune`; in parentheses the range over the 4 copies where it differs. **removed**: the branches
   the default pruning removed from M's skeleton (the JSON's `pruning.removed_branches`).
+  **joints**: of M's bone skeleton (`bone_skeleton.joints`, made of the skeleton pruned at the
+  default level, down-sampled at 20 degrees).
 - **pruned M -> M'** and **pruned M' -> M** (%% of the diagonal): the worst over the 4 copies of the
   one-sided Hausdorff distance from the pruned skeleton of one to the unpruned skeleton of the
   other, with the copy that gives it.
@@ -544,7 +547,7 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
         L = r["levels"]
         u, d = L.get("unpruned"), L.get("default")
         if not u or not d:
-            rows.append([r["name"], str(r.get("vertices", "-"))] + ["-"] * 8)
+            rows.append([r["name"], str(r.get("vertices", "-"))] + ["-"] * 9)
             notes.append("- %s: the tool failed on %s" % (r["name"], ", ".join(r["failed"])))
             continue
 
@@ -558,13 +561,14 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
         elif r.get("mcf_missing"):
             notes.append("- %s: MCF failed on %s (its column is the worst of the other copies)" %
                          (r["name"], "; ".join(r["mcf_missing"])))
-        rows.append([r["name"], str(r["vertices"]), count(u), count(d), str(d["removed"]), dist_cell(d["m_to_copy"]),
+        rows.append([r["name"], str(r["vertices"]), count(u), count(d), str(d["removed"]), str(d.get("joints", "-")),
+                     dist_cell(d["m_to_copy"]),
                      dist_cell(d["copy_to_m"]), "yes" if passes(d) else "**no**",
                      dist_cell(max(u["m_to_copy"], u["copy_to_m"])) if u["m_to_copy"] else "-",
                      "%.2f" % mcf if isinstance(mcf, float) else "-"])
         if r["failed"]:
             notes.append("- %s: the tool failed on %s" % (r["name"], ", ".join(r["failed"])))
-    out += table(["mesh", "vertices", "branches unpruned", "branches default", "removed", "pruned M -> M' (%)",
+    out += table(["mesh", "vertices", "branches unpruned", "branches default", "removed", "joints", "pruned M -> M' (%)",
                   "pruned M' -> M (%)", "pass", "full Hausdorff, unpruned (%)", "MCF full Hausdorff (%)"], rows)
     n_pass = sum(1 for r in results if passes(r["levels"].get("default")))
     out.append("")
