@@ -62,6 +62,9 @@ from scipy.spatial import cKDTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+# the report helpers that every benchmark script shares (beside this file)
+sys.path.insert(0, HERE)
+from report_section import code_label, machine, table, write_section  # noqa: E402
 TITLE = "## Input routes: open, multi-shell, soups and point clouds"
 BEGIN = "<!-- input routes begin -->"
 END = "<!-- input routes end -->"
@@ -640,14 +643,6 @@ def run_alpha(options, data, work):
     return results
 
 
-def table(header, rows, left=1):
-    """A Markdown table: the first left columns aligned left, the others right."""
-    out = ["| " + " | ".join(header) + " |",
-           "|" + "|".join("---" if i < left else "---:" for i in range(len(header))) + "|"]
-    out += ["| " + " | ".join(r) + " |" for r in rows]
-    return out
-
-
 def mean(values):
     values = [v for v in values if v is not None]
     return sum(values) / len(values) if values else None
@@ -739,36 +734,6 @@ runs' mean wall in the text below).""" % (len(alpha), ", ".join("%g" % a for a i
 
 
 # === Report.
-def code_label():
-    if os.environ.get("MCS_BENCHMARK_CODE_LABEL"):
-        return os.environ["MCS_BENCHMARK_CODE_LABEL"]
-    try:
-        head = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
-                              stderr=subprocess.DEVNULL, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "commit unknown"
-    label = "commit " + head
-    dirty = [d for d in ("include", "tools")
-             if subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", d], stdout=subprocess.PIPE,
-                               text=True).stdout.strip()]
-    if dirty:
-        label += " + uncommitted changes in " + " and ".join(d + "/" for d in dirty)
-    return label
-
-
-def machine():
-    cpu = "?"
-    try:
-        for line in subprocess.run(["lscpu"], stdout=subprocess.PIPE, text=True).stdout.splitlines():
-            if line.startswith("Model name:"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2 ** 30
-    return "%s, %d cores, %d GiB memory" % (cpu, os.cpu_count(), round(memory))
-
-
 def fmt(x, digits=2):
     return "-" if x is None else ("%.*f" % (digits, x))
 
@@ -974,22 +939,6 @@ points sampled on it (the last rows).""")
     return "\n".join(out) + "\n"
 
 
-def write_section(path, section):
-    block = BEGIN + "\n" + section + END + "\n"
-    text = open(path).read() if os.path.exists(path) else ""
-    if BEGIN in text and END in text:
-        a = text.index(BEGIN)
-        b = text.index(END) + len(END)
-        if text[b:b + 1] == "\n":
-            b += 1
-        text = text[:a] + block + text[b:]
-    else:
-        text = text.rstrip("\n") + ("\n\n" if text else "") + block
-    tmp = path + ".partial"
-    open(tmp, "w").write(text)
-    os.replace(tmp, path)
-
-
 def main():
     p = argparse.ArgumentParser(description="The command-line tool on open meshes, crossing shells, cracks, "
                                 "soups and point clouds (issue 45); prints a Markdown section of RESULTS.md.")
@@ -1026,7 +975,7 @@ def main():
     utc = lambda t: datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     built = os.path.getmtime(options.tool) if os.path.exists(options.tool) else None
     stamp = "%s on %s (the tool built %s), load average before the run: %s" % (
-        utc(time.time()), code_label(), utc(built) if built else "?", load)
+        utc(time.time()), code_label(ROOT), utc(built) if built else "?", load)
     cases = build_corpus(options.data, work, options.large)
     results = {}
     for case in cases:
@@ -1072,7 +1021,7 @@ def main():
 def finish(section, options):
     sys.stdout.write(section)
     if options.output:
-        write_section(options.output, section)
+        write_section(options.output, section, BEGIN, END)
         print("wrote the section into " + options.output, file=sys.stderr)
 
 

@@ -62,6 +62,9 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+# the report helpers that every benchmark script shares (beside this file)
+sys.path.insert(0, HERE)
+from report_section import code_label, machine, table, write_section  # noqa: E402
 TITLE = "## Structure: the pruned skeleton under perturbation, and the default pruning level"
 BEGIN = "<!-- structure begin -->"
 END = "<!-- structure end -->"
@@ -447,43 +450,6 @@ def measure_time(name, path, options, work):
 
 
 # === Report.
-def code_label():
-    if os.environ.get("MCS_BENCHMARK_CODE_LABEL"):
-        return os.environ["MCS_BENCHMARK_CODE_LABEL"]
-    try:
-        head = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
-                              stderr=subprocess.DEVNULL, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "commit unknown"
-    label = "commit " + head
-    dirty = [d for d in ("include", "tools")
-             if subprocess.run(["git", "-C", ROOT, "status", "--porcelain", "--", d], stdout=subprocess.PIPE,
-                               text=True).stdout.strip()]
-    if dirty:
-        label += " + uncommitted changes in " + " and ".join(d + "/" for d in dirty)
-    return label
-
-
-def machine():
-    cpu = "?"
-    try:
-        for line in subprocess.run(["lscpu"], stdout=subprocess.PIPE, text=True).stdout.splitlines():
-            if line.startswith("Model name:"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2 ** 30
-    return "%s, %d cores, %d GiB memory" % (cpu, os.cpu_count(), round(memory))
-
-
-def table(header, rows, left=1):
-    out = ["| " + " | ".join(header) + " |",
-           "|" + "|".join("---" if i < left else "---:" for i in range(len(header))) + "|"]
-    out += ["| " + " | ".join(r) + " |" for r in rows]
-    return out
-
-
 def dist_cell(d):
     """A worst distance (value, variant) as '1.23 (noise2)'."""
     if d is None:
@@ -665,24 +631,6 @@ its contraction, surgery and refinement seconds (of the `--prune` run); **struct
     return "\n".join(out)
 
 
-
-
-def write_section(path, section):
-    block = BEGIN + "\n" + section + END + "\n"
-    text = open(path).read() if os.path.exists(path) else ""
-    if BEGIN in text and END in text:
-        a = text.index(BEGIN)
-        b = text.index(END) + len(END)
-        if text[b:b + 1] == "\n":
-            b += 1
-        text = text[:a] + block + text[b:]
-    else:
-        text = text.rstrip("\n") + ("\n\n" if text else "") + block
-    tmp = path + ".partial"
-    open(tmp, "w").write(text)
-    os.replace(tmp, path)
-
-
 def main():
     p = argparse.ArgumentParser(description="Issue 47's stability criterion for the pruned skeleton and the "
                                 "scan of pruning levels; prints a Markdown section of RESULTS.md.")
@@ -716,7 +664,7 @@ def main():
     utc = lambda t: datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     built = os.path.getmtime(options.tool) if os.path.exists(options.tool) else None
     stamp = "%s on %s (the tool built %s), load average before the run: %s" % (
-        utc(time.time()), code_label(), utc(built) if built else "?", load)
+        utc(time.time()), code_label(ROOT), utc(built) if built else "?", load)
     results, times = [], {}
     for name in options.meshes.split():
         path = name if name.endswith(".off") else os.path.join(options.data, "meshes", name + ".off")
@@ -743,7 +691,7 @@ def main():
 def finish(section, options):
     sys.stdout.write(section)
     if options.output:
-        write_section(options.output, section)
+        write_section(options.output, section, BEGIN, END)
         print("wrote the section into " + options.output, file=sys.stderr)
 
 

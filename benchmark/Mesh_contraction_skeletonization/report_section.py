@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+# What the benchmark scripts that write a section of RESULTS.md share: the label of the code
+# measured, the machine, Markdown tables and the write of a section between its markers.
+import os
+import subprocess
+
+
+def code_label(root):
+    if os.environ.get("MCS_BENCHMARK_CODE_LABEL"):
+        return os.environ["MCS_BENCHMARK_CODE_LABEL"]
+    try:
+        head = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "commit unknown"
+    label = "commit " + head
+    dirty = [d for d in ("include", "tools")
+             if subprocess.run(["git", "-C", root, "status", "--porcelain", "--", d], stdout=subprocess.PIPE,
+                               text=True).stdout.strip()]
+    if dirty:
+        label += " + uncommitted changes in " + " and ".join(d + "/" for d in dirty)
+    return label
+
+
+def machine():
+    cpu = "?"
+    try:
+        for line in subprocess.run(["lscpu"], stdout=subprocess.PIPE, text=True).stdout.splitlines():
+            if line.startswith("Model name:"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    memory = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2 ** 30
+    return "%s, %d cores, %d GiB memory" % (cpu, os.cpu_count(), round(memory))
+
+
+def table(header, rows, left=1):
+    """A Markdown table: the first left columns aligned left, the others right."""
+    out = ["| " + " | ".join(header) + " |",
+           "|" + "|".join("---" if i < left else "---:" for i in range(len(header))) + "|"]
+    out += ["| " + " | ".join(r) + " |" for r in rows]
+    return out
+
+
+def write_section(path, section, begin, end):
+    """Writes `section` into the Markdown file `path` between the markers `begin` and `end`, replacing
+    what is there, or appends it; atomically (a partial file, then a rename)."""
+    block = begin + "\n" + section + end + "\n"
+    text = open(path).read() if os.path.exists(path) else ""
+    if begin in text and end in text:
+        a = text.index(begin)
+        b = text.index(end) + len(end)
+        if text[b:b + 1] == "\n":
+            b += 1
+        text = text[:a] + block + text[b:]
+    else:
+        text = text.rstrip("\n") + ("\n\n" if text else "") + block
+    tmp = path + ".partial"
+    open(tmp, "w").write(text)
+    os.replace(tmp, path)
