@@ -309,37 +309,24 @@ section() { # file date-file
   fi
 }
 
-# The input routes section, between its markers: the section already in the report (written by
-# input_routes_benchmark.py --output or by an earlier run) unless the raw output of this run or of
+# A section between its markers (the input routes, the structure): the one already in the report
+# (written by its script's --output or by an earlier run) unless the raw output of this run or of
 # the last one is newer, or the report has none.
-input_routes_begin='<!-- input routes begin -->'
-input_routes_end='<!-- input routes end -->'
-input_routes=""
-[ -f "$output" ] && input_routes="$(sed -n "/^$input_routes_begin\$/,/^$input_routes_end\$/p" "$output")"
-if [ -f "$results/input_routes.md" ] && { [ -z "$input_routes" ] || [ "$results/input_routes.md" -nt "$output" ]; }; then
-  input_routes="$(printf '%s\n' "$input_routes_begin"; cat "$results/input_routes.md"; printf '%s' "$input_routes_end")"
-else
-  if [ -z "$input_routes" ]; then
-    input_routes="$(printf '%s\n%s\n\n%s\n%s' "$input_routes_begin" \
-      '## Input routes: open, multi-shell, soups and point clouds' \
-      '_Not measured yet: run `run_benchmarks.sh --input-routes-only`._' "$input_routes_end")"
+# usage: marked_section NAME RAW_MARKDOWN TITLE OPTION
+marked_section() {
+  local begin="<!-- $1 begin -->" end="<!-- $1 end -->" section=""
+  [ -f "$output" ] && section="$(sed -n "/^$begin\$/,/^$end\$/p" "$output")"
+  if [ -f "$2" ] && { [ -z "$section" ] || [ "$2" -nt "$output" ]; }; then
+    section="$(printf '%s\n' "$begin"; cat "$2"; printf '%s' "$end")"
+  elif [ -z "$section" ]; then
+    section="$(printf '%s\n%s\n\n%s\n%s' "$begin" "$3" "_Not measured yet: run \`run_benchmarks.sh $4\`._" "$end")"
   fi
-fi
-
-# The structure section, between its markers, chosen the same way.
-structure_begin='<!-- structure begin -->'
-structure_end='<!-- structure end -->'
-structure=""
-[ -f "$output" ] && structure="$(sed -n "/^$structure_begin\$/,/^$structure_end\$/p" "$output")"
-if [ -f "$results/structure.md" ] && { [ -z "$structure" ] || [ "$results/structure.md" -nt "$output" ]; }; then
-  structure="$(printf '%s\n' "$structure_begin"; cat "$results/structure.md"; printf '%s' "$structure_end")"
-else
-  if [ -z "$structure" ]; then
-    structure="$(printf '%s\n%s\n\n%s\n%s' "$structure_begin" \
-      '## Structure: the pruned skeleton under perturbation, and the default pruning level' \
-      '_Not measured yet: run `run_benchmarks.sh --structure-only`._' "$structure_end")"
-  fi
-fi
+  printf '%s' "$section"
+}
+input_routes="$(marked_section "input routes" "$results/input_routes.md" \
+  '## Input routes: open, multi-shell, soups and point clouds' --input-routes-only)"
+structure="$(marked_section structure "$results/structure.md" \
+  '## Structure: the pruned skeleton under perturbation, and the default pruning level' --structure-only)"
 
 # The scaling curve (issue 5: "show the curve"), an SVG next to the report, drawn from the table.
 scaling_figure=""
