@@ -64,7 +64,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 # the report helpers that every benchmark script shares (beside this file)
 sys.path.insert(0, HERE)
-from report_section import code_label, machine, table, write_section  # noqa: E402
+from benchmark_common import code_label, machine, read_off, table, write_section  # noqa: E402
 TITLE = "## Structure: the pruned skeleton under perturbation, and the default pruning level"
 BEGIN = "<!-- structure begin -->"
 END = "<!-- structure end -->"
@@ -78,27 +78,6 @@ NOISE = 0.5            # mean edge lengths
 
 
 # === Meshes.
-def read_off(path):
-    """Vertices (n x 3) and triangles (m x 3, polygons fanned) of an ASCII OFF file (OFF, COFF, ...;
-    '#' comments; extra numbers after the coordinates or the indices ignored)."""
-    with open(path, errors="replace") as f:
-        lines = (l.split("#")[0].split() for l in f)
-        lines = [l for l in lines if l]
-    head = lines[0]
-    if not head[0].endswith("OFF"):
-        raise ValueError(path + ": not an OFF file")
-    counts = head[1:] if len(head) > 1 else lines[1]
-    first = 1 if len(head) > 1 else 2
-    nv, nf = int(counts[0]), int(counts[1])
-    V = np.array([[float(x) for x in l[:3]] for l in lines[first:first + nv]])
-    F = []
-    for l in lines[first + nv:first + nv + nf]:
-        k = int(l[0])
-        idx = [int(x) for x in l[1:1 + k]]
-        F += [(idx[0], idx[i], idx[i + 1]) for i in range(1, k - 1)]
-    return V, np.array(F, dtype=np.int64).reshape(-1, 3)
-
-
 def write_off(path, V, F, fmt):
     tmp = path + ".partial"
     with open(tmp, "w") as f:

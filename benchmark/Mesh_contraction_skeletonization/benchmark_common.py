@@ -1,8 +1,31 @@
 #!/usr/bin/env python3
-# What the benchmark scripts that write a section of RESULTS.md share: the label of the code
-# measured, the machine, Markdown tables and the write of a section between its markers.
+# What the benchmark scripts that write a section of RESULTS.md share: reading OFF meshes, the label
+# of the code measured, the machine, Markdown tables and the write of a section between its markers.
 import os
 import subprocess
+
+import numpy as np
+
+
+def read_off(path):
+    """Vertices (n x 3) and triangles (m x 3, polygons fanned) of an ASCII OFF file (OFF, COFF, ...;
+    '#' comments; extra numbers after the coordinates or the indices ignored)."""
+    with open(path, errors="replace") as f:
+        lines = (l.split("#")[0].split() for l in f)
+        lines = [l for l in lines if l]
+    head = lines[0]
+    if not head[0].endswith("OFF"):
+        raise ValueError(path + ": not an OFF file")
+    counts = head[1:] if len(head) > 1 else lines[1]
+    first = 1 if len(head) > 1 else 2
+    nv, nf = int(counts[0]), int(counts[1])
+    V = np.array([[float(x) for x in l[:3]] for l in lines[first:first + nv]])
+    F = []
+    for l in lines[first + nv:first + nv + nf]:
+        k = int(l[0])
+        idx = [int(x) for x in l[1:1 + k]]
+        F += [(idx[0], idx[i], idx[i + 1]) for i in range(1, k - 1)]
+    return V, np.array(F, dtype=np.int64).reshape(-1, 3)
 
 
 def code_label(root):
