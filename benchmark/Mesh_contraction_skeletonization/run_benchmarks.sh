@@ -247,20 +247,26 @@ if [ "$run_fast_path" = 1 ]; then
   fi
 fi
 
+# The Python scripts and the scorer they call need NumPy and SciPy: Debian's interpreter with Debian's
+# packages (installed here if missing); sets python_with_numpy.
+use_python_with_numpy() {
+  local package sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  for package in python3-numpy python3-scipy; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" && continue
+    $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "$package" >/dev/null
+  done
+  python_with_numpy=/usr/bin/python3
+  [ -x "$python_with_numpy" ] || python_with_numpy=python3
+}
+
 # === Input routes (issue 45): the command-line tool on open meshes, crossing shells, cracks, soups
 # and point clouds (a corpus generated in DIR/input_routes/ from the data set, and the data set's own
 # open and point-set files). The script prints the whole section, with its own date line. It needs
 # numpy and scipy: Debian's interpreter, which has them.
 if [ "$run_input_routes" = 1 ]; then
   echo "== input routes" >&2
-  # the script and the scorer it calls need Debian's NumPy and SciPy
-  for package in python3-numpy python3-scipy; do
-    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" && continue
-    sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-    $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "$package" >/dev/null
-  done
-  python_with_numpy=/usr/bin/python3
-  [ -x "$python_with_numpy" ] || python_with_numpy=python3
+  use_python_with_numpy
   "$python_with_numpy" "$here/input_routes_benchmark.py" --tool "$bin/skeletonize" --quality "$bin/mcs_quality_evaluation" \
     --data "$(cache_value MCS_DATA_DIR)" --work "$build/input_routes" "${input_routes_args[@]}" > "$results/input_routes.md.partial"
   mv "$results/input_routes.md.partial" "$results/input_routes.md"
@@ -273,13 +279,7 @@ fi
 # its own date line; it needs NumPy and SciPy (Debian's interpreter).
 if [ "$run_structure" = 1 ]; then
   echo "== structure" >&2
-  for package in python3-numpy python3-scipy; do
-    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" && continue
-    sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-    $sudo_cmd apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "$package" >/dev/null
-  done
-  python_with_numpy=/usr/bin/python3
-  [ -x "$python_with_numpy" ] || python_with_numpy=python3
+  use_python_with_numpy
   structure_meshes=()
   for m in $meshes; do
     case "$m" in
