@@ -59,6 +59,7 @@ import time
 import zlib
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -282,6 +283,35 @@ def skeleton_file(doc, R, path):
     return path
 
 
+def samples_along(P, chain, h):
+    """Points every h along the polyline through the nodes `chain` (nodes included), as skelcompare.py
+    samples an edge."""
+    out = [P[chain[0]][None, :]]
+    for a, b in zip(chain, chain[1:]):
+        n = max(1, int(np.ceil(np.linalg.norm(P[b] - P[a]) / h)))
+        t = np.linspace(0, 1, n + 1)[1:, None]
+        out.append(P[a] + t * (P[b] - P[a]))
+    return np.vstack(out)
+
+
+def missing_branches(doc_a, frame_a, frame_b, diagonal):
+    """The branches of skeleton A (its JSON's skeleton.branches; positions in M's frame from frame_a)
+    of which less than half lies within TOLERANCE % of the diagonal of skeleton B (frame_b): the
+    branches that one side has and the other lacks, whatever the distance of a single sample."""
+    def positions(path):
+        s = json.load(open(path))["skeleton"]
+        return np.array([n["position"] for n in s["nodes"]], dtype=float), s["edges"]
+    Pa, _ = positions(frame_a)
+    Pb, Eb = positions(frame_b)
+    h = 0.002 * diagonal
+    tree = cKDTree(np.vstack([samples_along(Pb, [a, b], h) for a, b in Eb] or [Pb]))
+    missing = 0
+    for branch in doc_a["skeleton"]["branches"]:
+        d = tree.query(samples_along(Pa, branch["nodes"], h))[0] / diagonal * 100
+        missing += int(np.mean(d <= TOLERANCE) < 0.5)
+    return missing
+
+
 def level_tag(level):
     return "level%g" % level
 
@@ -349,8 +379,11 @@ def measure_mesh(name, path, options, compare, work):
             runs[variant, tag] = skeleton_file(doc, R, os.path.join(out, "%s_%s_%s.frame.json" % (name, variant, tag)))
     if ("M", "unpruned") not in runs:
         return r
+    V, _ = read_off(path)
+    diagonal = float(np.linalg.norm(V.max(0) - V.min(0)))
     for tag in ["unpruned"] + [level_tag(l) for l in options.levels if l > 0] + ["default"]:
         a, b, worst_a, worst_b = [], [], None, None
+        missing_a, missing_b = [], []
         for v in VARIANTS:
             if (v, "unpruned") not in runs or ("M", tag) not in runs or (v, tag) not in runs:
                 continue
@@ -360,6 +393,9 @@ def measure_mesh(name, path, options, compare, work):
             d2 = compare(plain, runs[v, tag], runs["M", "unpruned"])["ours_to_gt_max"]
             a.append((d1, v))
             b.append((d2, v))
+            # whole branches: pruned M's branches that unpruned M' lacks, and the other way round
+            missing_a.append(missing_branches(docs["M", tag], runs["M", tag], runs[v, "unpruned"], diagonal))
+            missing_b.append(missing_branches(docs[v, tag], runs[v, tag], runs["M", "unpruned"], diagonal))
         if ("M", tag) not in docs:
             continue
         entry = {"branches": branches_of(docs["M", tag]),
@@ -368,6 +404,7 @@ def measure_mesh(name, path, options, compare, work):
                  "branches_copies": [branches_of(docs[v, tag]) for v in VARIANTS if (v, tag) in docs],
                  "nodes": len(docs["M", tag]["skeleton"]["nodes"]),
                  "joints": len((docs["M", tag].get("bone_skeleton") or {}).get("joints", [])),
+                 "missing": [max(missing_a, default=0), max(missing_b, default=0)],
                  "m_to_copy": max(a) if a else None, "copy_to_m": max(b) if b else None,
                  "copies": len(a)}
         # the JSON's "pruning": applied, volume_fraction (the level in effect), removed_branches
@@ -476,6 +513,9 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
   the default pruning removed from M's skeleton (the JSON's `pruning.removed_branches`).
   **joints**: of M's bone skeleton (`bone_skeleton.joints`, made of the skeleton pruned at the
   default level, down-sampled at 20 degrees).
+  **branches missing**: the worst over the copies of the number of branches of the pruned skeleton
+  of M of which less than half lies within the tolerance of the unpruned skeleton of M', and the same
+  from M' to M: a branch that one side has and the other lacks.
 - **pruned M -> M'** and **pruned M' -> M** (%% of the diagonal): the worst over the 4 copies of the
   one-sided Hausdorff distance from the pruned skeleton of one to the unpruned skeleton of the
   other, with the copy that gives it.
@@ -492,7 +532,7 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
         L = r["levels"]
         u, d = L.get("unpruned"), L.get("default")
         if not u or not d:
-            rows.append([r["name"], str(r.get("vertices", "-"))] + ["-"] * 9)
+            rows.append([r["name"], str(r.get("vertices", "-"))] + ["-"] * 10)
             notes.append("- %s: the tool failed on %s" % (r["name"], ", ".join(r["failed"])))
             continue
 
@@ -508,13 +548,14 @@ distances: the same as comparing in the rotated frame, up to the copy's 6-digit 
                          (r["name"], "; ".join(r["mcf_missing"])))
         rows.append([r["name"], str(r["vertices"]), count(u), count(d), str(d["removed"]), str(d.get("joints", "-")),
                      dist_cell(d["m_to_copy"]),
-                     dist_cell(d["copy_to_m"]), "yes" if passes(d) else "**no**",
+                     dist_cell(d["copy_to_m"]),
+                     "%d / %d" % tuple(d["missing"]) if "missing" in d else "-", "yes" if passes(d) else "**no**",
                      dist_cell(max(u["m_to_copy"], u["copy_to_m"])) if u["m_to_copy"] else "-",
                      "%.2f" % mcf if isinstance(mcf, float) else "-"])
         if r["failed"]:
             notes.append("- %s: the tool failed on %s" % (r["name"], ", ".join(r["failed"])))
     out += table(["mesh", "vertices", "branches unpruned", "branches default", "removed", "joints", "pruned M -> M' (%)",
-                  "pruned M' -> M (%)", "pass", "full Hausdorff, unpruned (%)", "MCF full Hausdorff (%)"], rows)
+                  "pruned M' -> M (%)", "branches missing", "pass", "full Hausdorff, unpruned (%)", "MCF full Hausdorff (%)"], rows)
     n_pass = sum(1 for r in results if passes(r["levels"].get("default")))
     out.append("")
     out.append("%d of %d meshes pass at the default level." % (n_pass, len(results)))
@@ -537,7 +578,11 @@ branches, and how many; **longest removed branch**: of the branches of the unpru
 that the level removes (those whose terminal is gone), the longest, as %% of the diagonal, with the
 share of the mesh's vertices its nodes stand for, and the mesh (what a person would call a limb is long
 against its thickness: a finger, a tail); **worst M -> M'** and **worst M' -> M**: the largest of the per-mesh worst
-distances (%% of the diagonal).""" % (len(results), len(results)))
+distances (%% of the diagonal); **branches missing**: summed over the meshes, the worst over the copies of
+the number of branches of one pruned skeleton of which less than half lies within %g%% of the other,
+unpruned skeleton (both directions added): branches that one side has and the other lacks, rather
+than one sample that moved; **meshes with none missing**: the meshes where that number is 0.""" % (
+        len(results), len(results), TOLERANCE))
     out.append("")
     rows = []
     for level in levels:
@@ -553,13 +598,15 @@ distances (%% of the diagonal).""" % (len(results), len(results)))
         top_gone = max(gone) if gone else None
         w1 = max((e["m_to_copy"][0] for n, e in entries if e and e["m_to_copy"]), default=None)
         w2 = max((e["copy_to_m"][0] for n, e in entries if e and e["copy_to_m"]), default=None)
+        missing = [sum(e["missing"]) for n, e in entries if e and "missing" in e]
         rows.append(["%g" % level, str(len(ok)), str(rot), ", ".join(bad) or "none", str(branches),
                      str(sum(x for x, _ in removed)), "%s (%d)" % (top[1], top[0]) if top[0] else "-",
                      "%.1f%%, %.1f%% of the vertices (%s)" % (top_gone[0][0], top_gone[0][1], top_gone[1]) if top_gone else "-",
-                     "%.2f" % w1 if w1 is not None else "-", "%.2f" % w2 if w2 is not None else "-"])
+                     "%.2f" % w1 if w1 is not None else "-", "%.2f" % w2 if w2 is not None else "-",
+                     str(sum(missing)) if missing else "-", str(missing.count(0)) if missing else "-"])
     out += table(["level", "meshes passing", "passing, rotation only", "failing", "branches", "removed", "most removed",
                   "longest removed branch",
-                  "worst M -> M' (%)", "worst M' -> M (%)"], rows)
+                  "worst M -> M' (%)", "worst M' -> M (%)", "branches missing", "meshes with none missing"], rows)
     out.append("")
 
     # --- per mesh branch counts over the levels
