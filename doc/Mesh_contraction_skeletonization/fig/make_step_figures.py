@@ -38,7 +38,7 @@ def frame(points):
     return lambda p: (WIDTH / 2 + (p[0] - cx) / size * WIDTH, WIDTH / 2 - (p[1] - cy) / size * WIDTH)
 
 
-def mesh_polygons(points, faces, to_screen, dx, colour, opacity):
+def mesh_polygons(points, faces, to_screen, dx, colour, opacity, dy=0):
     # painter's algorithm on the mean depth; flat shading by |n . z|
     out = []
     for f in sorted(faces, key=lambda f: sum(points[i][2] for i in f)):
@@ -49,7 +49,7 @@ def mesh_polygons(points, faces, to_screen, dx, colour, opacity):
         length = sum(x * x for x in n) ** 0.5
         light = abs(n[2]) / length if length > 0 else 0.5
         shade = [int(c * (0.45 + 0.55 * light)) for c in colour]
-        corners = ' '.join('%.1f,%.1f' % (to_screen(points[i])[0] + dx, to_screen(points[i])[1]) for i in f)
+        corners = ' '.join('%.1f,%.1f' % (to_screen(points[i])[0] + dx, to_screen(points[i])[1] + dy) for i in f)
         out.append('<polygon points="%s" fill="rgb(%d,%d,%d)" fill-opacity="%.2f"/>' % ((corners,) + tuple(shade) + (opacity,)))
     return out
 

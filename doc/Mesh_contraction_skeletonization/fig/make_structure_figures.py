@@ -14,29 +14,13 @@ import subprocess
 import sys
 import tempfile
 
-# the OFF reader and the front view's frame are the step figures' (same panel width)
+# the OFF reader, the front view's frame and the mesh drawing are the step figures' (same panel width)
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from make_step_figures import WIDTH, frame, read_off  # noqa: E402
+from make_step_figures import WIDTH, frame, mesh_polygons, read_off  # noqa: E402
 
 CAPTION = 30  # pixels below a panel
 LEVELS = [0.002, 0.05]  # the --prune-level fractions after the unpruned skeleton and the default
 ORANGE, PURPLE = 'rgb(240,140,0)', 'rgb(150,40,170)'
-
-
-def mesh_polygons(points, faces, to_screen, dx, dy, colour, opacity):
-    # painter's algorithm on the mean depth; flat shading by |n . z|
-    out = []
-    for f in sorted(faces, key=lambda f: sum(points[i][2] for i in f)):
-        a, b, c = (points[i] for i in f[:3])
-        u = [b[j] - a[j] for j in range(3)]
-        v = [c[j] - a[j] for j in range(3)]
-        n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-        length = sum(x * x for x in n) ** 0.5
-        light = abs(n[2]) / length if length > 0 else 0.5
-        shade = [int(c * (0.45 + 0.55 * light)) for c in colour]
-        corners = ' '.join('%.1f,%.1f' % (to_screen(points[i])[0] + dx, to_screen(points[i])[1] + dy) for i in f)
-        out.append('<polygon points="%s" fill="rgb(%d,%d,%d)" fill-opacity="%.2f"/>' % ((corners,) + tuple(shade) + (opacity,)))
-    return out
 
 
 def edge_key(document, edge):
@@ -150,7 +134,7 @@ def main():
         if i + 1 < len(runs):
             kept = {edge_key(runs[i + 1][1], e) for e in runs[i + 1][1]['skeleton']['edges']}
             removed = {edge_key(document, e) for e in document['skeleton']['edges']} - kept
-        elements += mesh_polygons(points, faces, to_screen, dx, dy, grey, 0.35)
+        elements += mesh_polygons(points, faces, to_screen, dx, grey, 0.35, dy=dy)
         elements += skeleton_elements(document, to_screen, dx, dy, removed)
         branches = len(document['skeleton']['branches'])
         if level == 'unpruned':
@@ -166,10 +150,10 @@ def main():
     document = runs[1][1]
     nodes, bones = document['skeleton']['nodes'], document['bone_skeleton']
     root_position = nodes[document['skeleton']['root']]['position']
-    elements = mesh_polygons(points, faces, to_screen, 0, 0, grey, 0.35)
+    elements = mesh_polygons(points, faces, to_screen, 0, grey, 0.35)
     elements += skeleton_elements(document, to_screen, 0, 0)
     elements += root_marker(root_position, to_screen, 0, 0)
-    elements += mesh_polygons(points, faces, to_screen, WIDTH, 0, grey, 0.35)
+    elements += mesh_polygons(points, faces, to_screen, WIDTH, grey, 0.35)
     elements += skeleton_elements(document, to_screen, WIDTH, 0, thin=True)
     elements += bone_elements(document, to_screen, WIDTH, 0)
     elements += root_marker(bones['joints'][bones['root']]['position'], to_screen, WIDTH, 0)
