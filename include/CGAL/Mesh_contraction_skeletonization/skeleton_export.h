@@ -143,6 +143,38 @@ struct Mesh_edge_graph
   std::vector<std::vector<std::pair<std::size_t, double> > > neighbours;
 };
 
+// Shortest paths along the edges (Dijkstra) from the vertices whose `distance` is 0, the others
+// being infinite: an edge from u to v costs `step(u)` times its length, and v is reached only while
+// `within(v, d)`; `reached(v, u)` is called each time v's distance improves, from u.
+template <class Step, class Within, class Reached>
+void shortest_paths_along_edges(const Mesh_edge_graph& graph, std::vector<double>& distance, const Step& step,
+                                const Within& within, const Reached& reached)
+{
+  typedef std::pair<double, std::size_t> Queued; // (distance, vertex), nearest first
+  std::priority_queue<Queued, std::vector<Queued>, std::greater<Queued> > queue;
+  for(std::size_t i = 0; i < distance.size(); ++i)
+    if(distance[i] == 0.)
+      queue.emplace(0., i);
+  while(!queue.empty())
+  {
+    const Queued top = queue.top();
+    queue.pop();
+    if(top.first > distance[top.second])
+      continue;
+    const double factor = step(top.second);
+    for(const auto& edge : graph.neighbours[top.second])
+    {
+      const double d = top.first + factor * edge.second;
+      if(d < distance[edge.first] && within(edge.first, d))
+      {
+        reached(edge.first, top.second);
+        distance[edge.first] = d;
+        queue.emplace(d, edge.first);
+      }
+    }
+  }
+}
+
 template <class Point>
 Mesh_edge_graph mesh_edge_graph(const std::vector<Point>& points, const std::vector<std::vector<std::size_t> >& polygons,
                                 const std::string& function)
@@ -506,42 +538,23 @@ Skinning_weights skinning_weights(const std::vector<Point>& points, const std::v
   std::vector<std::array<double, 3> > xyz(n);
   for(std::size_t i = 0; i < n; ++i)
     xyz[i] = I::coordinates(points[i]);
-  typedef std::pair<double, std::size_t> Queued; // (distance, vertex), nearest first
   const double infinity = std::numeric_limits<double>::infinity();
 
-  // === Every vertex gets a bone: its own, else the nearest mapped vertex's along the edges, else the root's
+  // === Every vertex gets a bone: its own, else the nearest mapped vertex's along the edges, else the
+  // root's. A vertex moves with its bone's rig joint (rig joint 0, the root, for the root's own).
   std::vector<std::size_t> bone = joint_of_vertex;
   {
     std::vector<double> distance(n, infinity);
-    std::priority_queue<Queued, std::vector<Queued>, std::greater<Queued> > queue;
     for(std::size_t i = 0; i < n; ++i)
       if(bone[i] != none)
-      {
         distance[i] = 0.;
-        queue.emplace(0., i);
-      }
-    while(!queue.empty())
-    {
-      const Queued top = queue.top();
-      queue.pop();
-      if(top.first > distance[top.second])
-        continue;
-      for(const auto& edge : graph.neighbours[top.second])
-        if(top.first + edge.second < distance[edge.first])
-        {
-          distance[edge.first] = top.first + edge.second;
-          bone[edge.first] = bone[top.second];
-          queue.emplace(distance[edge.first], edge.first);
-        }
-    }
+    I::shortest_paths_along_edges(
+      graph, distance, [](std::size_t) { return 1.; }, [](std::size_t, double) { return true; },
+      [&](std::size_t v, std::size_t from) { bone[v] = bone[from]; });
     for(std::size_t& b : bone)
       if(b == none)
         b = 0;
   }
-
-  // === The rig joint that moves each vertex: its bone's (one rig joint per bone, at the bone's head;
-  // rig joint 0, the root, for the root's own vertices)
-  const std::vector<std::size_t>& mover = bone;
 
   // === The band's half-width: blend_width times the bone's radius, at least the mean edge length
   std::vector<std::vector<double> > distances_to_bone(joint_count);
@@ -573,47 +586,34 @@ Skinning_weights skinning_weights(const std::vector<Point>& points, const std::v
   // (from the boundary between the two vertex sets)
   std::vector<std::vector<std::size_t> > vertices_of_joint(joint_count);
   for(std::size_t i = 0; i < n; ++i)
-    vertices_of_joint[mover[i]].push_back(i);
+    vertices_of_joint[bone[i]].push_back(i);
   std::vector<std::vector<std::pair<double, std::size_t> > > candidates(n); // (weight, joint)
   for(std::size_t i = 0; i < n; ++i)
-    candidates[i].emplace_back(1., mover[i]);
+    candidates[i].emplace_back(1., bone[i]);
   std::vector<double> distance(n, infinity);
   std::vector<std::size_t> touched;
   for(std::size_t joint = 0; joint < joint_count && blend_width > 0.; ++joint)
   {
     if(vertices_of_joint[joint].empty())
       continue;
-    std::priority_queue<Queued, std::vector<Queued>, std::greater<Queued> > queue;
     for(std::size_t i : vertices_of_joint[joint])
     {
       distance[i] = 0.;
       touched.push_back(i);
-      queue.emplace(0., i);
     }
-    while(!queue.empty())
-    {
-      const Queued top = queue.top();
-      queue.pop();
-      if(top.first > distance[top.second])
-        continue;
+    I::shortest_paths_along_edges(
+      graph, distance,
       // the boundary is at the middle of the edges that leave the joint's vertices
-      const double step = (mover[top.second] == joint) ? 0.5 : 1.;
-      for(const auto& edge : graph.neighbours[top.second])
-      {
-        const std::size_t v = edge.first;
-        const double d = top.first + step * edge.second;
-        if(d < distance[v] && d < band[v]) // beyond its band a vertex neither takes this joint nor passes it on
-        {
-          if(distance[v] == infinity)
-            touched.push_back(v);
-          distance[v] = d;
-          queue.emplace(d, v);
-        }
-      }
-    }
+      [&](std::size_t u) { return bone[u] == joint ? 0.5 : 1.; },
+      // beyond its band a vertex neither takes this joint nor passes it on
+      [&](std::size_t v, double d) { return d < band[v]; },
+      [&](std::size_t v, std::size_t) {
+        if(distance[v] == infinity)
+          touched.push_back(v);
+      });
     for(std::size_t v : touched)
     {
-      if(mover[v] != joint)
+      if(bone[v] != joint)
         candidates[v].emplace_back(I::blend_falloff(distance[v] / band[v]), joint);
       distance[v] = infinity;
     }
