@@ -246,7 +246,7 @@ double parse_fraction(const std::string& option, const std::string& value)
   return d;
 }
 
-// A non-negative integer of at most `largest`.
+// An integer in [smallest, largest].
 std::size_t parse_count(const std::string& option, const std::string& value, long long smallest, long long largest)
 {
   char* end = nullptr;
@@ -352,15 +352,7 @@ Options parse(int argc, char** argv)
     else if(arg == "--contraction-strength") o.skeletonization.contraction_strength = parse_positive(arg, next());
     else if(arg == "--attraction-weight") o.skeletonization.attraction_weight = parse_positive(arg, next());
     else if(arg == "--node-spacing") o.skeletonization.node_spacing = parse_positive(arg, next());
-    else if(arg == "--max-iterations")
-    {
-      const std::string v = next();
-      char* end = nullptr;
-      const long long n = std::strtoll(v.c_str(), &end, 10);
-      if(v.empty() || *end != '\0' || n < 1 || n > 100000)
-        throw Usage_error{"--max-iterations needs an integer in [1, 100000], got '" + v + "'"};
-      o.skeletonization.max_iterations = static_cast<std::size_t>(n);
-    }
+    else if(arg == "--max-iterations") o.skeletonization.max_iterations = parse_count(arg, next(), 1, 100000);
     else if(arg == "--proxy-vertices")
     {
       const std::string v = next();
@@ -795,14 +787,6 @@ int run(const Options& o)
     edges.emplace_back(a, b);
   }
   std::sort(edges.begin(), edges.end());
-  // each input vertex's joint: the bone it moves with
-  std::vector<std::size_t> joint_of_input(points.size(), none);
-  {
-    const std::vector<std::size_t> pruned_node_of_input = o.prune ? node_of_input : CGAL::nodes_of_input_vertices(pruned, report, points);
-    for(std::size_t i = 0; i < points.size(); ++i)
-      if(pruned_node_of_input[i] < bones.joint_of_node.size())
-        joint_of_input[i] = bones.joint_of_node[pruned_node_of_input[i]];
-  }
 
   // --- Write.
   progress.tool_stage("writing the outputs", 97.);
@@ -899,6 +883,12 @@ int run(const Options& o)
     writers.emplace_back(o.gltf, [&](std::ostream& out) {
       if(!polygons.empty())
       {
+        // each input vertex's joint: the bone it moves with
+        std::vector<std::size_t> joint_of_input(points.size(), none);
+        const std::vector<std::size_t> pruned_node_of_input = o.prune ? node_of_input : CGAL::nodes_of_input_vertices(pruned, report, points);
+        for(std::size_t i = 0; i < points.size(); ++i)
+          if(pruned_node_of_input[i] < bones.joint_of_node.size())
+            joint_of_input[i] = bones.joint_of_node[pruned_node_of_input[i]];
         const CGAL::Skinning_weights weights = CGAL::skinning_weights(points, polygons, bones, joint_of_input);
         CGAL::write_skinned_mesh_glTF(out, points, polygons, bones, weights);
         return;
@@ -919,10 +909,9 @@ int run(const Options& o)
         for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
           wrap_faces.back().push_back(index_of[static_cast<std::size_t>(v)]);
       }
-      for(std::size_t k = 0; k < boost::num_vertices(pruned); ++k)
-        for(Mesh::Vertex_index v : pruned[k].vertices)
-          if(index_of[static_cast<std::size_t>(v)] != none)
-            joint_of_wrap_vertex[index_of[static_cast<std::size_t>(v)]] = bones.joint_of_node[k];
+      for(const auto& vertex_and_joint : CGAL::bone_of_each_vertex(pruned, bones))
+        if(index_of[static_cast<std::size_t>(vertex_and_joint.first)] != none)
+          joint_of_wrap_vertex[index_of[static_cast<std::size_t>(vertex_and_joint.first)]] = vertex_and_joint.second;
       const CGAL::Skinning_weights weights = CGAL::skinning_weights(wrap_points, wrap_faces, bones, joint_of_wrap_vertex);
       CGAL::write_skinned_mesh_glTF(out, wrap_points, wrap_faces, bones, weights);
     });
