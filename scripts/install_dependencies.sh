@@ -5,7 +5,8 @@ set -euo pipefail
 sudo_cmd=""
 [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
 packages=(build-essential cmake python3 libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-graph-dev
-          libboost-test-dev libsuitesparse-dev libopenmesh-dev doxygen clang libclang-rt-14-dev)
+          libboost-test-dev libsuitesparse-dev libopenmesh-dev doxygen clang libclang-rt-14-dev
+          python3-dev python3-numpy python3-pybind11 python3-pytest python3-distributed python3-meshio)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
