@@ -1,24 +1,16 @@
 // Copyright (c) 2026 The Mesh_contraction_skeletonization authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// skeletonize: the command-line face of the package. Reads a mesh (OFF, OBJ, PLY, STL), repairs it
-// (mcs/read_triangle_mesh.h, then repair_triangle_mesh.h), runs the three steps of Au et al. 2008 (contraction, surgery,
-// refinement) and writes the results. Every vertex index it writes is a 0-based position in the
+// skeletonize: the command-line face of the package. Reads a mesh (OFF, OBJ, PLY, STL) or a point
+// cloud and runs the pipeline of mcs/skeletonize_pipeline.h on it: the input route
+// (make_skeletonizable_mesh.h), the three steps of Au et al. 2008 (contraction, surgery,
+// refinement) and the structure; then writes the results. Every vertex index it writes is a 0-based position in the
 // INPUT FILE's vertex order, whatever the repair did. See usage() for the options and exit codes.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Surface_mesh.h>
-
-// (the class's header includes it once it moves onto the options struct)
-#include <CGAL/Mesh_contraction_skeletonization.h>
-#include <CGAL/Mesh_contraction_skeletonization/make_skeletonizable_mesh.h>
-#include <CGAL/Mesh_contraction_skeletonization/skeleton_export.h>
-#include <CGAL/Mesh_contraction_skeletonization/skeleton_structure.h>
-
 #include "mcs/memory_reuse.h"
+#include "mcs/progress_reporter.h"
 #include "mcs/read_triangle_mesh.h"
-#include "progress_reporter.h"
-#include "svg_writer.h"
+#include "mcs/skeletonize_pipeline.h"
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -51,13 +43,7 @@
 
 namespace {
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
-typedef Kernel::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef CGAL::Mesh_contraction_skeletonization<Mesh> Skeletonization;
-typedef Skeletonization::Skeleton Skeleton;
-typedef CGAL::Triangle_mesh_repair_report Report;
-typedef CGAL::Mesh_contraction_skeletonization_options Skeletonization_options;
+using namespace mcs_tool;
 
 enum Exit_code { EXIT_OK = 0, EXIT_OUTPUT_FAILED = 1, EXIT_USAGE = 2, EXIT_BAD_INPUT = 3 };
 
@@ -203,30 +189,16 @@ void usage(std::ostream& out)
       << "reason on stderr.\n";
 }
 
-struct Usage_error
-{
-  std::string message;
-};
-
 // The output file name that means standard output.
 const char* const standard_output = "-";
 
-struct Options
+// The pipeline's options (skeletonize_pipeline.h) and the tool's own.
+struct Options : Pipeline_options
 {
   std::string input = MCS_DEFAULT_MESH;
   std::string json, obj, polylines, correspondence, contracted, svg, closed_mesh, swc, bvh, gltf;
-  // The library's options, filled from the command line (the defaults are the library's).
-  Skeletonization_options skeletonization;
-  // The input route's, with fill_holes and repair.
-  CGAL::Skeletonizable_mesh_options route;
-  bool skip_refinement = false, quiet = false, help = false, version = false;
-  // The structure (skeleton_structure.h): the pruning level in effect always prunes the skeleton the
-  // bones are made of; `prune` also prunes the skeleton that is written.
-  bool prune = false, svg_bones = false;
-  CGAL::Skeleton_pruning_level pruning = CGAL::default_skeleton_pruning_level();
-  bool root_given = false;
-  std::size_t root = 0; // a node of the written skeleton
-  double bone_angle = 20.;
+  bool quiet = false, help = false, version = false;
+  bool svg_bones = false;
 
   // Every output option with its file name (empty when not asked for).
   std::vector<std::pair<const char*, const std::string*> > outputs() const
@@ -549,116 +521,8 @@ bool write_to_standard_output(const std::function<void(std::ostream&)>& write, s
   return static_cast<bool>(std::cout);
 }
 
-std::string json_string(const std::string& s)
-{
-  std::string out = "\"";
-  for(unsigned char c : s)
-  {
-    if(c == '"' || c == '\\')
-      out += '\\', out += static_cast<char>(c);
-    else if(c < 0x20)
-    {
-      char buffer[8];
-      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-      out += buffer;
-    }
-    else
-      out += static_cast<char>(c);
-  }
-  return out + "\"";
-}
-
-// JSON has no NaN or infinity; the library never produces them, but a number that is not finite
-// must not make the document unreadable.
-std::string json_number(double x)
-{
-  if(!std::isfinite(x))
-    return "null";
-  std::ostringstream s;
-  s << std::setprecision(17) << x;
-  return s.str();
-}
-
-// For the parameters, which a person reads: the shortest of 15 to 17 digits that reads back as x
-// (0.1, not 0.10000000000000001).
-std::string json_short_number(double x)
-{
-  if(!std::isfinite(x))
-    return "null";
-  char buffer[32];
-  for(int precision = 15; precision <= 17; ++precision)
-  {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", precision, x);
-    if(std::strtod(buffer, nullptr) == x)
-      break;
-  }
-  return buffer;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-struct Result
-{
-  std::size_t iterations = 0;
-  double volume_ratio = 1.;
-  bool converged = false;
-  bool contraction_on_proxy = false, surgery_on_proxy = false;
-  double contraction_seconds = 0., surgery_seconds = 0., refinement_seconds = 0., total_seconds = 0.;
-  // what the refinement changed, in its order (all 0 with --skip-refinement)
-  CGAL::Mesh_contraction_skeletonization_statistics statistics; // the refinement's counts: 0 when skipped
-  std::size_t tunnels = 0, cycles = 0;
-  std::vector<std::vector<std::size_t> > node_input_vertices; // per node, input vertex indices
-  std::vector<std::size_t> node_of_input;                     // per input vertex
-};
-
-// The JSON's "parameters": every option the run used, by the library's names (every field of
-// Mesh_contraction_skeletonization_options and of Skeletonizable_mesh_options; a field added there
-// belongs here too, check_outputs.py lists them), in the units the command line takes.
-void write_parameters(std::ostream& out, const Options& o)
-{
-  const Skeletonization_options& s = o.skeletonization;
-  const auto boolean = [](bool b) { return b ? "true" : "false"; };
-  out << "  \"parameters\": {\n    \"skeletonization\": {"
-      << "\"attraction_weight\": " << json_short_number(s.attraction_weight)
-      << ", \"contraction_strength\": " << json_short_number(s.contraction_strength)
-      << ", \"initial_contraction_weight\": " << json_short_number(s.initial_contraction_weight)
-      << ", \"contraction_weight_growth\": " << json_short_number(s.contraction_weight_growth)
-      << ", \"volume_ratio_threshold\": " << json_short_number(s.volume_ratio_threshold)
-      << ", \"max_iterations\": " << s.max_iterations
-      << ",\n      \"proxy_vertex_count\": " << s.proxy_vertex_count
-      << ", \"proxy_adapts_to_thickness\": " << boolean(s.proxy_adapts_to_thickness)
-      << ", \"contract_at_full_resolution\": " << boolean(s.contract_at_full_resolution)
-      << ",\n      \"shape_weight\": " << json_short_number(s.shape_weight)
-      << ", \"sampling_weight\": " << json_short_number(s.sampling_weight)
-      << ",\n      \"junction_merge_ratio\": " << json_short_number(s.junction_merge_ratio)
-      << ", \"centre_at_boundary_loops\": " << boolean(s.centre_at_boundary_loops)
-      << ", \"split_edges_leaving_the_mesh\": " << boolean(s.split_edges_leaving_the_mesh)
-      << ", \"slice_long_regions\": " << boolean(s.slice_long_regions)
-      << ", \"node_spacing\": " << json_short_number(s.node_spacing)
-      << ",\n      \"merge_small_terminal_nodes\": " << boolean(s.merge_small_terminal_nodes)
-      << ", \"centre_terminal_nodes\": " << boolean(s.centre_terminal_nodes)
-      << ", \"centre_nodes_on_medial_axis\": " << boolean(s.centre_nodes_on_medial_axis)
-      << ",\n      \"merge_branches_inside_junction_balls\": " << boolean(s.merge_branches_inside_junction_balls)
-      << ", \"merge_flush_branches\": " << boolean(s.merge_flush_branches)
-      << ", \"merge_round_ends\": " << boolean(s.merge_round_ends)
-      << ", \"collapse_round_components\": " << boolean(s.collapse_round_components)
-      << ", \"parallel\": " << boolean(s.parallel) << "},\n";
-  const CGAL::Skeletonizable_mesh_options& r = o.route;
-  out << "    \"input\": {\"wrap\": \""
-      << (r.wrap == CGAL::Input_wrap_mode::ALWAYS ? "always" : r.wrap == CGAL::Input_wrap_mode::NEVER ? "never" : "auto")
-      << "\", \"relative_alpha\": " << json_short_number(r.relative_alpha)
-      << ", \"relative_offset\": " << json_short_number(r.relative_offset)
-      << ", \"remove_outliers\": " << boolean(r.remove_outliers) << ", \"fill_holes\": " << boolean(r.fill_holes)
-      << ", \"repair\": " << boolean(r.repair) << "},\n"
-      << "    \"skip_refinement\": " << boolean(o.skip_refinement) << "\n  },\n";
-}
-
 int run(const Options& o)
 {
-  const auto start = std::chrono::steady_clock::now();
   const std::vector<std::pair<const char*, const std::string*> > outputs = o.outputs();
   for(std::size_t i = 0; i < outputs.size(); ++i)
   {
@@ -674,330 +538,44 @@ int run(const Options& o)
     if(!output.second->empty() && *output.second != standard_output)
       check_writable(output.first, *output.second);
 
-  // --- Read and repair.
+  // --- Read, then the whole pipeline (skeletonize_pipeline.h).
   mcs_tool::Progress_reporter progress(program, o.quiet, o.skeletonization.max_iterations);
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
-  Mesh mesh;
-  Report report;
+  Pipeline_result r;
+  r.input = o.input;
   std::string cgal_output;
   progress.tool_stage("reading " + o.input, 0.);
-  read_input(o.input, points, polygons, cgal_output);
-  progress.tool_stage("making a closed 2-manifold of the input", 2.);
-  const CGAL::Input_wrap_report route = CGAL::make_skeletonizable_mesh(points, polygons, mesh, report, o.input, o.route);
-  progress.finish();
-  if(!o.quiet)
-  {
-    if(!cgal_output.empty())
-      std::cerr << program << ": notice: " << o.input << ": CGAL's reader said: " << cgal_output << "\n";
-    for(const std::string& line : report.notices)
-      std::cerr << program << ": notice: " << o.input << ": " << line << "\n";
-  }
-
-  // --- The three steps.
-  progress.tool_stage("checking the mesh", 4.);
-  Skeletonization skeletonization(mesh, o.skeletonization);
-
-  Result r;
-  auto step_start = std::chrono::steady_clock::now();
-  skeletonization.contract_until_convergence(progress);
-  r.contraction_seconds = seconds_since(step_start);
-  r.iterations = skeletonization.iterations();
-  r.volume_ratio = skeletonization.volume_ratio();
-  r.converged = skeletonization.is_converged();
-  r.surgery_on_proxy = skeletonization.uses_proxy();
-  r.contraction_on_proxy = r.surgery_on_proxy && !skeletonization.options().contract_at_full_resolution;
-  if(!r.converged)
+  read_input(o.input, r.points, r.polygons, cgal_output);
+  if(!o.quiet && !cgal_output.empty())
   {
     progress.finish();
-    std::cerr << program << ": warning: " << o.input << ": the contraction did not converge in "
-              << r.iterations << " iterations (volume ratio " << r.volume_ratio
-              << "); the skeleton may be poor (try a larger --max-iterations or --contraction-strength)\n";
+    std::cerr << program << ": notice: " << o.input << ": CGAL's reader said: " << cgal_output << "\n";
   }
-
-  Skeleton skeleton;
-  step_start = std::chrono::steady_clock::now();
-  skeletonization.connectivity_surgery(skeleton, progress);
-  r.surgery_seconds = seconds_since(step_start);
-  if(!o.skip_refinement)
-  {
-    step_start = std::chrono::steady_clock::now();
-    skeletonization.refine_embedding(skeleton, progress);
-    r.refinement_seconds = seconds_since(step_start);
-  }
-  r.statistics = skeletonization.statistics();
-
-  // --- Topology: the surgery can close a tunnel (see the user manual); never let that pass silently.
-  r.tunnels = skeletonization.number_of_tunnels();
-  r.cycles = CGAL::number_of_independent_cycles(skeleton);
-  progress.finish();
-  if(r.cycles != r.tunnels)
-    std::cerr << program << ": warning: " << o.input << ": the skeleton has " << r.cycles
-              << " independent cycle(s) but the mesh has " << r.tunnels
-              << " tunnel(s) (its genus): the skeleton is not homotopic to the shape (known to happen on "
-                 "CAD parts with holes through thin walls; see the user manual, \"Step 2: Connectivity Surgery\")\n";
-
-  // --- The structure (paper, Sections 7 and 8.2): the skeleton pruned at the level in effect, its
-  // root and bone skeleton; the written skeleton is the pruned one with --prune*, else the full one.
-  step_start = std::chrono::steady_clock::now();
-  const auto path_volumes = CGAL::contraction_path_volumes(mesh, skeletonization);
-  Skeleton pruned = skeleton;
-  const CGAL::Skeleton_pruning_result pruning = CGAL::prune_skeleton(pruned, o.pruning);
-  const std::size_t none = (std::numeric_limits<std::size_t>::max)();
-  std::vector<std::size_t> written_of_pruned(boost::num_vertices(pruned)); // node ids in the written skeleton
-  for(std::size_t k = 0; k < pruning.new_index.size(); ++k)
-    if(pruning.new_index[k] != none)
-      written_of_pruned[pruning.new_index[k]] = o.prune ? pruning.new_index[k] : k;
-  if(o.prune)
-    skeleton = pruned;
-  std::size_t pruned_root;
-  if(o.root_given)
-  {
-    if(o.root >= boost::num_vertices(skeleton))
-      throw Usage_error{"--root " + std::to_string(o.root) + " is not a node: the skeleton has "
-                        + std::to_string(boost::num_vertices(skeleton)) + " nodes (0 to "
-                        + std::to_string(boost::num_vertices(skeleton) - 1) + ")"};
-    pruned_root = o.prune ? o.root : pruning.new_index[o.root];
-    if(pruned_root == none)
-      throw Usage_error{"--root " + std::to_string(o.root) + " lies on a branch that the pruning level removes, "
-                        "so the bone skeleton has no joint there; pick a node that --prune keeps"};
-  }
-  else
-    pruned_root = CGAL::skeleton_root(pruned, path_volumes);
-  const std::size_t root = written_of_pruned[pruned_root];
-  const auto bones = CGAL::bone_skeleton(pruned, pruned_root, o.bone_angle);
-  const std::vector<CGAL::Skeleton_branch> branches = CGAL::skeleton_branches(skeleton, path_volumes);
-  const double structure_seconds = seconds_since(step_start);
-
-  // --- Map the skeleton back to the input file's vertices (an unreferenced one to the nearest node).
-  const std::size_t number_of_nodes = boost::num_vertices(skeleton);
-  const std::vector<std::size_t> node_of_input = CGAL::nodes_of_input_vertices(skeleton, report, points);
-  r.node_of_input.assign(node_of_input.begin(), node_of_input.end());
-  r.node_input_vertices.assign(number_of_nodes, {});
-  for(std::size_t i = 0; i < points.size(); ++i)
-    if(node_of_input[i] < number_of_nodes)
-      r.node_input_vertices[node_of_input[i]].push_back(i);
-
-  std::vector<std::pair<std::size_t, std::size_t> > edges;
-  for(auto e : CGAL::make_range(boost::edges(skeleton)))
-  {
-    std::size_t a = boost::source(e, skeleton), b = boost::target(e, skeleton);
-    if(a > b)
-      std::swap(a, b);
-    edges.emplace_back(a, b);
-  }
-  std::sort(edges.begin(), edges.end());
+  run_pipeline(
+    r, o, progress, [&](const std::string& line) { std::cerr << program << ": warning: " << o.input << ": " << line << "\n"; },
+    [&](const std::string& line) {
+      if(!o.quiet)
+        std::cerr << program << ": notice: " << o.input << ": " << line << "\n";
+    });
+  const std::size_t number_of_nodes = boost::num_vertices(r.skeleton);
 
   // --- Write.
   progress.tool_stage("writing the outputs", 97.);
-  std::vector<std::pair<std::string, std::function<void(std::ostream&)> > > writers;
-  if(!o.obj.empty())
-    writers.emplace_back(o.obj, [&](std::ostream& out) {
-      out << std::setprecision(17) << "# skeleton of " << o.input << ": " << number_of_nodes << " nodes, "
-          << edges.size() << " edges\n";
-      for(std::size_t k = 0; k < number_of_nodes; ++k)
-        out << "v " << skeleton[k].point.x() << ' ' << skeleton[k].point.y() << ' ' << skeleton[k].point.z() << '\n';
-      for(const auto& e : edges)
-        out << "l " << e.first + 1 << ' ' << e.second + 1 << '\n';
-    });
-  if(!o.polylines.empty())
-    writers.emplace_back(o.polylines, [&](std::ostream& out) {
-      out << std::setprecision(17);
-      for(const auto& e : edges)
-        out << "2 " << skeleton[e.first].point << ' ' << skeleton[e.second].point << '\n';
-    });
-  if(!o.correspondence.empty())
-    writers.emplace_back(o.correspondence, [&](std::ostream& out) {
-      out << "vertex,node\n";
-      for(std::size_t i = 0; i < r.node_of_input.size(); ++i)
-        out << i << ',' << r.node_of_input[i] << '\n';
-    });
-  if(!o.contracted.empty())
-    writers.emplace_back(o.contracted, [&](std::ostream& out) {
-      out << std::setprecision(17) << "OFF\n" << points.size() << ' ' << polygons.size() << " 0\n";
-      for(std::size_t i = 0; i < points.size(); ++i)
-      {
-        const std::size_t m = report.input_to_mesh[i];
-        // A vertex that is on no face does not move.
-        const Point p = m == Report::npos ? points[i]
-                                          : skeletonization.contracted_point(Mesh::Vertex_index(static_cast<Mesh::size_type>(m)));
-        out << p << '\n';
-      }
-      for(const auto& polygon : polygons)
-      {
-        out << polygon.size();
-        for(std::size_t v : polygon)
-          out << ' ' << v;
-        out << '\n';
-      }
-    });
-  if(!o.closed_mesh.empty())
-    writers.emplace_back(o.closed_mesh, [&](std::ostream& out) {
-      out << std::setprecision(17);
-      CGAL::IO::write_OFF(out, mesh);
-    });
-  if(!o.svg.empty())
-    writers.emplace_back(o.svg, [&](std::ostream& out) {
-      mcs_tool::Svg_scene scene;
-      for(Mesh::Vertex_index v : mesh.vertices())
-        scene.mesh_points.push_back({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
-      for(Mesh::Face_index f : mesh.faces())
-      {
-        std::array<std::size_t, 3> t;
-        std::size_t c = 0;
-        for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
-          if(c < 3)
-            t[c++] = static_cast<std::size_t>(v);
-        scene.triangles.push_back(t);
-      }
-      for(std::size_t k = 0; k < number_of_nodes; ++k)
-      {
-        scene.node_points.push_back({skeleton[k].point.x(), skeleton[k].point.y(), skeleton[k].point.z()});
-        scene.node_radii.push_back(skeleton[k].radius);
-      }
-      scene.edges = edges;
-      std::map<std::pair<std::size_t, std::size_t>, std::size_t> branch_of_edge;
-      for(std::size_t b = 0; b < branches.size(); ++b)
-        for(std::size_t i = 0; i + 1 < branches[b].nodes.size(); ++i)
-          branch_of_edge[std::minmax(branches[b].nodes[i], branches[b].nodes[i + 1])] = b;
-      for(const auto& e : edges)
-        scene.edge_branch.push_back(branch_of_edge[e]);
-      scene.root = root;
-      if(o.svg_bones)
-        for(const auto& joint : bones.joints)
-        {
-          scene.joint_points.push_back({joint.position.x(), joint.position.y(), joint.position.z()});
-          scene.joint_parents.push_back(joint.parent);
-        }
-      scene.title = std::filesystem::path(o.input).filename().string() + ": " + std::to_string(number_of_nodes)
-                    + " nodes, " + std::to_string(edges.size()) + " edges, " + std::to_string(branches.size())
-                    + " branches" + (o.svg_bones ? ", " + std::to_string(bones.joints.size()) + " joints" : std::string());
-      mcs_tool::write_svg(out, scene);
-    });
-
-  if(!o.swc.empty())
-    writers.emplace_back(o.swc, [&](std::ostream& out) { CGAL::write_skeleton_SWC(out, skeleton, root); });
-  if(!o.bvh.empty())
-    writers.emplace_back(o.bvh, [&](std::ostream& out) { CGAL::write_bone_skeleton_BVH(out, bones); });
-  if(!o.gltf.empty())
-    writers.emplace_back(o.gltf, [&](std::ostream& out) {
-      if(!polygons.empty())
-      {
-        // each input vertex's joint: the bone it moves with
-        std::vector<std::size_t> joint_of_input(points.size(), none);
-        const std::vector<std::size_t> pruned_node_of_input = o.prune ? node_of_input : CGAL::nodes_of_input_vertices(pruned, report, points);
-        for(std::size_t i = 0; i < points.size(); ++i)
-          if(pruned_node_of_input[i] < bones.joint_of_node.size())
-            joint_of_input[i] = bones.joint_of_node[pruned_node_of_input[i]];
-        const CGAL::Skinning_weights weights = CGAL::skinning_weights(points, polygons, bones, joint_of_input);
-        CGAL::write_skinned_mesh_glTF(out, points, polygons, bones, weights);
-        return;
-      }
-      // A point cloud has no surface to skin: the wrap it was skeletonized on stands in for it.
-      std::vector<Point> wrap_points;
-      std::vector<std::vector<std::size_t> > wrap_faces;
-      std::vector<std::size_t> index_of(mesh.num_vertices(), none); // also right where the mesh has garbage
-      for(Mesh::Vertex_index v : mesh.vertices())
-      {
-        index_of[static_cast<std::size_t>(v)] = wrap_points.size();
-        wrap_points.push_back(mesh.point(v));
-      }
-      std::vector<std::size_t> joint_of_wrap_vertex(wrap_points.size(), none);
-      for(Mesh::Face_index f : mesh.faces())
-      {
-        wrap_faces.emplace_back();
-        for(Mesh::Vertex_index v : vertices_around_face(mesh.halfedge(f), mesh))
-          wrap_faces.back().push_back(index_of[static_cast<std::size_t>(v)]);
-      }
-      for(const auto& vertex_and_joint : CGAL::bone_of_each_vertex(pruned, bones))
-        if(index_of[static_cast<std::size_t>(vertex_and_joint.first)] != none)
-          joint_of_wrap_vertex[index_of[static_cast<std::size_t>(vertex_and_joint.first)]] = vertex_and_joint.second;
-      const CGAL::Skinning_weights weights = CGAL::skinning_weights(wrap_points, wrap_faces, bones, joint_of_wrap_vertex);
-      CGAL::write_skinned_mesh_glTF(out, wrap_points, wrap_faces, bones, weights);
-    });
-
-  r.total_seconds = seconds_since(start);
-  if(!o.json.empty())
-    writers.emplace_back(o.json, [&](std::ostream& out) {
-      out << "{\n";
-      write_parameters(out, o);
-      out << "  \"input\": {\"path\": " << json_string(o.input) << ", \"vertices\": " << report.number_of_input_vertices
-          << ", \"faces\": " << report.number_of_input_faces << ", \"route\": \""
-          << (route.route == CGAL::Input_route::WRAPPED         ? "wrapped"
-              : route.route == CGAL::Input_route::SHELLS_UNITED ? "shells_united"
-              : route.route == CGAL::Input_route::HOLES_FILLED  ? "holes_filled"
-                                                                : "as_given")
-          << "\", \"filled_holes\": " << report.filled_holes;
-      if(route.route == CGAL::Input_route::WRAPPED)
-        out << ", \"wrap\": {\"reason\": " << json_string(route.reason) << ", \"alpha\": " << json_number(route.alpha)
-            << ", \"offset\": " << json_number(route.offset) << ", \"vertices\": " << route.vertices
-            << ", \"faces\": " << route.faces << ", \"removed_outliers\": " << route.removed_outliers
-            << ", \"dropped_components\": " << route.dropped_components
-            << ", \"dropped_cavities\": " << route.dropped_cavities
-            << ", \"largest_mapping_distance\": " << json_number(route.largest_mapping_distance)
-            << ", \"seconds\": " << json_number(route.seconds) << "}";
-      out << "},\n"
-          << "  \"contraction\": {\"iterations\": " << r.iterations << ", \"volume_ratio\": " << json_number(r.volume_ratio)
-          << ", \"converged\": " << (r.converged ? "true" : "false") << ", \"on_proxy\": " << (r.contraction_on_proxy ? "true" : "false")
-          << ", \"seconds\": " << json_number(r.contraction_seconds)
-          << "},\n  \"skeleton\": {\n    \"nodes\": [";
-      for(std::size_t k = 0; k < number_of_nodes; ++k)
-      {
-        const Point& p = skeleton[k].point;
-        out << (k ? ",\n" : "\n") << "      {\"id\": " << k << ", \"position\": [" << json_number(p.x()) << ", "
-            << json_number(p.y()) << ", " << json_number(p.z()) << "], \"vertices\": [";
-        const auto& vs = r.node_input_vertices[k];
-        for(std::size_t j = 0; j < vs.size(); ++j)
-          out << (j ? ", " : "") << vs[j];
-        out << "], \"radius\": " << json_number(skeleton[k].radius) << "}";
-      }
-      out << "\n    ],\n    \"edges\": [";
-      for(std::size_t j = 0; j < edges.size(); ++j)
-        out << (j ? ", " : "") << '[' << edges[j].first << ", " << edges[j].second << ']';
-      out << "],\n    \"branches\": [";
-      for(std::size_t b = 0; b < branches.size(); ++b)
-      {
-        out << (b ? ",\n" : "\n") << "      {\"id\": " << b << ", \"nodes\": [";
-        for(std::size_t i = 0; i < branches[b].nodes.size(); ++i)
-          out << (i ? ", " : "") << branches[b].nodes[i];
-        out << "], \"length\": " << json_number(branches[b].length) << ", \"volume\": " << json_number(branches[b].volume)
-            << ", \"path_volume\": " << json_number(branches[b].path_volume)
-            << ", \"is_cycle\": " << (branches[b].is_cycle ? "true" : "false") << "}";
-      }
-      out << "\n    ],\n    \"root\": " << root << "\n  },\n";
-      std::size_t removed_nodes = 0;
-      for(const auto& removed : pruning.removed)
-        removed_nodes += removed.nodes.size() - 1;
-      out << "  \"pruning\": {\"applied\": " << (o.prune ? "true" : "false")
-          << ", \"volume_fraction\": " << json_short_number(o.pruning.volume_fraction) << ", \"max_branches\": "
-          << (o.pruning.max_branches == none ? std::string("null") : std::to_string(o.pruning.max_branches))
-          << ", \"removed_branches\": " << pruning.removed.size() << ", \"removed_nodes\": " << removed_nodes
-          << ", \"total_volume\": " << json_number(pruning.total_volume) << "},\n";
-      out << "  \"bone_skeleton\": {\"root\": " << bones.root << ", \"angle_degrees\": " << json_short_number(o.bone_angle)
-          << ", \"joints\": [";
-      for(std::size_t j = 0; j < bones.joints.size(); ++j)
-      {
-        const auto& joint = bones.joints[j];
-        out << (j ? ",\n" : "\n") << "      {\"id\": " << j << ", \"node\": " << written_of_pruned[joint.node]
-            << ", \"position\": [" << json_number(joint.position.x()) << ", " << json_number(joint.position.y()) << ", "
-            << json_number(joint.position.z()) << "], \"parent\": "
-            << (joint.parent < 0 ? std::string("null") : std::to_string(joint.parent)) << "}";
-      }
-      out << "\n    ]},\n  \"surgery\": {\"on_proxy\": " << (r.surgery_on_proxy ? "true" : "false")
-          << ", \"seconds\": " << json_number(r.surgery_seconds) << "},\n"
-          << "  \"refinement\": {\"seconds\": " << json_number(r.refinement_seconds)
-          << ", \"merged_spurs\": " << r.statistics.merged_terminal_nodes << ", \"junction_merges\": " << r.statistics.junction_merges
-          << ", \"joined_chain_nodes\": " << r.statistics.joined_chain_nodes << ", \"region_slices\": " << r.statistics.region_slices
-          << ", \"nodes_moved_inside\": " << r.statistics.nodes_moved_inside
-          << ", \"medially_centred\": " << r.statistics.medially_centred_nodes << ", \"centred_terminals\": " << r.statistics.centred_terminal_nodes
-          << ", \"merged_branches\": " << r.statistics.merged_branches
-          << ", \"merged_branch_nodes\": " << r.statistics.merged_branch_nodes << ", \"edge_splits\": " << r.statistics.edge_splits
-          << "},\n"
-          << "  \"topology\": {\"tunnels\": " << r.tunnels << ", \"cycles\": " << r.cycles
-          << ", \"homotopic\": " << (r.cycles == r.tunnels ? "true" : "false") << "},\n"
-          << "  \"structure_seconds\": " << json_number(structure_seconds) << ",\n"
-          << "  \"total_seconds\": " << json_number(seconds_since(start)) << "\n}\n";
-    });
+  typedef std::function<void(std::ostream&)> Writer;
+  std::vector<std::pair<std::string, Writer> > writers;
+  const auto add = [&](const std::string& path, Writer writer) {
+    if(!path.empty())
+      writers.emplace_back(path, std::move(writer));
+  };
+  add(o.obj, [&](std::ostream& out) { write_skeleton_OBJ(out, r); });
+  add(o.polylines, [&](std::ostream& out) { write_skeleton_polylines(out, r); });
+  add(o.correspondence, [&](std::ostream& out) { write_correspondence_CSV(out, r); });
+  add(o.contracted, [&](std::ostream& out) { write_contracted_OFF(out, r); });
+  add(o.closed_mesh, [&](std::ostream& out) { write_closed_mesh_OFF(out, r); });
+  add(o.svg, [&](std::ostream& out) { write_skeleton_SVG(out, r, o.svg_bones); });
+  add(o.swc, [&](std::ostream& out) { write_SWC(out, r); });
+  add(o.bvh, [&](std::ostream& out) { write_BVH(out, r); });
+  add(o.gltf, [&](std::ostream& out) { write_skinned_glTF(out, r, o.prune); });
+  add(o.json, [&](std::ostream& out) { write_result_JSON(out, r, o); });
 
   int status = EXIT_OK;
   progress.finish();
@@ -1011,9 +589,9 @@ int run(const Options& o)
     }
   }
   if(!o.quiet)
-    std::cerr << program << ": " << o.input << ": " << number_of_nodes << " nodes, " << edges.size() << " edges, "
+    std::cerr << program << ": " << o.input << ": " << number_of_nodes << " nodes, " << r.edges.size() << " edges, "
               << r.iterations << " contraction iterations, " << std::fixed << std::setprecision(2)
-              << seconds_since(start) << " s\n";
+              << seconds_since(r.start) << " s\n";
   return status;
 }
 
