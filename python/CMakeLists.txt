@@ -45,13 +45,15 @@ execute_process(COMMAND "${Python_EXECUTABLE}" -c
                 OUTPUT_VARIABLE MCS_PYTHON_SITE_RELATIVE OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(MCS_PYTHON_INSTALL_DIR "${MCS_PYTHON_SITE_RELATIVE}" CACHE STRING
     "Where `cmake --install` puts the Python package, relative to the install prefix")
-install(TARGETS mcs_python_module LIBRARY DESTINATION "${MCS_PYTHON_INSTALL_DIR}/mesh_contraction_skeletonization")
-install(FILES ${MCS_PYTHON_COPIES} DESTINATION "${MCS_PYTHON_INSTALL_DIR}/mesh_contraction_skeletonization")
+install(TARGETS mcs_python_module LIBRARY DESTINATION "${MCS_PYTHON_INSTALL_DIR}/mesh_contraction_skeletonization"
+        COMPONENT python)
+install(FILES ${MCS_PYTHON_COPIES} DESTINATION "${MCS_PYTHON_INSTALL_DIR}/mesh_contraction_skeletonization"
+        COMPONENT python)
 
 if(MCS_BUILD_TESTS AND TARGET mcs_skeletonize)
   # Debian's python3-pytest, on the build tree's package; the tool for the comparison with the CLI.
   add_test(NAME python_tests
            COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
   set_tests_properties(python_tests PROPERTIES TIMEOUT 600 LABELS python
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MCS_SKELETONIZE=$<TARGET_FILE:mcs_skeletonize>;MCS_MESH_DIR=${MCS_MESH_DIR};MCS_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/test_work")
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;MCS_BUILD_DIR=${PROJECT_BINARY_DIR};MCS_PYTHON_INSTALL_DIR=${MCS_PYTHON_INSTALL_DIR};MCS_SKELETONIZE=$<TARGET_FILE:mcs_skeletonize>;MCS_MESH_DIR=${MCS_MESH_DIR};MCS_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/test_work")
 endif()

@@ -39,7 +39,7 @@ set(PREFIX "${WORK_DIR}/prefix")
 run("configure the package (library only)"
     ${CMAKE_COMMAND} -S "${MCS_SOURCE_DIR}" -B "${WORK_DIR}/package" ${CONFIGURE_ARGS}
     -DMCS_BUILD_TESTS=OFF -DMCS_BUILD_EXAMPLES=OFF -DMCS_BUILD_TOOLS=OFF -DMCS_BUILD_BENCHMARKS=OFF
-    -DMCS_BUILD_DOC=OFF "-DCMAKE_INSTALL_PREFIX=${PREFIX}")
+    -DMCS_BUILD_DOC=OFF -DMCS_BUILD_PYTHON=OFF "-DCMAKE_INSTALL_PREFIX=${PREFIX}")
 run("install the package" ${CMAKE_COMMAND} --install "${WORK_DIR}/package")
 foreach(file include/CGAL/Mesh_contraction_skeletonization.h)
   if(NOT EXISTS "${PREFIX}/${file}")
