@@ -47,8 +47,8 @@ def inputs_and_names(paths):
             found = []
             for folder, _, files in os.walk(paths):
                 for f in files:
-                    if os.path.splitext(f)[1].lower() in EXTENSIONS:
-                        full = os.path.join(folder, f)
+                    full = os.path.join(folder, f)
+                    if os.path.splitext(f)[1].lower() in EXTENSIONS and os.path.isfile(full):
                         found.append((full, os.path.splitext(os.path.relpath(full, paths))[0]))
             pairs = sorted(found)
         else:
@@ -149,7 +149,7 @@ def batch(paths, out_dir, client=None, formats=("json",), retries=1, timeout=Non
     unknown = sorted(set(options) - set(OPTIONS))
     if unknown:
         raise TypeError("batch() got unexpected keyword argument(s) %s" % ", ".join(map(repr, unknown)))
-    formats = tuple(formats)
+    formats = tuple(f.replace("-", "_") for f in formats)  # the tool's names (closed-mesh) too
     if not formats or any(f not in FORMATS for f in formats):
         raise ValueError("formats must be some of %s, got %r" % (", ".join(FORMATS), formats))
     pairs = inputs_and_names(paths)

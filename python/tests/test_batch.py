@@ -89,6 +89,16 @@ def test_batch_without_shared_storage_sends_inputs_and_outputs(cluster, tmp_path
     assert body(tmp_path / "out" / "m0.obj") == body(tmp_path / "expected.obj")
 
 
+def test_a_hanging_input_is_killed_after_the_timeout(cluster, tmp_path):
+    v, f = make_meshes.ellipsoid()
+    fine = write_off(tmp_path / "fine.off", v, f)
+    os.mkfifo(tmp_path / "hang.off")  # no writer: reading it blocks forever
+    rows = mcs.batch([fine, str(tmp_path / "hang.off")], str(tmp_path / "out"), client=cluster, timeout=3,
+                     progress=False)
+    assert [r["status"] for r in rows] == ["ok", "timeout"]
+    assert "timed out after 3 s" in rows[1]["error"]
+
+
 def test_batch_usage_errors(tmp_path):
     v, f = make_meshes.ellipsoid()
     a = write_off(tmp_path / "a.off", v, f)
