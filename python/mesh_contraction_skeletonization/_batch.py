@@ -10,7 +10,7 @@ it. A crashed task is retried (`retries`), then recorded; an input the pipeline 
 recorded at once. The summary is the tool's --batch summary: OUT/summary.csv with the columns
 file, status (ok, error, crashed, timeout), seconds, nodes, error, rewritten atomically after every
 mesh. A rerun skips every input whose outputs all exist (each is written atomically, so an
-existing one is complete) and keeps its row.
+existing one is complete) and keeps its row if it said ok.
 """
 
 import csv
@@ -21,6 +21,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import uuid
 
 #: The output formats and the extension each adds to the output name (as the tool's --batch).
 FORMATS = {
@@ -162,7 +163,11 @@ def batch(paths, out_dir, client=None, formats=("json",), retries=1, timeout=Non
     for path, name in pairs:
         base = os.path.join(out_dir, name)
         if all(os.path.exists(base + FORMATS[f]) for f in formats):
-            rows[path] = previous.get(path, dict(file=path, status="ok", seconds="", nodes="", error=""))
+            # a row of a failure whose outputs appeared since (written by hand, or by a process that
+            # outlived its task) no longer says what is there
+            row = previous.get(path)
+            rows[path] = row if row and row["status"] == "ok" else dict(file=path, status="ok", seconds="", nodes="",
+                                                                        error="")
         else:
             os.makedirs(os.path.dirname(base), exist_ok=True)
             todo.append((path, base))
@@ -183,7 +188,7 @@ def batch(paths, out_dir, client=None, formats=("json",), retries=1, timeout=Non
                 with open(path, "rb") as f:
                     data = f.read()
             future = client.submit(run_one, path, base, formats, options, timeout, python, data,
-                                   key="mcs-%s-%d" % (os.path.basename(path), len(futures)), retries=retries,
+                                   key="mcs-%s-%s" % (os.path.basename(path), uuid.uuid4().hex), retries=retries,
                                    pure=False)
             futures[future] = (path, base)
         done = failed = 0

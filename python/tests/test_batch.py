@@ -14,21 +14,26 @@ from conftest import make_meshes, write_off
 
 
 def folder_of_meshes(root):
-    """Three ellipsoids (one in a subfolder), a corrupt file and one that crashes its process."""
+    """Three ellipsoids (one in a subfolder), a corrupt file, one that crashes the process it runs
+    in and one that kills the Dask worker itself."""
     os.makedirs(root / "sub")
     v, f = make_meshes.ellipsoid()
     write_off(root / "a.off", v, f)
     write_off(root / "sub" / "b.off", [(2 * x, y, z) for x, y, z in v], f)
     write_off(root / "crash_me.off", v, f)
+    write_off(root / "kill_worker.off", v, f)
     make_meshes.obj(str(root / "c.obj"), v, f)
     (root / "corrupt.off").write_text("OFF\n4 4 0\n0 0 0\n1 0\n")
     (root / "notes.txt").write_text("not an input\n")
 
 
 def crashing_python(folder):
-    """An interpreter that dies by SIGSEGV on inputs named crash_*, as a bug in native code would."""
+    """An interpreter that dies by SIGSEGV on inputs named crash_*, as a bug in native code would,
+    and that kills its parent, the Dask worker, on inputs named kill_worker* (as the memory killer
+    might)."""
     path = folder / "python_that_crashes"
-    path.write_text('#!/bin/sh\ncase "$*" in *crash_*) kill -SEGV $$ ;; esac\nexec /usr/bin/python3 "$@"\n')
+    path.write_text('#!/bin/sh\ncase "$*" in *crash_*) kill -SEGV $$ ;; *kill_worker*) kill -KILL $PPID $$ ;; esac\n'
+                    'exec /usr/bin/python3 "$@"\n')
     path.chmod(path.stat().st_mode | stat.S_IEXEC)
     return str(path)
 
@@ -53,11 +58,13 @@ def test_batch_on_dask_records_failures_and_does_the_rest(cluster, tmp_path):
     rows = mcs.batch(str(inputs), str(out), client=cluster, formats=("json", "swc"), python=python, retries=1,
                      progress=False, prune=True)
     status = {os.path.basename(r["file"]): r["status"] for r in rows}
-    assert status == {"a.off": "ok", "b.off": "ok", "c.obj": "ok", "corrupt.off": "error", "crash_me.off": "crashed"}
+    assert status == {"a.off": "ok", "b.off": "ok", "c.obj": "ok", "corrupt.off": "error", "crash_me.off": "crashed",
+                      "kill_worker.off": "crashed"}
     table = summary(out)
     assert {k: r["status"] for k, r in table.items()} == status
     assert "signal 11" in table["crash_me.off"]["error"]
     assert "corrupt.off" in table["corrupt.off"]["error"]
+    assert "KilledWorker" in table["kill_worker.off"]["error"] or "worker" in table["kill_worker.off"]["error"]
     # the outputs, the subfolder kept, the options applied
     for name in ("a", "sub/b", "c"):
         document = json.loads((out / (name + ".json")).read_text())
@@ -73,7 +80,8 @@ def test_batch_on_dask_records_failures_and_does_the_rest(cluster, tmp_path):
     assert {n: os.stat(out / (n + ".json")).st_mtime_ns for n in done_before} == done_before
     again = summary(out)
     assert again["a.off"] == table["a.off"] and again["crash_me.off"]["status"] == "ok"
-    assert again["corrupt.off"]["status"] == "error" and len(rows) == 5
+    assert again["corrupt.off"]["status"] == "error" and again["kill_worker.off"]["status"] == "ok"
+    assert len(rows) == 6
 
 
 def test_batch_without_shared_storage_sends_inputs_and_outputs(cluster, tmp_path):
