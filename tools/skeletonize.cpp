@@ -12,6 +12,8 @@
 #include "mcs/read_triangle_mesh.h"
 #include "mcs/skeletonize_pipeline.h"
 
+#include "batch_runner.h"
+
 #include <boost/graph/adjacency_list.hpp>
 
 #include <array>
@@ -53,6 +55,7 @@ void usage(std::ostream& out)
 {
   const Skeletonization_options defaults;
   out << "Usage: " << program << " [INPUT] [options]\n"
+      << "       " << program << " --batch DIR_OR_LIST --out-dir OUT [-j N] [--timeout S] [--formats LIST] [options]\n"
       << "\n"
       << "Extracts the curve skeleton of a shape by mesh contraction (Au et al., SIGGRAPH 2008).\n"
       << "INPUT is a mesh (OFF, OBJ, PLY, STL) or a point cloud (XYZ, or OFF/PLY with vertices and no\n"
@@ -174,6 +177,37 @@ void usage(std::ostream& out)
       << "  kept vertex, an unreferenced vertex (used by no face) to the nearest node, and after the wrap\n"
       << "  every vertex or point to the node of the wrap vertex nearest to it.\n"
       << "\n"
+      << "Batch (many inputs on one machine; every input in a worker process of its own, this program\n"
+      << "run on that input with --quiet, the outputs of --formats and every other option given):\n"
+      << "  --batch DIR_OR_LIST       the inputs: every file with the extension .off, .obj, .ply, .stl or\n"
+      << "                            .xyz (any case) in the folder DIR_OR_LIST and its subfolders, sorted\n"
+      << "                            by path (OUT left out); or every file named in the text file\n"
+      << "                            DIR_OR_LIST, one path a line, relative to the list's folder (blank\n"
+      << "                            lines and lines that start with '#' ignored). No INPUT and no output\n"
+      << "                            option (--json ...) with it.\n"
+      << "  --out-dir OUT             where the outputs go (created if missing): for a folder, the input's\n"
+      << "                            path below it with its extension replaced (subfolders recreated);\n"
+      << "                            for a list, the file's name without extension. Two inputs with one\n"
+      << "                            output name are a usage error. OUT/summary.csv has one row per\n"
+      << "                            input, 'file,status,seconds,nodes,error': status ok, error (the\n"
+      << "                            worker failed; error is its last line on stderr), crashed (killed by\n"
+      << "                            a signal) or timeout; seconds of wall time; nodes, the skeleton's\n"
+      << "                            node count, read from the JSON (empty without json in --formats).\n"
+      << "                            It is rewritten after every input, so a killed batch leaves a valid\n"
+      << "                            one. Run again, the batch skips every input whose outputs all exist\n"
+      << "                            (its row kept), and retries the others.\n"
+      << "  --formats LIST            the outputs of every input, comma-separated (default json): json\n"
+      << "                            (.json), obj (.obj), polylines (.polylines.txt), correspondence\n"
+      << "                            (.csv), contracted (.contracted.off), svg (.svg), closed-mesh\n"
+      << "                            (.closed.off), swc (.swc), bvh (.bvh), gltf (.glb)\n"
+      << "  -j, --jobs N              run N inputs at a time (1 <= N <= 1024, default 1)\n"
+      << "  --timeout S               kill an input still running after S seconds (SIGKILL) and record it\n"
+      << "                            as a timeout (S > 0; default: no limit)\n"
+      << "  Progress: on a terminal one status line ('batch 12 of 100 done, 1 failed, 2 running'), else\n"
+      << "  a line per finished input; nothing with --quiet. Exit status: 0 every input ok; 3 at least\n"
+      << "  one is not (see the summary); 1 the summary could not be written; 2 usage error (also: no\n"
+      << "  input found, two inputs with one output name, an OUT that cannot be created or written).\n"
+      << "\n"
       << "Other:\n"
       << "  --quiet                   no progress lines or repair notices (warnings and errors remain)\n"
       << "  --help                    this text\n"
@@ -199,6 +233,8 @@ struct Options : Pipeline_options
   std::string json, obj, polylines, correspondence, contracted, svg, closed_mesh, swc, bvh, gltf;
   bool quiet = false, help = false, version = false;
   bool svg_bones = false;
+  // --batch and its options (batch_runner.h); `forwarded`: the rest of the command line
+  mcs_tool::Batch_options batch;
 
   // Every output option with its file name (empty when not asked for).
   std::vector<std::pair<const char*, const std::string*> > outputs() const
@@ -252,10 +288,19 @@ Options parse(int argc, char** argv)
 {
   Options o;
   bool have_input = false, level_given = false, branches_given = false;
+  std::string batch_option; // the first batch option other than --batch
+  std::vector<bool> batch_only(argc, false); // the arguments the workers do not get
   for(int i = 1; i < argc; ++i)
   {
     std::string arg = argv[i], value;
     bool inline_value = false;
+    const int first = i;
+    if(arg.size() > 2 && arg.compare(0, 2, "-j") == 0) // -jN, as make takes it
+    {
+      value = arg.substr(2);
+      arg = "-j";
+      inline_value = true;
+    }
     if(arg.size() > 2 && arg.compare(0, 2, "--") == 0 && arg.find('=') != std::string::npos)
     {
       value = arg.substr(arg.find('=') + 1);
@@ -274,7 +319,31 @@ Options parse(int argc, char** argv)
         throw Usage_error{arg + " takes no value"};
       return true;
     };
-    if(arg == "--help" || arg == "-h") o.help = flag();
+    // the batch's own options: not forwarded to the workers
+    const auto batch = [&](const std::string& v) {
+      for(int k = first; k <= i; ++k)
+        batch_only[k] = true;
+      if(arg != "--batch" && batch_option.empty())
+        batch_option = arg;
+      return v;
+    };
+    if(arg == "--batch")
+    {
+      o.batch.source = batch(next());
+      o.batch.enabled = true;
+      if(o.batch.source.empty())
+        throw Usage_error{"--batch needs a folder or a list file"};
+    }
+    else if(arg == "--out-dir")
+    {
+      o.batch.out_dir = batch(next());
+      if(o.batch.out_dir.empty())
+        throw Usage_error{"--out-dir needs a folder"};
+    }
+    else if(arg == "-j" || arg == "--jobs") o.batch.jobs = parse_count(arg, batch(next()), 1, 1024);
+    else if(arg == "--timeout") o.batch.timeout = parse_positive(arg, batch(next()));
+    else if(arg == "--formats") o.batch.formats = mcs_tool::parse_batch_formats(batch(next()));
+    else if(arg == "--help" || arg == "-h") o.help = flag();
     else if(arg == "--version") o.version = flag();
     else if(arg == "--quiet" || arg == "-q") o.quiet = flag();
     else if(arg == "--skip-refinement") o.skip_refinement = flag();
@@ -344,6 +413,22 @@ Options parse(int argc, char** argv)
       have_input = true;
     }
   }
+  if(o.batch.enabled)
+  {
+    if(have_input)
+      throw Usage_error{"--batch takes its inputs from " + o.batch.source + "; no INPUT ('" + o.input + "') with it"};
+    for(const auto& out : o.outputs())
+      if(!out.second->empty())
+        throw Usage_error{std::string(out.first) + " cannot be used with --batch (--formats names the outputs)"};
+    if(o.batch.out_dir.empty())
+      throw Usage_error{"--batch needs --out-dir"};
+    o.batch.quiet = o.quiet;
+    for(int k = 1; k < argc; ++k)
+      if(!batch_only[k])
+        o.batch.forwarded.push_back(argv[k]);
+  }
+  else if(!batch_option.empty())
+    throw Usage_error{batch_option + " needs --batch"};
   // A branch count alone asks for that many branches, whatever their volume.
   if(branches_given && !level_given)
     o.pruning.volume_fraction = 0.;
@@ -622,9 +707,16 @@ int main(int argc, char** argv)
       std::cout << program << " " << MCS_VERSION << "\n";
       return EXIT_OK;
     }
+    if(options.batch.enabled)
+      return mcs_tool::run_batch(options.batch, program, mcs_tool::worker_program(argv[0]), write_atomically);
     return run(options);
   }
   catch(const Usage_error& e)
+  {
+    std::cerr << program << ": " << e.message << " (see --help)\n";
+    return EXIT_USAGE;
+  }
+  catch(const mcs_tool::Batch_usage_error& e)
   {
     std::cerr << program << ": " << e.message << " (see --help)\n";
     return EXIT_USAGE;
