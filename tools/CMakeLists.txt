@@ -21,7 +21,7 @@ if(MCS_BUILD_TESTS)
       help usage_errors missing_empty_garbage unknown_extension non_finite output_is_input progress
       tetrahedron cube_quads octahedron hole wrap duplicates unreferenced non_manifold orientation
       zero_area no_repair skip_refinement uniform_proxy full_resolution_contraction node_spacing not_converged scale components round_sphere default_mesh cad_part_tunnels
-      structure gltf atomic_outputs fuzz_regressions)
+      structure gltf atomic_outputs fuzz_regressions batch)
     foreach(case IN LISTS MCS_TOOL_TEST_CASES)
       add_test(NAME tool_${case}
                COMMAND ${MCS_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/tests/tool_tests.sh ${case}

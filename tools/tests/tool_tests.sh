@@ -34,7 +34,8 @@ help)
   for option in --contracted --json --obj --polylines --correspondence --svg --skip-refinement --uniform-proxy --full-resolution-contraction --quiet \
                 --help --contraction-strength --attraction-weight --max-iterations --node-spacing --fill-holes --no-repair \
                 --wrap --wrap-alpha --wrap-offset --keep-outliers --closed-mesh --version \
-                --prune --prune-level --prune-branches --root --bone-angle --svg-bones --swc --bvh --gltf; do
+                --prune --prune-level --prune-branches --root --bone-angle --svg-bones --swc --bvh --gltf \
+                --batch --out-dir --formats --jobs --timeout summary.csv; do
     grep -q -- "$option" out.txt || fail "--help does not document $option"
   done
   grep -q "unreferenced" out.txt || fail "--help does not say where unreferenced vertices go"
@@ -549,6 +550,149 @@ atomic_outputs)
   [ "$(cat keep.json)" = previous ] || "$PY" -c "import json; json.load(open('keep.json'))" \
     || fail "interrupted run left a broken keep.json"
   [ "$(find . -name '.*.tmp-*' | wc -l)" -eq 0 ] || fail "interrupted run left a temporary file"
+  ;;
+batch)
+  # --batch (issue 44): every input in a worker process of its own; a bad input is a row of the
+  # summary and the batch goes on; a rerun skips what is done. Tiny meshes only: a few seconds.
+  mkdir -p in/sub empty
+  cp m/tetrahedron.off m/octahedron.off m/cube_quads.off m/garbage.off in/
+  cp m/tetrahedron.obj in/sub/
+  echo "not a mesh" > in/notes.txt # no mesh extension: not an input
+  # summary OUT ROWS [FOLDER]: the summary has its header and ROWS rows, with valid statuses and
+  # seconds, an error exactly where the status is not ok, and the node counts of the JSONs (named
+  # by the path below FOLDER, or for a list by the file's stem). Its rows go to OUT.rows, tab-separated,
+  # for status_of and error_of (one Python start per summary: a pyenv shim takes half a second).
+  summary() {
+    "$PY" - "$1" "$2" "${3:-}" <<'EOF' || fail "$1/summary.csv: $(cat "$1/summary.csv")"
+import csv, json, os, sys
+out, n, folder = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+rows = list(csv.reader(open(os.path.join(out, "summary.csv"), newline="")))
+assert rows[0] == ["file", "status", "seconds", "nodes", "error"], rows[0]
+assert len(rows) == n + 1, (len(rows), n)
+for file, status, seconds, nodes, error in rows[1:]:
+    assert status in ("ok", "error", "crashed", "timeout"), status
+    assert (status == "ok") == (error == ""), (file, status, error)
+    assert seconds == "" or float(seconds) >= 0, seconds
+    if status == "ok" and nodes:
+        name = os.path.relpath(file, folder) if folder else os.path.basename(file)
+        doc = json.load(open(os.path.join(out, os.path.splitext(name)[0] + ".json")))
+        assert int(nodes) == len(doc["skeleton"]["nodes"]), (file, nodes)
+with open(out + ".rows", "w") as f:
+    for row in rows[1:]:
+        f.write("\t".join(row) + "\n")
+EOF
+  }
+  status_of() { awk -F'\t' -v f="$2" '$1 == f { print $2 }' "$1.rows"; } # OUT FILE, after summary OUT
+  error_of() { awk -F'\t' -v f="$2" '$1 == f { print $5 }' "$1.rows"; }
+  run 3 --batch in --out-dir out -j 2 --formats json,swc
+  summary out 5 in
+  for f in in/tetrahedron.off in/octahedron.off in/cube_quads.off in/sub/tetrahedron.obj; do
+    [ "$(status_of out $f)" = ok ] || fail "$f: status '$(status_of out $f)'"
+  done
+  [ "$(status_of out in/garbage.off)" = error ] || fail "garbage.off: status '$(status_of out in/garbage.off)'"
+  error_of out in/garbage.off | grep -q "in/garbage.off: not an OFF file" || fail "garbage.off: error '$(error_of out in/garbage.off)'"
+  check out/tetrahedron.json 4 --components 1 --swc out/tetrahedron.swc
+  check out/octahedron.json 6 --components 1 --swc out/octahedron.swc
+  check out/cube_quads.json 8 --components 1 --swc out/cube_quads.swc
+  check out/sub/tetrahedron.json 4 --components 1 --swc out/sub/tetrahedron.swc # the subfolder mirrored
+  [ ! -e out/garbage.json ] && [ ! -e out/garbage.swc ] || fail "the corrupt input has outputs"
+  [ "$(find out -name '.*' | wc -l)" -eq 0 ] || fail "temporary files left: $(find out -name '.*')"
+  # in a log: one line per finished input, then the totals
+  stderr_has "^skeletonize: batch [1-5] of 5: in/garbage.off: error, [0-9.]+ s: skeletonize: error: in/garbage.off"
+  stderr_has "^skeletonize: batch [1-5] of 5: in/sub/tetrahedron.obj: ok, [0-9.]+ s, [0-9]+ nodes$"
+  stderr_has "^skeletonize: batch: 5 inputs, 4 ok, 1 failed; summary in out/summary.csv$"
+  # Rerun (-jN as make takes it): the four done are not run again (their files untouched, their rows
+  # kept), the corrupt one is retried.
+  stat -c '%n %i %y' out/*.json out/*.swc out/sub/* > before.txt
+  grep -v garbage out/summary.csv > rows_before.txt
+  run 3 --batch in --out-dir out -j2 --formats json,swc
+  stat -c '%n %i %y' out/*.json out/*.swc out/sub/* | cmp -s before.txt - || fail "a rerun rewrote done outputs"
+  summary out 5 in
+  grep -v garbage out/summary.csv | cmp -s rows_before.txt - || fail "a rerun changed the rows of done inputs"
+  stderr_has "^skeletonize: batch [1-5] of 5: in/octahedron.off: skipped, its outputs exist$"
+  stderr_has "in/garbage.off: error"
+  stderr_has "5 inputs, 4 ok \(4 skipped: their outputs exist\), 1 failed"
+  # a missing output is made again; --quiet: nothing on stderr
+  rm out/octahedron.swc
+  run 3 --batch in --out-dir out --formats json,swc --quiet
+  [ ! -s err.txt ] || fail "--quiet printed: $(cat err.txt)"
+  [ -s out/octahedron.swc ] || fail "a missing output was not made again"
+  # every other option goes to the workers unchanged
+  run 3 --batch in --out-dir opts --skip-refinement --node-spacing=1.5
+  check opts/octahedron.json 6 --parameter skip_refinement true --parameter skeletonization.node_spacing 1.5
+  # On a terminal: one status line that rewrites itself (script(1) gives the tool a terminal).
+  if command -v script >/dev/null; then
+    script -qec "'$TOOL' --batch in --out-dir tty -j 2" /dev/null >tty.txt </dev/null
+    grep -Eq $'\r\033\\[Kskeletonize: batch [0-9] of 5 done, [01] failed, [0-2] running' tty.txt \
+      || fail "no status line on a terminal: $(od -c tty.txt | head)"
+  fi
+  # A list: one path a line, relative to the list's folder; a FIFO blocks its reader forever: the
+  # time limit kills it and the batch finishes.
+  mkdir lists && mkfifo lists/hang.off
+  printf '# two inputs\n\n../m/tetrahedron.off\nhang.off\n' > lists/inputs.txt
+  start=$(date +%s%N)
+  run 3 --batch lists/inputs.txt --out-dir lo -j 2 --timeout 2
+  elapsed=$(( ($(date +%s%N) - start) / 1000000 ))
+  [ "$elapsed" -lt 10000 ] || fail "the batch with --timeout 2 took $elapsed ms"
+  summary lo 2
+  [ "$(status_of lo lists/../m/tetrahedron.off)" = ok ] || fail "list: tetrahedron: '$(status_of lo lists/../m/tetrahedron.off)'"
+  [ "$(status_of lo lists/hang.off)" = timeout ] || fail "list: hang.off: '$(status_of lo lists/hang.off)'"
+  [ "$(error_of lo lists/hang.off)" = "timed out after 2 s" ] || fail "list: hang.off: '$(error_of lo lists/hang.off)'"
+  check lo/tetrahedron.json 4 # named by the file's stem
+  # A worker killed by a signal is recorded as crashed: SIGABRT sent to one blocked on the FIFO
+  # (not SIGSEGV, which AddressSanitizer would catch and turn into a report; no core file). An
+  # interrupted batch takes its workers with it.
+  if command -v pgrep >/dev/null; then
+    printf 'hang.off\n' > lists/hang.txt
+    worker_of() { # PARENT: the pid of its worker, once it runs
+      local w= i
+      for i in $(seq 100); do w=$(pgrep -P "$1") && break; sleep 0.05; done
+      echo "$w"
+    }
+    (ulimit -c 0; exec "$TOOL" --batch lists/hang.txt --out-dir co 2>err.txt) & parent=$!
+    worker=$(worker_of $parent)
+    [ -n "$worker" ] || fail "no worker process"
+    kill -ABRT "$worker"; wait $parent; status=$?
+    [ $status -eq 3 ] || fail "a crashed worker: exit $status"
+    summary co 1
+    [ "$(status_of co lists/hang.off)" = crashed ] || fail "crash: status '$(status_of co lists/hang.off)'"
+    [ "$(error_of co lists/hang.off)" = "killed by signal 6 (SIGABRT)" ] || fail "crash: '$(error_of co lists/hang.off)'"
+    "$TOOL" --batch lists/hang.txt --out-dir co 2>err.txt & parent=$!
+    worker=$(worker_of $parent)
+    [ -n "$worker" ] || fail "no worker process"
+    kill -TERM $parent; wait $parent
+    for i in $(seq 40); do kill -0 "$worker" 2>/dev/null || break; sleep 0.05; done
+    ! kill -0 "$worker" 2>/dev/null || { kill -KILL "$worker"; fail "a worker outlived its interrupted batch"; }
+  fi
+  # All good: exit 0; every format.
+  run 0 --batch in/sub --out-dir good --formats json,obj,polylines,correspondence,contracted,svg,closed-mesh,swc,bvh
+  summary good 1 in/sub
+  for e in json obj polylines.txt csv contracted.off svg closed.off swc bvh; do
+    [ -s good/tetrahedron.$e ] || fail "--formats: no good/tetrahedron.$e"
+  done
+  # Usage errors: found before any worker starts or OUT is made.
+  mkdir dup && cp m/tetrahedron.off m/tetrahedron.obj dup/
+  : > empty.txt
+  run 2 --batch in; stderr_has "^skeletonize: --batch needs --out-dir \(see --help\)$"; one_line
+  run 2 --batch in --out-dir o m/tetrahedron.off; stderr_has "no INPUT \('m/tetrahedron.off'\) with it"; one_line
+  run 2 --batch in --out-dir o --json x.json; stderr_has "--json cannot be used with --batch"
+  run 2 --batch in --out-dir o -j 0; stderr_has "^skeletonize: -j needs an integer in \[1, 1024\], got '0'"; one_line
+  run 2 --batch in --out-dir o --jobs 1025; stderr_has "--jobs needs an integer"
+  run 2 --batch in --out-dir o -j two
+  run 2 --batch in --out-dir o --timeout 0; stderr_has "--timeout needs a finite number > 0"
+  run 2 --batch in --out-dir o --timeout inf
+  run 2 --batch in --out-dir o --formats json,png; stderr_has "--formats needs a comma-separated list of json, obj"
+  run 2 --batch in --out-dir o --formats ''
+  run 2 --batch in --out-dir o --contraction-strength -1; stderr_has "contraction-strength"
+  run 2 --out-dir o m/tetrahedron.off; stderr_has "--out-dir needs --batch"
+  run 2 m/tetrahedron.off -j 2; stderr_has "-j needs --batch"
+  run 2 --batch empty --out-dir o; stderr_has "^skeletonize: --batch empty: no file with the extension .off"; one_line
+  run 2 --batch empty.txt --out-dir o; stderr_has "--batch empty.txt: the list names no file"
+  run 2 --batch no_such --out-dir o; stderr_has "--batch no_such: no such file or folder"
+  run 2 --batch dup --out-dir o; stderr_has "dup/tetrahedron.obj and dup/tetrahedron.off would both write o/tetrahedron.json"; one_line
+  run 2 --batch in --out-dir m/tetrahedron.off; stderr_has "--out-dir m/tetrahedron.off: is not a folder"
+  run 2 --batch in --out-dir m/tetrahedron.off/o; stderr_has "--out-dir m/tetrahedron.off/o: cannot create the folder"
+  [ ! -e o ] || fail "a usage error made the folder OUT"
   ;;
 fuzz_regressions)
   # Inputs that once crashed the fuzzer, and the fuzzer's seeds: a clean exit (0 or 3), never a crash.
