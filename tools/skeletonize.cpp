@@ -12,7 +12,7 @@
 #include "mcs/read_triangle_mesh.h"
 #include "mcs/skeletonize_pipeline.h"
 
-#include "batch_runner.h"
+#include "mcs/batch_runner.h"
 
 #include <boost/graph/adjacency_list.hpp>
 

@@ -38,15 +38,17 @@ class WorkerCrash(RuntimeError):
     """The process of one mesh died by a signal (raised in the task, so that Dask retries it)."""
 
 
-def inputs_and_names(paths):
+def inputs_and_names(paths, out_dir=None):
     """[(input path, output name)]: a folder's files (recursively, names relative to it without
-    the extension), a list file's lines (names: the stems), or an iterable of paths (the stems).
-    Two inputs with one output name are an error."""
+    the extension, leaving out `out_dir` if it lies inside), a list file's lines (names: the stems),
+    or an iterable of paths (the stems). Two inputs with one output name are an error."""
     if isinstance(paths, (str, os.PathLike)):
         paths = os.fspath(paths)
         if os.path.isdir(paths):
             found = []
-            for folder, _, files in os.walk(paths):
+            skip = os.path.abspath(out_dir) if out_dir else None
+            for folder, subfolders, files in os.walk(paths):
+                subfolders[:] = [d for d in subfolders if os.path.abspath(os.path.join(folder, d)) != skip]
                 for f in files:
                     full = os.path.join(folder, f)
                     if os.path.splitext(f)[1].lower() in EXTENSIONS and os.path.isfile(full):
@@ -153,8 +155,8 @@ def batch(paths, out_dir, client=None, formats=("json",), retries=1, timeout=Non
     formats = tuple(f.replace("-", "_") for f in formats)  # the tool's names (closed-mesh) too
     if not formats or any(f not in FORMATS for f in formats):
         raise ValueError("formats must be some of %s, got %r" % (", ".join(FORMATS), formats))
-    pairs = inputs_and_names(paths)
     out_dir = os.path.abspath(os.fspath(out_dir))
+    pairs = inputs_and_names(paths, out_dir)
     os.makedirs(out_dir, exist_ok=True)
     summary = os.path.join(out_dir, "summary.csv")
     previous = _previous_rows(summary)

@@ -97,6 +97,15 @@ def test_batch_without_shared_storage_sends_inputs_and_outputs(cluster, tmp_path
     assert body(tmp_path / "out" / "m0.obj") == body(tmp_path / "expected.obj")
 
 
+def test_outputs_inside_the_input_folder_are_no_inputs(cluster, tmp_path):
+    v, f = make_meshes.ellipsoid()
+    write_off(tmp_path / "a.off", v, f)
+    for _ in range(2):  # the second run must not take out/a.contracted.off for an input
+        rows = mcs.batch(str(tmp_path), str(tmp_path / "out"), client=cluster, formats=("contracted",),
+                         progress=False)
+        assert [os.path.basename(r["file"]) for r in rows] == ["a.off"] and rows[0]["status"] == "ok"
+
+
 def test_a_hanging_input_is_killed_after_the_timeout(cluster, tmp_path):
     v, f = make_meshes.ellipsoid()
     fine = write_off(tmp_path / "fine.off", v, f)
