@@ -61,7 +61,8 @@ def skeletonize(vertices, faces=None, **options):
     write_closed_mesh, write_svg, write_swc, write_bvh, write_gltf). Every vertex index is a
     0-based index into `vertices`.
 
-    The GIL is released while it runs, so threads can skeletonize several meshes at once. What the
+    The GIL is released while it runs, so threads can skeletonize several meshes at once; Ctrl-C
+    ends it at the next step or contraction iteration. What the
     tool prints as warnings (no convergence, a skeleton not homotopic to the shape) is in
     Result.warnings and is also issued as a RuntimeWarning.
     Raises Error for an input it cannot process or an option outside its range, TypeError for an

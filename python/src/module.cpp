@@ -211,6 +211,38 @@ py::array_t<long long> index_array(const std::vector<std::size_t>& indices)
   return a;
 }
 
+// The progress of a Python call: silent, but it hands a pending signal (Ctrl-C in a notebook) back
+// to Python between the pipeline's steps, as an exception that unwinds the run, instead of after it.
+// Python runs its signal handlers on the main thread only; elsewhere the check finds nothing.
+class Interruptible_progress : public Progress_reporter
+{
+public:
+  explicit Interruptible_progress(std::size_t max_iterations) : Progress_reporter("skeletonize", true, max_iterations) {}
+  void start_step(CGAL::Mesh_contraction_step) { check(true); }
+  bool contraction_iteration(std::size_t, double)
+  {
+    check(true);
+    return true;
+  }
+  void surgery_progress(double) { check(false); }
+  void refinement_stage(std::size_t, std::size_t, const char*) { check(true); }
+
+private:
+  // `always`: at a step or an iteration; otherwise (the surgery reports often) every 50 ms at most,
+  // as taking the GIL costs.
+  void check(bool always)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if(!always && now - last_check_ < std::chrono::milliseconds(50))
+      return;
+    last_check_ = now;
+    py::gil_scoped_acquire gil;
+    if(PyErr_CheckSignals() != 0)
+      throw py::error_already_set();
+  }
+  std::chrono::steady_clock::time_point last_check_ = std::chrono::steady_clock::now();
+};
+
 // Runs the pipeline on points and polygons already read; `input` names them in the documents.
 Result run(std::vector<Point> points, std::vector<std::vector<std::size_t> > polygons, const std::string& input,
            const py::dict& keywords)
@@ -224,9 +256,9 @@ Result run(std::vector<Point> points, std::vector<std::vector<std::size_t> > pol
   r.polygons = std::move(polygons);
   {
     py::gil_scoped_release release;
-    Progress_reporter quiet("skeletonize", true, result.options.skeletonization.max_iterations);
+    Interruptible_progress progress(result.options.skeletonization.max_iterations);
     run_pipeline(
-      r, result.options, quiet, [&](const std::string& line) { result.warnings.push_back(line); },
+      r, result.options, progress, [&](const std::string& line) { result.warnings.push_back(line); },
       [&](const std::string& line) { result.notices.push_back(line); });
     const std::vector<std::size_t> pruned_node = result.options.prune ? r.node_of_input
                                                                       : CGAL::nodes_of_input_vertices(r.pruned, r.report, r.points);

@@ -206,6 +206,37 @@ def test_threads_run_at_once_and_agree(ellipsoid_mesh):
         assert numpy.array_equal(r, expected)
 
 
+def test_a_signal_interrupts_the_run(tmp_path):
+    # Ctrl-C in a notebook: the handler's exception ends the call between the pipeline's steps,
+    # long before the run would have finished
+    import signal
+    import time
+    path = os.path.join(os.environ["MCS_MESH_DIR"], "armadillo.off")
+    vertices, faces = mcs.read_mesh(path)
+    start = time.monotonic()
+    mcs.skeletonize(vertices, faces)
+    whole = time.monotonic() - start
+
+    class Interrupted(Exception):
+        pass
+
+    def handler(signum, frame):
+        raise Interrupted()
+
+    previous = signal.signal(signal.SIGALRM, handler)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 0.02)
+        start = time.monotonic()
+        with pytest.raises(Interrupted):
+            mcs.skeletonize(vertices, faces)
+        assert time.monotonic() - start < 0.5 * whole
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+    # and the module works on afterwards
+    assert len(mcs.skeletonize(vertices, faces).radii) > 10
+
+
 def test_the_examples_run(elephant, tmp_path):
     here = os.path.join(os.path.dirname(__file__), "..", "examples")
     for example in sorted(os.listdir(here)):
