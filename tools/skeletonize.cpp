@@ -517,19 +517,6 @@ extern "C" void on_signal(int sig)
   std::raise(sig);
 }
 
-// The folder of an output and the temporary file beside it that the write goes to.
-std::filesystem::path folder_of(const std::string& path)
-{
-  const std::filesystem::path target(path);
-  return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-}
-
-std::string temporary_path(const std::string& path)
-{
-  const std::filesystem::path target(path);
-  return (folder_of(path) / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
-}
-
 // Throws a Usage_error when the output `path` of `option` cannot be written: it is a folder, its
 // folder does not exist or is not writable. Called before the mesh is read, so that a mistyped
 // folder costs no computation. It creates and removes the temporary file that the write will use,
@@ -574,24 +561,9 @@ bool write_atomically(const std::string& path, const std::function<void(std::ost
   }
   std::snprintf(temporary_name, sizeof(temporary_name), "%s", temporary.c_str());
   writing = 1;
-  bool ok;
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    ok = static_cast<bool>(out);
-    if(ok)
-    {
-      write(out);
-      out.flush();
-      ok = static_cast<bool>(out);
-    }
-  }
-  if(ok)
-    ok = std::rename(temporary.c_str(), path.c_str()) == 0;
+  const bool ok = write_through_temporary(path, temporary, write);
   if(!ok)
-  {
-    std::remove(temporary.c_str());
     error = path + ": cannot write the file";
-  }
   writing = 0;
   return ok;
 }

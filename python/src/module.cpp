@@ -354,26 +354,13 @@ void write_file(const Result& result, const std::string& path, const std::functi
   std::error_code ec;
   if(!result.run->input.empty() && fs::exists(path, ec) && fs::equivalent(path, result.run->input, ec))
     throw Error(Error::INVALID_PARAMETER, path + " is the input file; refusing to overwrite it");
-  const fs::path target(path);
-  const fs::path temporary = (target.has_parent_path() ? target.parent_path() : fs::path("."))
-                             / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
   bool ok;
   {
     py::gil_scoped_release release;
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    ok = static_cast<bool>(out);
-    if(ok)
-    {
-      write(out);
-      out.flush();
-      ok = static_cast<bool>(out);
-    }
+    ok = write_through_temporary(path, temporary_path(path), write);
   }
-  if(ok)
-    ok = std::rename(temporary.c_str(), path.c_str()) == 0;
   if(!ok)
   {
-    std::remove(temporary.c_str());
     PyErr_SetFromErrnoWithFilename(PyExc_OSError, path.c_str());
     throw py::error_already_set();
   }

@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <limits>
@@ -40,6 +41,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 namespace mcs_tool {
 
@@ -322,6 +325,47 @@ void run_pipeline(Pipeline_result& r, const Pipeline_options& o, Progress& progr
   }
   std::sort(r.edges.begin(), r.edges.end());
   r.total_seconds = seconds_since(r.start);
+}
+
+// === Atomic output: every output is written to a temporary file in its folder, then renamed, which
+// replaces the target in one step: a reader never sees half a file, and a killed run leaves the
+// previous file (a batch's rerun counts an existing output as done).
+
+/// The folder of an output path.
+inline std::filesystem::path folder_of(const std::string& path)
+{
+  const std::filesystem::path target(path);
+  return target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+}
+
+/// The temporary file beside `path` that its write goes to (hidden, named after this process).
+inline std::string temporary_path(const std::string& path)
+{
+  const std::filesystem::path target(path);
+  return (folder_of(path) / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+}
+
+/// Writes what `write` writes into `temporary`, then renames it to `path`; false, and no
+/// temporary file left, where either fails.
+inline bool write_through_temporary(const std::string& path, const std::string& temporary,
+                                    const std::function<void(std::ostream&)>& write)
+{
+  bool ok;
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    ok = static_cast<bool>(out);
+    if(ok)
+    {
+      write(out);
+      out.flush();
+      ok = static_cast<bool>(out);
+    }
+  }
+  if(ok)
+    ok = std::rename(temporary.c_str(), path.c_str()) == 0;
+  if(!ok)
+    std::remove(temporary.c_str());
+  return ok;
 }
 
 // === The writers, one per output format.
