@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-# What the benchmark scripts that write a section of RESULTS.md share: reading OFF meshes, the label
-# of the code measured, the machine, Markdown tables and the write of a section between its markers.
+# What the benchmark scripts that write a section of RESULTS.md share: reading and writing OFF meshes,
+# random rotations, the label of the code measured, the machine, Markdown tables and the write of a
+# section between its markers.
 import os
 import subprocess
 
@@ -28,7 +29,29 @@ def read_off(path):
     return V, np.array(F, dtype=np.int64).reshape(-1, 3)
 
 
-def code_label(root):
+def write_off(path, V, F, fmt="%.17g"):
+    """An ASCII OFF file of vertices V (coordinates written with fmt; %.17g keeps every bit) and
+    triangles F, atomically (a partial file, then a rename)."""
+    tmp = path + ".partial"
+    with open(tmp, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        np.savetxt(f, V, fmt=fmt)
+        np.savetxt(f, np.column_stack([np.full(len(F), 3), F]), fmt="%d")
+    os.replace(tmp, path)
+
+
+def random_rotation(rng):
+    """A random rotation matrix (a normalised quaternion of 4 standard normal numbers of rng)."""
+    w, x, y, z = rng.standard_normal(4)
+    n = np.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+
+def code_label(root, folders=("include", "tools")):
+    """'commit ABC1234', with the folders of `folders` that have uncommitted changes in the tree `root`."""
     if os.environ.get("MCS_BENCHMARK_CODE_LABEL"):
         return os.environ["MCS_BENCHMARK_CODE_LABEL"]
     try:
@@ -37,7 +60,7 @@ def code_label(root):
     except (OSError, subprocess.CalledProcessError):
         return "commit unknown"
     label = "commit " + head
-    dirty = [d for d in ("include", "tools")
+    dirty = [d for d in folders
              if subprocess.run(["git", "-C", root, "status", "--porcelain", "--", d], stdout=subprocess.PIPE,
                                text=True).stdout.strip()]
     if dirty:

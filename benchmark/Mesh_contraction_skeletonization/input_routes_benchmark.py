@@ -65,7 +65,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 # the report helpers that every benchmark script shares (beside this file)
 sys.path.insert(0, HERE)
 import benchmark_common  # noqa: E402
-from benchmark_common import code_label, machine, table, write_section  # noqa: E402
+from benchmark_common import code_label, machine, table, write_off, write_section  # noqa: E402
 TITLE = "## Input routes: open, multi-shell, soups and point clouds"
 BEGIN = "<!-- input routes begin -->"
 END = "<!-- input routes end -->"
@@ -94,13 +94,6 @@ DATA_SET_FILES = [
 # === Mesh input and output.
 # cached: the report reads the same corpus files several times
 read_off = functools.lru_cache(maxsize=4)(benchmark_common.read_off)
-
-
-def write_off(path, V, F):
-    with open(path, "w") as f:
-        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
-        np.savetxt(f, V, fmt="%.17g")
-        np.savetxt(f, np.column_stack([np.full(len(F), 3), F]), fmt="%d")
 
 
 def write_xyz(path, P):

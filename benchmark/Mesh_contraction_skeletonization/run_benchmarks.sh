@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the benchmark programs, runs the quality evaluation (ours vs CGAL's MCF, issue 4), the
-# scaling series (issue 5), the input routes benchmark (issue 45) and the structure benchmark
-# (issue 47: the pruned skeleton under perturbation, the default pruning level), and writes
+# scaling series (issue 5), the input routes benchmark (issue 45), the structure benchmark
+# (issue 47: the pruned skeleton under perturbation, the default pruning level) and the Python
+# benchmark (issue 44: the Python module's overhead, batch throughput on Dask), and writes
 # benchmark/Mesh_contraction_skeletonization/RESULTS.md: per section a short definition of every
 # column, then the current tables, with the machine, the compiler and flags, the code and the date.
 # The report is generated whole (no hand-written part): what the figures imply belongs in the user
@@ -9,7 +10,7 @@
 #
 # usage: run_benchmarks.sh [--build DIR] [--full] [--max-vertices N]
 #                          [--quality-only | --scaling-only | --fast-path-only | --input-routes-only
-#                           | --structure-only | --report-only]
+#                           | --structure-only | --python-only | --report-only]
 #                          [--meshes "elephant armadillo ..."] [--time-limit S] [--output FILE]
 #   --build DIR        build folder (default: build/ at the repository root; configured if needed)
 #   --full             scaling series up to 1.12M vertices (default: up to 104k). Slow: CGAL's MCF
@@ -31,15 +32,19 @@
 #                      structure steps, through the command-line tool; its copies of the meshes in
 #                      DIR/structure_benchmark/); the other sections are taken from the last raw
 #                      outputs
+#   --python-only      only python_benchmark.py (the Python module's call against the tool's, batches
+#                      of 100 meshes through the tool's --batch, mcs.batch() on Dask and one
+#                      process; its corpus in DIR/python_benchmark/); builds the module; the other
+#                      sections are taken from the last raw outputs
 #   --report-only      run nothing: rewrite the report from the last raw outputs
 #   --meshes "..."     quality meshes (names in the CGAL data set, or paths to .off files)
 #   --time-limit S     kill a scaling run after S seconds (default: none)
 #   --output FILE      where to write the report (default: RESULTS.md beside this script)
 # Environment: MCS_BENCHMARK_CODE_LABEL names the code measured when the tree is no git checkout.
 # Raw outputs (Markdown and CSV) stay in DIR/benchmark_results/; generated meshes in
-# DIR/benchmark_cache/, DIR/input_routes/ and DIR/structure_benchmark/ (never in git). The input
-# routes and structure sections lie between markers (<!-- input routes begin/end -->,
-# <!-- structure begin/end -->): input_routes_benchmark.py and structure_benchmark.py with --output
+# DIR/benchmark_cache/, DIR/input_routes/, DIR/structure_benchmark/ and DIR/python_benchmark/ (never
+# in git). The input routes, structure and Python sections lie between markers (<!-- input routes
+# begin/end -->, <!-- structure begin/end -->, <!-- python begin/end -->): their scripts with --output
 # RESULTS.md write them there too, and a rerun keeps each unless its raw output in
 # DIR/benchmark_results/ is newer.
 set -euo pipefail
@@ -54,6 +59,7 @@ run_fast_path=1
 run_input_routes=1
 input_routes_args=()
 run_structure=1
+run_python=1
 meshes="elephant armadillo camel man dino elk hand bull cow homer knot eight bones fandisk triceratops femur"
 time_limit=0
 output="$here/RESULTS.md"
@@ -63,16 +69,18 @@ while [ $# -gt 0 ]; do
     --build) build="$(realpath -m "$2")"; shift 2 ;;
     --full) scaling_args+=(--full); input_routes_args+=(--large); shift ;;
     --max-vertices) scaling_args+=(--max-vertices "$2"); shift 2 ;;
-    --quality-only) run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; shift ;;
-    --scaling-only) run_quality=0; run_input_routes=0; run_structure=0; shift ;;
-    --fast-path-only) run_quality=0; run_scaling=0; run_input_routes=0; run_structure=0; shift ;;
-    --input-routes-only) run_quality=0; run_scaling=0; run_fast_path=0; run_structure=0; shift ;;
-    --structure-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; shift ;;
-    --report-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; shift ;;
+    --quality-only) run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; run_python=0; shift ;;
+    --scaling-only) run_quality=0; run_input_routes=0; run_structure=0; run_python=0; shift ;;
+    --fast-path-only) run_quality=0; run_scaling=0; run_input_routes=0; run_structure=0; run_python=0; shift ;;
+    --input-routes-only) run_quality=0; run_scaling=0; run_fast_path=0; run_structure=0; run_python=0; shift ;;
+    --structure-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; run_python=0; shift ;;
+    --python-only) run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; shift ;;
+    --report-only)
+      run_quality=0; run_scaling=0; run_fast_path=0; run_input_routes=0; run_structure=0; run_python=0; shift ;;
     --meshes) meshes="$2"; shift 2 ;;
     --time-limit) time_limit="$2"; shift 2 ;;
     --output) output="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,44p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,49p' "$0"; exit 0 ;;
     *) echo "run_benchmarks.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -293,6 +301,23 @@ if [ "$run_structure" = 1 ]; then
   mv "$results/structure.md.partial" "$results/structure.md"
 fi
 
+# === Python (issue 44): the Python module's call against the tool's on the armadillo and the
+# elephant, and batches of 100 meshes (the tool's --batch, mcs.batch() on a local Dask cluster of 1
+# and 2 workers, one Python process). The script prints the whole section, with its own date line;
+# it needs the module (built here: pybind11 and Python's headers), NumPy and dask.distributed
+# (Debian's interpreter; install_dependencies.sh installs them).
+if [ "$run_python" = 1 ]; then
+  echo "== python" >&2
+  use_python_with_numpy
+  if cmake --build "$build" --target mcs_python_module mcs_python_sources -j "$(nproc)"; then
+    "$python_with_numpy" "$here/python_benchmark.py" --build "$build" > "$results/python.md.partial"
+    mv "$results/python.md.partial" "$results/python.md"
+  else
+    echo "run_benchmarks.sh: the Python module does not build (pybind11, python3-dev: see install_dependencies.sh):" \
+      "the Python section is not measured" >&2
+  fi
+fi
+
 # === Report.
 cpu="$(lscpu | sed -n 's/^Model name:[[:space:]]*//p' | head -n 1)"
 cores="$(nproc)"
@@ -309,9 +334,9 @@ section() { # file date-file
   fi
 }
 
-# A section between its markers (the input routes, the structure): the one already in the report
-# (written by its script's --output or by an earlier run) unless the raw output of this run or of
-# the last one is newer, or the report has none.
+# A section between its markers (the input routes, the structure, Python): the one already in the
+# report (written by its script's --output or by an earlier run) unless the raw output of this run
+# or of the last one is newer, or the report has none.
 # usage: marked_section NAME RAW_MARKDOWN TITLE OPTION
 marked_section() {
   local begin="<!-- $1 begin -->" end="<!-- $1 end -->" section=""
@@ -327,6 +352,8 @@ input_routes="$(marked_section "input routes" "$results/input_routes.md" \
   '## Input routes: open, multi-shell, soups and point clouds' --input-routes-only)"
 structure="$(marked_section structure "$results/structure.md" \
   '## Structure: the pruned skeleton under perturbation, and the default pruning level' --structure-only)"
+python_section="$(marked_section python "$results/python.md" \
+  '## Python module: the overhead of a call, and batch throughput' --python-only)"
 
 # The scaling curve (issue 5: "show the curve"), an SVG next to the report, drawn from the table.
 scaling_figure=""
@@ -478,6 +505,8 @@ $(section "$results/proxy.md" "$results/proxy.date")
 $input_routes
 
 $structure
+
+$python_section
 EOF
 } > "$tmp"
 mv "$tmp" "$output"

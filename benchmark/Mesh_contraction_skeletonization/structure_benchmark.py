@@ -65,7 +65,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 # the report helpers that every benchmark script shares (beside this file)
 sys.path.insert(0, HERE)
-from benchmark_common import code_label, machine, read_off, table, write_section  # noqa: E402
+from benchmark_common import code_label, machine, random_rotation, read_off, table, write_off, write_section  # noqa: E402
 TITLE = "## Structure: the pruned skeleton under perturbation, and the default pruning level"
 BEGIN = "<!-- structure begin -->"
 END = "<!-- structure end -->"
@@ -79,24 +79,6 @@ NOISE = 0.5            # mean edge lengths
 
 
 # === Meshes.
-def write_off(path, V, F, fmt):
-    tmp = path + ".partial"
-    with open(tmp, "w") as f:
-        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
-        np.savetxt(f, V, fmt=fmt)
-        np.savetxt(f, np.column_stack([np.full(len(F), 3), F]), fmt="%d")
-    os.replace(tmp, path)
-
-
-def random_rotation(rng):
-    w, x, y, z = rng.standard_normal(4)
-    n = np.sqrt(w * w + x * x + y * y + z * z)
-    w, x, y, z = w / n, x / n, y / n, z / n
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
-
-
 def mean_edge_length(V, F):
     E = np.sort(np.vstack([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
     E = np.unique(E, axis=0)
