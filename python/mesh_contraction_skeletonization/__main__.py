@@ -39,7 +39,7 @@ def main(argv):
     except OSError as e:
         sys.stderr.write("%s: %s\n" % (path, e))
         return 1
-    print(json.dumps({"nodes": len(result.radii)}))
+    print(json.dumps({"nodes": result.node_count}))  # not len(radii): no NumPy import, 0.1 s a mesh
     return 0
 
 

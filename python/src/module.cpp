@@ -465,6 +465,7 @@ PYBIND11_MODULE(_mesh_contraction_skeletonization, m)
       }
       return branches;
     })
+    .def_property_readonly("node_count", [](const Result& s) { return boost::num_vertices(s.run->skeleton); })
     .def_property_readonly("root", [](const Result& s) { return s.run->root; })
     .def_property_readonly("joint_positions", [](const Result& s) {
       std::vector<Point> p;

@@ -40,7 +40,7 @@ def test_arrays_in_and_out(elephant):
 
     s = mcs.skeletonize(vertices, faces)
     k = len(s.radii)
-    assert k > 10
+    assert k > 10 and s.node_count == k
     assert s.positions.shape == (k, 3) and s.positions.dtype == numpy.float64
     assert s.edges.shape[1] == 2 and s.edges.min() >= 0 and s.edges.max() < k
     assert (s.radii > 0).all()
