@@ -2,8 +2,10 @@
 # What the benchmark scripts that write a section of RESULTS.md share: reading and writing OFF meshes,
 # random rotations, the label of the code measured, the machine, Markdown tables and the write of a
 # section between its markers.
+import datetime
 import os
 import subprocess
+import sys
 
 import numpy as np
 
@@ -105,3 +107,21 @@ def write_section(path, section, begin, end):
     tmp = path + ".partial"
     open(tmp, "w").write(text)
     os.replace(tmp, path)
+
+
+def utc(t):
+    """A time stamp for a section's "Measured" line."""
+    return datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+
+
+def load_average():
+    """The 1, 5 and 15 minute load averages, as /proc/loadavg gives them."""
+    return " ".join(open("/proc/loadavg").read().split()[:3])
+
+
+def print_section(section, output, begin, end):
+    """Prints a script's section and, with `output` (its --output), writes it there between its markers."""
+    sys.stdout.write(section)
+    if output:
+        write_section(output, section, begin, end)
+        print("wrote the section into " + output, file=sys.stderr)

@@ -46,7 +46,6 @@
 # appended at the end). MCS_BENCHMARK_CODE_LABEL names the code measured when the tree is no git
 # checkout (as in run_benchmarks.sh).
 import argparse
-import datetime
 import functools
 import json
 import os
@@ -65,7 +64,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 # the report helpers that every benchmark script shares (beside this file)
 sys.path.insert(0, HERE)
 import benchmark_common  # noqa: E402
-from benchmark_common import code_label, machine, table, write_off, write_section  # noqa: E402
+from benchmark_common import code_label, load_average, machine, print_section, table, utc, write_off  # noqa: E402
 TITLE = "## Input routes: open, multi-shell, soups and point clouds"
 BEGIN = "<!-- input routes begin -->"
 END = "<!-- input routes end -->"
@@ -944,11 +943,10 @@ def main():
         for case in cases:   # counted here, cheap: recounted with this version of the script
             r = state["results"][case.name]
             r["shells"] = input_shells(case) if r.get("faces") != 0 and case.kind != "points" else None
-        finish(report(cases, state["results"], state["stamp"], options, state.get("alpha")), options)
+        print_section(report(cases, state["results"], state["stamp"], options, state.get("alpha")), options.output, BEGIN, END)
         return
 
-    load = " ".join(open("/proc/loadavg").read().split()[:3])
-    utc = lambda t: datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    load = load_average()
     built = os.path.getmtime(options.tool) if os.path.exists(options.tool) else None
     stamp = "%s on %s (the tool built %s), load average before the run: %s" % (
         utc(time.time()), code_label(ROOT), utc(built) if built else "?", load)
@@ -986,19 +984,12 @@ def main():
     if built and os.path.getmtime(options.tool) != built:
         print("warning: %s was rebuilt during the run: rerun" % options.tool, file=sys.stderr)
         stamp += "; the tool was rebuilt during the run (%s)" % utc(os.path.getmtime(options.tool))
-    stamp += "; load average after the run: " + " ".join(open("/proc/loadavg").read().split()[:3])
+    stamp += "; load average after the run: " + load_average()
     state = {"stamp": stamp, "large": options.large, "timeout": options.timeout, "results": results, "alpha": alpha,
              "cases": [dict(name=c.name, path=c.path, kind=c.kind, base=c.base, note=c.note, large=c.large)
                        for c in cases]}
     json.dump(state, open(saved, "w"), indent=1)
-    finish(report(cases, results, stamp, options, alpha), options)
-
-
-def finish(section, options):
-    sys.stdout.write(section)
-    if options.output:
-        write_section(options.output, section, BEGIN, END)
-        print("wrote the section into " + options.output, file=sys.stderr)
+    print_section(report(cases, results, stamp, options, alpha), options.output, BEGIN, END)
 
 
 _diagonals = {}

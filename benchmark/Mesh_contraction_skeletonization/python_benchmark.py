@@ -38,7 +38,6 @@
 import argparse
 import collections
 import csv
-import datetime
 import json
 import os
 import re
@@ -56,7 +55,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
-from benchmark_common import code_label, machine, random_rotation, read_off, table, write_off, write_section  # noqa: E402
+from benchmark_common import code_label, load_average, machine, print_section, random_rotation, read_off, table, utc, write_off  # noqa: E402
 TITLE = "## Python module: the overhead of a call, and batch throughput"
 BEGIN = "<!-- python begin -->"
 END = "<!-- python end -->"
@@ -65,10 +64,6 @@ CALL_MESHES = ["armadillo", "elephant"]
 CORPUS_MESHES = ["elephant", "cow", "dino", "homer", "bull", "camel"]   # 2,775 to 9,770 vertices
 CORPUS_SIZE = 100
 TARGET = 5.0   # %, the overhead of a call
-
-
-def utc(t):
-    return datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
 
 
 def source_of(build):
@@ -80,10 +75,6 @@ def source_of(build):
     except OSError:
         pass
     return ROOT
-
-
-def load():
-    return " ".join(open("/proc/loadavg").read().split()[:3])
 
 
 # === 1. The overhead of a call.
@@ -384,7 +375,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     saved = os.path.join(work, "results.json")
     if options.report_only:
-        finish(report(json.load(open(saved))), options)
+        print_section(report(json.load(open(saved))), options.output, BEGIN, END)
         return
     tool, data = os.path.join(build, "bin", "skeletonize"), os.path.join(build, "data")
     # the module of the build folder, here and in every process of a batch (Dask's workers, their tasks)
@@ -396,7 +387,7 @@ def main():
     built = {path: os.path.getmtime(path) for path in (tool, mcs._mesh_contraction_skeletonization.__file__)}
     stamp = "%s on %s (the tool built %s, the module %s), load average before the run: %s" % (
         utc(time.time()), code_label(source_of(build), ("include", "tools", "python")),
-        *[utc(t) for t in built.values()], load())
+        *[utc(t) for t in built.values()], load_average())
     print("== overhead of a call", file=sys.stderr)
     calls = measure_calls(mcs, tool, data, work, options.runs)
     print("== batch throughput", file=sys.stderr)
@@ -404,7 +395,7 @@ def main():
     corpus = make_corpus(data, corpus_dir, options.reuse)
     notes = []
     batch = measure_batches(mcs, tool, corpus_dir, work, options.rounds, notes)
-    stamp += "; after the run: " + load()
+    stamp += "; after the run: " + load_average()
     for path, t in built.items():
         if os.path.getmtime(path) != t:
             print("warning: %s was rebuilt during the run: rerun" % path, file=sys.stderr)
@@ -412,14 +403,7 @@ def main():
     state = dict(stamp=stamp, runs=options.runs, rounds=options.rounds, calls=calls, corpus=corpus, batch=batch,
                  notes=notes)
     json.dump(state, open(saved, "w"), indent=1)
-    finish(report(state), options)
-
-
-def finish(section, options):
-    sys.stdout.write(section)
-    if options.output:
-        write_section(options.output, section, BEGIN, END)
-        print("wrote the section into " + options.output, file=sys.stderr)
+    print_section(report(state), options.output, BEGIN, END)
 
 
 if __name__ == "__main__":

@@ -47,7 +47,6 @@
 # the end). MCS_BENCHMARK_CODE_LABEL names the code measured when the tree is no git checkout.
 import argparse
 import contextlib
-import datetime
 import importlib.util
 import io
 import json
@@ -65,7 +64,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 # the report helpers that every benchmark script shares (beside this file)
 sys.path.insert(0, HERE)
-from benchmark_common import code_label, machine, random_rotation, read_off, table, write_off, write_section  # noqa: E402
+from benchmark_common import code_label, load_average, machine, print_section, random_rotation, read_off, table, utc, write_off  # noqa: E402
 TITLE = "## Structure: the pruned skeleton under perturbation, and the default pruning level"
 BEGIN = "<!-- structure begin -->"
 END = "<!-- structure end -->"
@@ -665,11 +664,10 @@ def main():
     os.makedirs(work, exist_ok=True)
     saved = os.path.join(work, "results.json")
     if options.report_only:
-        finish(report(json.load(open(saved)), options), options)
+        print_section(report(json.load(open(saved)), options), options.output, BEGIN, END)
         return
     compare = Compare(options.compare)
-    load = " ".join(open("/proc/loadavg").read().split()[:3])
-    utc = lambda t: datetime.datetime.fromtimestamp(t, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    load = load_average()
     built = os.path.getmtime(options.tool) if os.path.exists(options.tool) else None
     stamp = "%s on %s (the tool built %s), load average before the run: %s" % (
         utc(time.time()), code_label(ROOT), utc(built) if built else "?", load)
@@ -690,17 +688,10 @@ def main():
     if built and os.path.getmtime(options.tool) != built:
         print("warning: %s was rebuilt during the run: rerun" % options.tool, file=sys.stderr)
         stamp += "; the tool was rebuilt during the run (%s)" % utc(os.path.getmtime(options.tool))
-    stamp += "; load average after the run: " + " ".join(open("/proc/loadavg").read().split()[:3])
+    stamp += "; load average after the run: " + load_average()
     state = {"stamp": stamp, "levels": options.levels, "results": results, "time": times, "repeat": options.repeat}
     json.dump(state, open(saved, "w"), indent=1)
-    finish(report(state, options), options)
-
-
-def finish(section, options):
-    sys.stdout.write(section)
-    if options.output:
-        write_section(options.output, section, BEGIN, END)
-        print("wrote the section into " + options.output, file=sys.stderr)
+    print_section(report(state, options), options.output, BEGIN, END)
 
 
 if __name__ == "__main__":
