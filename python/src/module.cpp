@@ -180,7 +180,6 @@ struct Result
   std::shared_ptr<Pipeline_result> run;
   Pipeline_options options;
   std::vector<std::string> warnings, notices;
-  std::vector<std::size_t> bone_of_input; // per input vertex, its joint in the bone skeleton
 };
 
 template <class T>
@@ -260,12 +259,6 @@ Result run(std::vector<Point> points, std::vector<std::vector<std::size_t> > pol
     run_pipeline(
       r, result.options, progress, [&](const std::string& line) { result.warnings.push_back(line); },
       [&](const std::string& line) { result.notices.push_back(line); });
-    const std::vector<std::size_t> pruned_node = result.options.prune ? r.node_of_input
-                                                                      : CGAL::nodes_of_input_vertices(r.pruned, r.report, r.points);
-    result.bone_of_input.assign(r.points.size(), static_cast<std::size_t>(-1));
-    for(std::size_t i = 0; i < pruned_node.size(); ++i)
-      if(pruned_node[i] < r.bones.joint_of_node.size())
-        result.bone_of_input[i] = r.bones.joint_of_node[pruned_node[i]];
   }
   return result;
 }
@@ -447,7 +440,8 @@ PYBIND11_MODULE(_mesh_contraction_skeletonization, m)
       return a;
     })
     .def_property_readonly("node_of_vertex", [](const Result& s) { return index_array(s.run->node_of_input); })
-    .def_property_readonly("bone_of_vertex", [](const Result& s) { return index_array(s.bone_of_input); })
+    .def_property_readonly("bone_of_vertex",
+                           [](const Result& s) { return index_array(joints_of_input_vertices(*s.run, s.options.prune)); })
     .def_property_readonly("contracted_vertices", [](const Result& s) { return points_array(s.run->contracted_points); })
     .def_property_readonly("branches", [](const Result& s) {
       py::list branches;

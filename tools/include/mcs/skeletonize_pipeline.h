@@ -467,6 +467,20 @@ inline void write_SWC(std::ostream& out, const Pipeline_result& r) { CGAL::write
 /// The bone skeleton as BVH, in its rest pose.
 inline void write_BVH(std::ostream& out, const Pipeline_result& r) { CGAL::write_bone_skeleton_BVH(out, r.bones); }
 
+/// Each input vertex's joint in the bone skeleton: the bone it moves with (none: the largest
+/// std::size_t, for a vertex of another component than the root's).
+/// `prune`: whether `r.skeleton` is the pruned skeleton (Pipeline_options::prune).
+inline std::vector<std::size_t> joints_of_input_vertices(const Pipeline_result& r, bool prune)
+{
+  std::vector<std::size_t> joint_of_input(r.points.size(), (std::numeric_limits<std::size_t>::max)());
+  const std::vector<std::size_t> pruned_node_of_input =
+    prune ? r.node_of_input : CGAL::nodes_of_input_vertices(r.pruned, r.report, r.points);
+  for(std::size_t i = 0; i < r.points.size(); ++i)
+    if(pruned_node_of_input[i] < r.bones.joint_of_node.size())
+      joint_of_input[i] = r.bones.joint_of_node[pruned_node_of_input[i]];
+  return joint_of_input;
+}
+
 /// The input mesh with a skin on the bone skeleton, as binary glTF; a point cloud has no surface
 /// to skin, so the wrap it was skeletonized on stands in for it.
 /// `prune`: whether `r.skeleton` is the pruned skeleton (Pipeline_options::prune).
@@ -475,14 +489,8 @@ inline void write_skinned_glTF(std::ostream& out, const Pipeline_result& r, bool
   const std::size_t none = (std::numeric_limits<std::size_t>::max)();
   if(!r.polygons.empty())
   {
-    // each input vertex's joint: the bone it moves with
-    std::vector<std::size_t> joint_of_input(r.points.size(), none);
-    const std::vector<std::size_t> pruned_node_of_input =
-      prune ? r.node_of_input : CGAL::nodes_of_input_vertices(r.pruned, r.report, r.points);
-    for(std::size_t i = 0; i < r.points.size(); ++i)
-      if(pruned_node_of_input[i] < r.bones.joint_of_node.size())
-        joint_of_input[i] = r.bones.joint_of_node[pruned_node_of_input[i]];
-    const CGAL::Skinning_weights weights = CGAL::skinning_weights(r.points, r.polygons, r.bones, joint_of_input);
+    const CGAL::Skinning_weights weights =
+      CGAL::skinning_weights(r.points, r.polygons, r.bones, joints_of_input_vertices(r, prune));
     CGAL::write_skinned_mesh_glTF(out, r.points, r.polygons, r.bones, weights);
     return;
   }
